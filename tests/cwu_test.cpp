@@ -182,6 +182,36 @@ TEST(CwuGeometry, TwoCylinderConAndSmvarSectors) {
 // sign, so that it winds), body 2's layer circle (O2, rho = R_con + eps) turns with it, and the
 // true tangent from B to that circle has the distance R from O that the geometry gives, on both
 // tangent branches.
+// The warm start of the psi solve (a nearby state) changes the work, not the result: near
+// states a small step away, across sector boundaries, and whole layers away.
+TEST(CwuGeometry, TwoCylinderWarmStartGivesTheColdResult) {
+  const WinchGeometry g(seed_two_cylinder(), {0.147, 0.045, TangentBranch::kPlus});
+  const WinchGeometry gm(seed_two_cylinder(), {0.147, 0.045, TangentBranch::kMinus});
+  for (const WinchGeometry* geo : {&g, &gm}) {
+    const double lo = geo->theta_min();
+    const double hi = geo->theta_max();
+    for (const double offset : {1e-6, 4e-3, 0.3, -0.3, 2.0 * kPi, -9.0}) {
+      for (int k = 0; k <= 400; ++k) {
+        const double theta = lo + (hi - lo) * k / 400.0;
+        const double from = std::clamp(theta + offset, lo, hi);
+        const WinchState near = geo->evaluate(from);
+        ASSERT_TRUE(std::isfinite(near.sector_phase));
+        const WinchState cold = geo->evaluate(theta);
+        const WinchState warm = geo->evaluate(theta, &near);
+        const double tol = 1e-14 * std::max(1.0, std::abs(theta));
+        EXPECT_NEAR(warm.radius, cold.radius, 1e-15) << theta << " from " << from;
+        EXPECT_NEAR(warm.dradius_dtheta, cold.dradius_dtheta, 1e-13) << theta;
+        EXPECT_NEAR(warm.wound_length, cold.wound_length, tol) << theta;
+        EXPECT_NEAR(warm.sector_phase, cold.sector_phase, tol) << theta;
+        EXPECT_EQ(warm.phase, cold.phase) << theta;
+      }
+    }
+  }
+  // Other winch types carry no sector phase; a hint is ignored.
+  const WinchGeometry spiral(test_spiral(), seed_pulley());
+  EXPECT_TRUE(std::isnan(spiral.evaluate(1.0).sector_phase));
+}
+
 TEST(CwuGeometry, TwoCylinderSmvarRadiusIsTheExactMomentArm) {
   for (TangentBranch branch : {TangentBranch::kPlus, TangentBranch::kMinus}) {
     const PulleyPosition pulley{0.147, 0.045, branch};

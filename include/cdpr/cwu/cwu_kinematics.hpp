@@ -102,7 +102,8 @@ class CwuKinematics {
   /// or better). kOutOfRange if the rise is beyond G(theta_min) or G(theta_max); kSingular if
   /// R_eff <= 0 at the solution.
   [[nodiscard]] CwuSolution theta_for_rise(double rise, double guess = 0.0) const;
-  /// As above, also giving the geometry's state at the solution (saves an evaluation).
+  /// As above, also giving the geometry's state at the solution (saves an evaluation). On entry,
+  /// `state` may hold the state of a nearby earlier solve: the geometry then starts from it.
   [[nodiscard]] CwuSolution theta_for_rise(double rise, double guess, WinchState& state) const;
 
   /// Every boundary of the geometry over its range (none for an unbounded range), ascending.

@@ -21,6 +21,7 @@
 /// Units: m, rad. Bad parameters throw cdpr::InvalidArgument naming the field and its value.
 #pragma once
 
+#include <limits>
 #include <numbers>
 #include <string>
 #include <variant>
@@ -166,6 +167,10 @@ struct WinchState {
   double dc_theta_dtheta{0.0};  ///< +-d/(2 pi) on a multi-row winch [m/rad] (0 otherwise)
   double wound_length{0.0};     ///< L_w = integral_0^theta R dtheta' [m] (negative for theta < 0)
   WindingPhase phase;
+  /// Two-cylinder: the absolute sector phase psi of the tangent point and dpsi/dtheta, kept so
+  /// that an evaluate() at a nearby angle can start its psi solve here (NaN for other types).
+  double sector_phase{std::numeric_limits<double>::quiet_NaN()};
+  double dsector_dtheta{std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// A winch angle where the phase changes (or R jumps, or the axial motion reverses).
@@ -208,7 +213,10 @@ class WinchGeometry {
 
   /// Everything at theta. Throws InvalidArgument for theta NaN or outside the range (a slack of
   /// 1e-9 rad is clamped).
-  [[nodiscard]] WinchState evaluate(double theta) const;
+  [[nodiscard]] WinchState evaluate(double theta) const { return evaluate(theta, nullptr); }
+  /// As evaluate(theta), starting the two-cylinder's inner solve from `near` (a state at a
+  /// nearby angle, may be null): same result to round-off, about half the work.
+  [[nodiscard]] WinchState evaluate(double theta, const WinchState* near) const;
 
   /// Shortcuts for evaluate(theta).radius etc.
   [[nodiscard]] double radius(double theta) const { return evaluate(theta).radius; }

@@ -140,7 +140,8 @@ CwuSolution CwuKinematics::theta_for_rise(double rise, double guess, WinchState&
   constexpr double kStepTol = 1e-13;
   double slope = 0.0;
   auto residual = [&](double x) {
-    state = geometry_.evaluate(x);
+    const WinchState near = state;  // the entry hint, then the previous iterate
+    state = geometry_.evaluate(x, &near);
     slope = effective_radius(state);
     return load_rise(state) - rise;
   };
@@ -300,14 +301,22 @@ struct Run {
 
   void run_inversion(const std::vector<double>& times) {
     double guess = 0.0;
+    WinchState state;  // carried from sample to sample: the next solve starts from it
     for (std::size_t k = 0; k < times.size(); ++k) {
       const double t = times[k];
       const TrajectorySample ts = traj.sample(t);
       if (k > 0) {
+        // Second-order extrapolation (theta'' from the last two rates): the guess is then within
+        // ~1e-9 rad away from kinks of y', so one Newton step and one check reach round-off.
         const CwuSample& prev = result.samples.back();
-        guess = prev.theta + prev.theta_dot * (t - prev.t);
+        const double dt = t - prev.t;
+        double accel = 0.0;
+        if (k > 1) {
+          const CwuSample& prev2 = result.samples[result.samples.size() - 2];
+          if (prev.t > prev2.t) accel = (prev.theta_dot - prev2.theta_dot) / (prev.t - prev2.t);
+        }
+        guess = prev.theta + prev.theta_dot * dt + 0.5 * accel * dt * dt;
       }
-      WinchState state;
       const CwuSolution sol = kin.theta_for_rise(ts.position.y() - y0, guess, state);
       if (sol.status != CwuStatus::kCompleted) {
         stop(sol.status, t, sol.theta);

@@ -71,6 +71,8 @@ struct RadiusPart {
   double dc_theta_dtheta{0.0};
   double wound_length{0.0};
   WindingPhase phase;
+  double sector_phase{std::numeric_limits<double>::quiet_NaN()};
+  double dsector_dtheta{std::numeric_limits<double>::quiet_NaN()};
 };
 
 }  // namespace
@@ -145,34 +147,53 @@ struct WinchGeometryImpl {
     return psi - g.derived_.psi_start - (std::asin(s.radius / g.distance_) - g.derived_.asin_start);
   }
   // Solves theta(psi) = theta for psi by Newton and returns the radius part there:
-  // dtheta/dpsi = 1 - R_psi / l_w lies in [1 - eps / l_w, 1], so Newton converges from any start;
-  // the start below (the mean rise d / 2 pi per rad folded into the asin term) is within about
-  // eps / l_w of the root, and two steps reach round-off.
-  static PsiPart two_cylinder_solve(const WinchGeometry& g, double theta, double& psi_out) {
+  // dtheta/dpsi = 1 - R_psi / l_w lies in [1 - eps / l_w, 1], so Newton converges from any start.
+  // Without `near`, the start (the mean rise d / 2 pi per rad folded into the asin term) is within
+  // about eps / l_w of the root; with it, the first-order step from the nearby state is much
+  // closer. A step whose quadratic remainder c step^2 (c = |h''| / 2|h'|) is below round-off is
+  // taken without a further check.
+  static PsiPart two_cylinder_solve(const WinchGeometry& g, double theta, const WinchState* near,
+                                    double& psi_out) {
     const auto& p = std::get<TwoCylinderWinch>(g.spec_);
     const double eps = g.derived_.eps;
     const double psi_hi = kTwoPi * p.layers;
     const double D = g.distance_;
-    const double lw_start = D * std::cos(g.derived_.asin_start);
-    double psi = std::clamp(
-        g.derived_.psi_start + theta + p.rope_diameter * theta / (kTwoPi * lw_start), 0.0, psi_hi);
+    double psi = 0.0;
+    if (near != nullptr && std::isfinite(near->sector_phase) &&
+        std::isfinite(near->dsector_dtheta)) {
+      psi = near->sector_phase + (theta - near->theta) * near->dsector_dtheta;
+    } else {
+      const double lw_start = D * std::cos(g.derived_.asin_start);
+      psi = g.derived_.psi_start + theta + p.rope_diameter * theta / (kTwoPi * lw_start);
+    }
+    psi = std::clamp(psi, 0.0, psi_hi);
+    constexpr double kRound = 2.0 * std::numeric_limits<double>::epsilon();
     PsiPart s;
     for (int it = 0; it < 60; ++it) {
       s = two_cylinder_at_psi(p, eps, psi);
       const double h =
           psi - g.derived_.psi_start - (std::asin(s.radius / D) - g.derived_.asin_start) - theta;
-      if (std::abs(h) <= 2.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, psi)) break;
+      const double tol = kRound * std::max(1.0, psi);
+      if (std::abs(h) <= tol) break;
       const double lw = std::sqrt(D * D - s.radius * s.radius);
-      const double next = std::clamp(psi - h / (1.0 - s.dradius_dpsi / lw), 0.0, psi_hi);
+      const double slope = 1.0 - s.dradius_dpsi / lw;
+      const double next = std::clamp(psi - h / slope, 0.0, psi_hi);
       if (next == psi) break;
+      // |h''| <= eps / l_w + R eps^2 / l_w^3 (R_psipsi = eps cos phi, R_psi <= eps).
+      const double c = (eps / lw + s.radius * eps * eps / (lw * lw * lw)) / (2.0 * slope);
+      const double step = next - psi;
       psi = next;
+      if (c * step * step <= 0.25 * tol) {
+        s = two_cylinder_at_psi(p, eps, psi);
+        break;
+      }
     }
     psi_out = psi;
     return s;
   }
-  static RadiusPart two_cylinder(const WinchGeometry& g, double theta) {
+  static RadiusPart two_cylinder(const WinchGeometry& g, double theta, const WinchState* near) {
     double psi = 0.0;
-    const PsiPart s = two_cylinder_solve(g, theta, psi);
+    const PsiPart s = two_cylinder_solve(g, theta, near, psi);
     const double D = g.distance_;
     const double lw = std::sqrt(D * D - s.radius * s.radius);
     const double lw_start = D * std::cos(g.derived_.asin_start);  // l_w at theta = 0
@@ -182,6 +203,8 @@ struct WinchGeometryImpl {
     // integral R dtheta = integral R dpsi - integral R dR / l_w = I(psi) + l_w + C
     r.wound_length = s.integral - g.derived_.integral_start + (lw - lw_start);
     r.phase = s.phase;
+    r.sector_phase = psi;
+    r.dsector_dtheta = 1.0 / (1.0 - s.dradius_dpsi / lw);
     return r;
   }
 
@@ -283,7 +306,7 @@ struct WinchGeometryImpl {
            p.rope_diameter * kappa * (1.0 - kCos30Drop * sx * sx);
   }
 
-  static RadiusPart radius_part(const WinchGeometry& g, double theta) {
+  static RadiusPart radius_part(const WinchGeometry& g, double theta, const WinchState* near) {
     return std::visit(
         [&](const auto& p) -> RadiusPart {
           using T = std::decay_t<decltype(p)>;
@@ -296,7 +319,7 @@ struct WinchGeometryImpl {
           } else if constexpr (std::is_same_v<T, StandardDrum>) {
             return standard(p, g.derived_, theta);
           } else if constexpr (std::is_same_v<T, TwoCylinderWinch>) {
-            return two_cylinder(g, theta);
+            return two_cylinder(g, theta, near);
           } else if constexpr (std::is_same_v<T, SpiralWinch>) {
             return spiral(p, g.derived_, theta);
           } else {
@@ -560,13 +583,13 @@ WinchGeometry::WinchGeometry(const Spec& spec, const PulleyPosition& pulley)
 
 WinchType WinchGeometry::type() const noexcept { return static_cast<WinchType>(spec_.index()); }
 
-WinchState WinchGeometry::evaluate(double theta) const {
+WinchState WinchGeometry::evaluate(double theta, const WinchState* near) const {
   if (std::isnan(theta) || theta < theta_min_ - kRangeSlack || theta > theta_max_ + kRangeSlack) {
     fail("theta = " + num(theta) + " rad is outside the " + to_string(type()) + " winch's range [" +
          num(theta_min_) + ", " + num(theta_max_) + "] rad (empty to full)");
   }
   theta = std::clamp(theta, theta_min_, theta_max_);
-  const RadiusPart r = WinchGeometryImpl::radius_part(*this, theta);
+  const RadiusPart r = WinchGeometryImpl::radius_part(*this, theta, near);
   WinchState s;
   s.theta = theta;
   s.radius = r.radius;
@@ -579,6 +602,8 @@ WinchState WinchGeometry::evaluate(double theta) const {
   s.dc_theta_dtheta = r.dc_theta_dtheta;
   s.wound_length = r.wound_length;
   s.phase = r.phase;
+  s.sector_phase = r.sector_phase;
+  s.dsector_dtheta = r.dsector_dtheta;
   return s;
 }
 
