@@ -291,5 +291,36 @@ TEST(CwuDynamics, FlagsVoltageSaturation) {
   EXPECT_LE(r.summary.voltage_max, 1.0 + 1e-12);
 }
 
+// The current limit of an L = 0 amplifier cuts u to k_e theta' -+ R i_max: every sample keeps
+// |i| <= i_max, the periods are counted and flagged, and the energy balance still closes. With
+// L > 0 the current is a state: exceeding the limit is flagged, not enforced.
+TEST(CwuDynamics, CurrentLimit) {
+  const CwuCase c = cwusoft_seed_case();
+  const CwuDynamicsSettings settings = test_settings(c);
+  const CwuDynamicsResult free_run =
+      simulate_cwu(c.geometry, test_drive(1.0, 0.0), c.trajectory, settings);
+  EXPECT_EQ(free_run.summary.current_limited, 0);
+  const double i_free = free_run.summary.current_max;
+  ASSERT_GT(i_free, 0.0);
+
+  DriveTrain d = test_drive(1.0, 0.0);
+  d.current_max = 0.5 * i_free;
+  const CwuDynamicsResult r = simulate_cwu(c.geometry, d, c.trajectory, settings);
+  EXPECT_GT(r.summary.current_limited, 0);
+  EXPECT_LE(r.summary.current_max, d.current_max * (1 + 1e-9));
+  bool flagged = false;
+  for (const CwuDynamicsSample& smp : r.samples) {
+    flagged = flagged || (smp.events & static_cast<unsigned>(CwuDynamicsEvent::kCurrentSaturation));
+  }
+  EXPECT_TRUE(flagged);
+  EXPECT_LT(r.summary.energy_residual_max, 1e-6 * r.summary.energy_input);
+
+  DriveTrain dl = test_drive(1.0, 0.5e-3);
+  dl.current_max = 0.5 * i_free;
+  const CwuDynamicsResult rl = simulate_cwu(c.geometry, dl, c.trajectory, settings);
+  EXPECT_GT(rl.summary.current_limited, 0);
+  EXPECT_GT(rl.summary.current_max, dl.current_max);
+}
+
 }  // namespace
 }  // namespace cdpr

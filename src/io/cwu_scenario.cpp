@@ -384,6 +384,7 @@ nlohmann::ordered_json cwu_summary_json(const CwuScenario& scenario,
                   {"load_error_max", "m"}, {"theta_error_max", "rad"}, {"t", "s"},
                   {"energy", "J"}};
   out["events"] = {{"voltage_saturation", r.saturated_periods},
+                   {"current_saturation", r.current_limited},
                    {"slack_rope", r.slack_steps},
                    {"out_of_range", r.out_of_range},
                    {"jumps", r.jumps}};
@@ -455,8 +456,15 @@ nlohmann::ordered_json cwu_summary_json(const CwuScenario& scenario,
 std::string cwu_csv_header() {
   return "t[s],y[m],y_ref[m],y'[m/s],theta[rad],theta_ref[rad],theta'[rad/s],R[m],R'[m/s],"
          "l_w[m],l_w'[m/s],gamma[rad],gamma'[rad/s],c_theta[m],M[N m],u[V],i[A],F[N],phase,"
-         "energy_residual[J]";
+         "energy_residual[J],voltage_saturation,current_saturation,slack_rope,out_of_range";
 }
+
+namespace {
+// 0/1 event column of a sample (events seen since the previous sample).
+int flag(const CwuDynamicsSample& s, CwuDynamicsEvent e) {
+  return (s.events & static_cast<unsigned>(e)) != 0 ? 1 : 0;
+}
+}  // namespace
 
 void write_cwu_results(const std::string& dir, const CwuScenario& scenario,
                        const CwuDynamicsResult& result) {
@@ -468,10 +476,12 @@ void write_cwu_results(const std::string& dir, const CwuScenario& scenario,
   for (const CwuDynamicsSample& s : result.samples) {
     csv << fmt::format(
         "{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
-        "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g}\n",
+        "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g},{:d},{:d},{:d},{:d}\n",
         s.t, s.y, s.y_ref, s.y_dot, s.theta, s.theta_ref, s.theta_dot, s.radius, s.radius_dot,
         s.l_w, s.l_w_dot, s.gamma, s.gamma_dot, s.c_theta, s.torque, s.voltage, s.current, s.force,
-        to_string(s.phase), s.energy_residual);
+        to_string(s.phase), s.energy_residual, flag(s, CwuDynamicsEvent::kVoltageSaturation),
+        flag(s, CwuDynamicsEvent::kCurrentSaturation), flag(s, CwuDynamicsEvent::kSlackRope),
+        flag(s, CwuDynamicsEvent::kOutOfRange));
   }
   if (!csv) throw std::runtime_error("cannot write " + csv_path);
   const std::string json_path = (std::filesystem::path(dir) / "summary.json").string();

@@ -26,7 +26,11 @@
 /// of the reference: theta_ref'' = (y_ref'' - R_eff,theta theta_ref'^2) / R_eff,
 /// i_ff = [(I + m R_eff^2) theta_ref'' + b theta_ref' + m R_eff (g + R_eff,theta theta_ref'^2)] /
 /// k_t, u_ff = R i_ff + L di_ff/dt + k_e theta_ref' (di_ff/dt by a 1e-4 s central difference). |u|
-/// is clipped to voltage_max (event kVoltageSaturation).
+/// is clipped to voltage_max (event kVoltageSaturation). With current_max > 0 and L = 0 the
+/// amplifier limits the current continuously (its current loop is far faster than the control
+/// period): the motor sees u cut to k_e theta' -+ R i_max, still within the supply, and a step
+/// where that cut acts is flagged kCurrentSaturation; with L > 0 the current is a state and a
+/// step with |i| > i_max is flagged kCurrentSaturation.
 ///
 /// Integration: fixed-step RK4 on (theta, theta', i) plus two energy integrals; the step divides
 /// the control period. Initial state: theta = 0 at rest (the reference's start), i the current
@@ -81,6 +85,7 @@ enum class CwuDynamicsEvent : unsigned {
   kVoltageSaturation = 1U << 0,
   kSlackRope = 1U << 1,
   kOutOfRange = 1U << 2,
+  kCurrentSaturation = 1U << 3,
 };
 
 enum class CwuDynamicsStatus { kCompleted, kOutOfRange };
@@ -110,6 +115,7 @@ struct CwuDynamicsSample {
   double current{0.0};           ///< i [A]
   double force{0.0};             ///< F [N]
   double energy_residual{0.0};   ///< [J]
+  bool current_limited{false};   ///< the amplifier's current limit cut u at this instant
   WindingPhase phase;
   unsigned events{0};  ///< CwuDynamicsEvent bits seen since the previous sample
 };
@@ -126,6 +132,8 @@ struct CwuDynamicsSummary {
   double theta_error_max{0.0};      ///< max |theta - theta_ref| [rad]
   std::vector<CwuPhase> phases;     ///< in time order (boundary crossings, linear in the step)
   int saturated_periods{0};         ///< control periods (or stages, continuous) with |u| clipped
+  int current_limited{0};           ///< integrator steps with u cut by the current limit (L = 0)
+                                    ///< or with |i| > current_max (L > 0)
   int slack_steps{0};               ///< integrator steps with F < 0
   int out_of_range{0};              ///< 1 if the run left the winch's range
   int jumps{0};                     ///< jumps of R crossed

@@ -79,10 +79,22 @@ class Plant {
     return out;
   }
 
-  // theta'' and the current for state x and voltage u.
-  void accel(const State& x, double u, const Local& l, double& current, double& theta_ddot,
+  // The voltage at the motor for the controller's u: an L = 0 amplifier with a current limit
+  // keeps |i| = |u - k_e theta'| / R <= i_max at all times (its current loop is much faster than
+  // the controller's period); the supply limit still wins when the back-EMF alone exceeds it.
+  [[nodiscard]] double applied(double u, double w) const {
+    if (!(d_.current_max > 0.0 && d_.inductance == 0.0)) return u;
+    const double emf = d_.back_emf * w;
+    const double band = d_.resistance * d_.current_max;
+    if (u >= emf - band && u <= emf + band) return u;
+    return std::clamp(std::clamp(u, emf - band, emf + band), -d_.voltage_max, d_.voltage_max);
+  }
+
+  // theta'' and the current for state x and controller voltage u (applied() to it).
+  void accel(const State& x, double u_ctrl, const Local& l, double& current, double& theta_ddot,
              double& current_rate) const {
     const double w = x[1];
+    const double u = applied(u_ctrl, w);
     if (d_.inductance > 0.0) {
       current = x[2];
       current_rate = (u - d_.resistance * current - d_.back_emf * w) / d_.inductance;
@@ -103,7 +115,7 @@ class Plant {
     dx[0] = w;
     dx[1] = a;
     dx[2] = di;
-    dx[3] = u * i;
+    dx[3] = applied(u, w) * i;
     dx[4] = d_.resistance * i * i + d_.damping * w * w +
             (1.0 / d_.efficiency - 1.0) * d_.torque_constant * i * w;
   }
@@ -326,7 +338,8 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
     const double y_ddot = l.re * a + l.dre * w * w;
     out.force = settings.load_mass * (settings.gravity + y_ddot);
     out.torque = -out.force * l.re;
-    out.voltage = u;
+    out.voltage = plant.applied(u, w);
+    out.current_limited = out.voltage != u;
     out.current = i;
     out.phase = l.s.phase;
     out.energy_residual = plant.stored(s, l, i) - energy0 - (s[3] - s[4]) - jump_energy;
@@ -344,6 +357,17 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
       ++sum.slack_steps;
       pending |= bit(CwuDynamicsEvent::kSlackRope);
     }
+    if (smp.current_limited || (drive.inductance > 0.0 && drive.current_max > 0.0 &&
+                                std::abs(smp.current) > drive.current_max * (1 + 1e-9))) {
+      ++sum.current_limited;
+      pending |= bit(CwuDynamicsEvent::kCurrentSaturation);
+    }
+  };
+  const auto count_control = [&](bool clip) {
+    if (clip) {
+      ++sum.saturated_periods;
+      pending |= bit(CwuDynamicsEvent::kVoltageSaturation);
+    }
   };
 
   bool clipped = false;
@@ -354,10 +378,7 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
     plant.accel(x, held, l, i, a, di);
     energy0 = plant.stored(x, l, i);
   }
-  if (clipped) {
-    ++sum.saturated_periods;
-    pending |= bit(CwuDynamicsEvent::kVoltageSaturation);
-  }
+  count_control(clipped);
   CwuDynamicsSample smp;
   observe(t0, x, held, smp);
   track(smp);
@@ -371,9 +392,7 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
   const bool continuous = c.period <= 0.0;
   const auto u_at = [&](double t, const State& s) {
     if (!continuous) return held;
-    bool clip = false;
-    const double u = control(t, s, &clip);
-    return u;
+    return control(t, s, nullptr);
   };
 
   State k1, k2, k3, k4, tmp;
@@ -382,10 +401,7 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
     if (n > 0 && (continuous || n % per_control == 0)) {
       clipped = false;
       held = control(t, x, &clipped);
-      if (clipped) {
-        ++sum.saturated_periods;
-        pending |= bit(CwuDynamicsEvent::kVoltageSaturation);
-      }
+      count_control(clipped);
     }
     const State xa = x;
     plant.rhs(x, u_at(t, x), k1);
