@@ -45,10 +45,10 @@ int run_cwu(const CwuOptions& options) {
         s.radius_initial, s.radius_final, s.torque_max, s.voltage_max, s.load_error_max,
         s.phases.size());
     fmt::print(
-        "events: {} saturated periods, {} slack steps, {} out of range; energy residual "
-        "max {:.3e} J; {} steps, {:.3f} s wall\n",
-        s.saturated_periods, s.slack_steps, s.out_of_range, s.energy_residual_max, s.steps,
-        s.wall_time_s);
+        "events: {} saturated periods, {} current-limited steps, {} slack steps, {} out of "
+        "range; energy residual max {:.3e} J; {} steps, {:.3f} s wall\n",
+        s.saturated_periods, s.current_limited, s.slack_steps, s.out_of_range,
+        s.energy_residual_max, s.steps, s.wall_time_s);
     fmt::print("results: {}/timeseries.csv, {}/summary.json\n", out, out);
   }
   if (result.status != CwuDynamicsStatus::kCompleted) {

@@ -101,3 +101,32 @@ check_run(compare_full --out ${OUT}/compare_full
 # CWU: the seed's CWUSOFT case by built-in name, and a missing file.
 cli_case(cwu_seed_json 0 "\"theta_total\"" cwu seed-two-cylinder --json --out ${CMAKE_CURRENT_BINARY_DIR}/out/cwu_seed)
 cli_case(cwu_missing_file 2 "cannot open the file" cwu ${DATA}/does-not-exist.yaml)
+# Every built-in winch type runs end to end and writes its files; the other forms by flag.
+foreach(case standard-drum spiral multi-row constant-drum)
+  check_run(cwu_${case} --out ${OUT}/cwu_${case}
+    --match "results: .*timeseries\\.csv"
+    --header timeseries.csv "t[s],y[m],y_ref[m],y'[m/s],theta[rad]"
+    --json-keys summary.json theta_total,theta_dot_max,phases,R_initial,R_final,torque_max,voltage_max
+    --json-eq summary.json status completed
+    --json-eq summary.json events.out_of_range 0
+    -- $<TARGET_FILE:cdprsim> cwu ${case} --out ${OUT}/cwu_${case})
+endforeach()
+check_run(cwu_seed_literal --out ${OUT}/cwu_seed_literal
+  --json-eq summary.json form seed_literal
+  --json-gt summary.json theta_total 26
+  --exists timeseries.csv
+  -- $<TARGET_FILE:cdprsim> cwu seed-two-cylinder --form seed_literal --out ${OUT}/cwu_seed_literal)
+cli_case(cwu_bad_form 64 "form" cwu seed-two-cylinder --form literal)
+# Bad winch data: the message names the file, line, column and key.
+cli_case(cwu_unknown_type 2 "cwu_unknown_type\\.yaml:13:9: winch\\.type: unknown winch type 'two_cylindre'"
+  cwu ${DATA}/cwu_unknown_type.yaml)
+cli_case(cwu_radii_swapped 2 "cwu_radii_swapped\\.yaml:15:17: winch\\.large_radius: R~_i0 = 0\\.013 m must be > R_i0"
+  cwu ${DATA}/cwu_radii_swapped.yaml)
+cli_case(cwu_negative_rope 2 "cwu_negative_rope\\.yaml:16:18: winch\\.rope_diameter: must be > 0"
+  cwu ${DATA}/cwu_negative_rope.yaml)
+cli_case(cwu_pulley_inside 2 "cwu_pulley_inside\\.yaml:[0-9]+:[0-9]+: winch: .*lies inside the winding"
+  cwu ${DATA}/cwu_pulley_inside.yaml)
+cli_case(cwu_too_many_layers 2 "cwu_too_many_layers\\.yaml:[0-9]+:[0-9]+: winch: .*more than flange_height"
+  cwu ${DATA}/cwu_too_many_layers.yaml)
+cli_case(cwu_unknown_key 2 "cwu_unknown_key\\.yaml:23:3: load\\.colour: unknown key"
+  cwu ${DATA}/cwu_unknown_key.yaml)
