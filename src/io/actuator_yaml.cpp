@@ -12,6 +12,31 @@ extern const int kBuiltinDataCount;
 namespace cdpr::io {
 namespace internal {
 
+namespace {
+
+enum class Bound { kPositive, kNonNegative, kFraction };
+
+// A number of the block with its physical range; the error sits at the key.
+double bounded(ReadContext& context, const MapReader& reader, const char* key, bool required,
+               double fallback, Bound bound, const char* unit) {
+  const auto value = reader.number(key, required);
+  if (!value) return fallback;
+  const double v = *value;
+  const bool ok = bound == Bound::kPositive      ? v > 0.0
+                  : bound == Bound::kNonNegative ? v >= 0.0
+                                                 : (v > 0.0 && v <= 1.0);
+  if (!ok) {
+    const char* rule = bound == Bound::kPositive      ? "> 0"
+                       : bound == Bound::kNonNegative ? ">= 0"
+                                                      : "in (0, 1]";
+    context.error(reader.get(key, required), reader.child_path(key),
+                  fmt::format("must be {}{}{}, got {}", rule, *unit ? " " : "", unit, v));
+  }
+  return v;
+}
+
+}  // namespace
+
 std::optional<Motor> read_motor(ReadContext& context, const YAML::Node& node,
                                 const std::string& path) {
   const MapReader reader(
@@ -21,14 +46,17 @@ std::optional<Motor> read_motor(ReadContext& context, const YAML::Node& node,
   if (!reader.valid()) return std::nullopt;
   Motor motor;
   motor.name = reader.string("name", false).value_or("");
-  motor.armature_resistance = reader.number("armature_resistance", true).value_or(0.0);
-  motor.armature_inductance = reader.number("armature_inductance", false).value_or(0.0);
-  motor.torque_constant = reader.number("torque_constant", true).value_or(0.0);
-  motor.back_emf_constant = reader.number("back_emf_constant", true).value_or(0.0);
-  motor.rotor_inertia = reader.number("rotor_inertia", true).value_or(0.0);
-  motor.viscous_friction = reader.number("viscous_friction", false).value_or(0.0);
-  motor.voltage_max = reader.number("voltage_max", true).value_or(0.0);
-  motor.current_max = reader.number("current_max", false).value_or(0.0);
+  const auto read = [&](const char* key, bool required, Bound bound, const char* unit) {
+    return bounded(context, reader, key, required, 0.0, bound, unit);
+  };
+  motor.armature_resistance = read("armature_resistance", true, Bound::kPositive, "ohm");
+  motor.armature_inductance = read("armature_inductance", false, Bound::kNonNegative, "H");
+  motor.torque_constant = read("torque_constant", true, Bound::kPositive, "N m/A");
+  motor.back_emf_constant = read("back_emf_constant", true, Bound::kNonNegative, "V s/rad");
+  motor.rotor_inertia = read("rotor_inertia", true, Bound::kNonNegative, "kg m^2");
+  motor.viscous_friction = read("viscous_friction", false, Bound::kNonNegative, "N m s/rad");
+  motor.voltage_max = read("voltage_max", true, Bound::kPositive, "V");
+  motor.current_max = read("current_max", false, Bound::kNonNegative, "A");
   motor.source = reader.string("source", false).value_or("");
   return motor;
 }
@@ -39,9 +67,10 @@ std::optional<Gearbox> read_gearbox(ReadContext& context, const YAML::Node& node
   if (!reader.valid()) return std::nullopt;
   Gearbox gearbox;
   gearbox.name = reader.string("name", false).value_or("");
-  gearbox.ratio = reader.number("ratio", true).value_or(0.0);
-  gearbox.inertia = reader.number("inertia", false).value_or(0.0);
-  gearbox.efficiency = reader.number("efficiency", false).value_or(1.0);
+  gearbox.ratio = bounded(context, reader, "ratio", true, 0.0, Bound::kPositive, "");
+  gearbox.inertia =
+      bounded(context, reader, "inertia", false, 0.0, Bound::kNonNegative, "kg m^2 (motor side)");
+  gearbox.efficiency = bounded(context, reader, "efficiency", false, 1.0, Bound::kFraction, "");
   gearbox.source = reader.string("source", false).value_or("");
   return gearbox;
 }

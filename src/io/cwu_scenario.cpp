@@ -226,6 +226,12 @@ void read_actuator(ReadContext& context, const MapReader& root, CwuScenario& sce
     if (!(scenario.drive.voltage_max > 0.0)) {
       context.error_at_path("actuator.motor", "motor voltage_max must be > 0 V");
     }
+    if (!(scenario.drive.inertia > 0.0)) {
+      context.error_at_path("actuator",
+                            fmt::format("the drum-referred inertia N^2 eta (J_rotor + J_gear) + "
+                                        "drum_inertia must be > 0 kg m^2, got {}",
+                                        scenario.drive.inertia));
+    }
     scenario.actuator_source = motor_label + "; " + gearbox_label;
   } catch (const InvalidArgument& e) {
     context.error_at_path("actuator", e.what());
@@ -468,10 +474,12 @@ int flag(const CwuDynamicsSample& s, CwuDynamicsEvent e) {
 
 void write_cwu_results(const std::string& dir, const CwuScenario& scenario,
                        const CwuDynamicsResult& result) {
-  std::filesystem::create_directories(dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw FileError({{dir, 1, 1, "(root)", "cannot create the directory: " + ec.message()}});
   const std::string csv_path = (std::filesystem::path(dir) / "timeseries.csv").string();
   std::ofstream csv(csv_path);
-  if (!csv) throw std::runtime_error("cannot write " + csv_path);
+  if (!csv) throw FileError({{csv_path, 1, 1, "(root)", "cannot write the file"}});
   csv << cwu_csv_header() << '\n';
   for (const CwuDynamicsSample& s : result.samples) {
     csv << fmt::format(
@@ -483,12 +491,12 @@ void write_cwu_results(const std::string& dir, const CwuScenario& scenario,
         flag(s, CwuDynamicsEvent::kCurrentSaturation), flag(s, CwuDynamicsEvent::kSlackRope),
         flag(s, CwuDynamicsEvent::kOutOfRange));
   }
-  if (!csv) throw std::runtime_error("cannot write " + csv_path);
+  if (!csv) throw FileError({{csv_path, 1, 1, "(root)", "cannot write the file"}});
   const std::string json_path = (std::filesystem::path(dir) / "summary.json").string();
   std::ofstream json(json_path);
-  if (!json) throw std::runtime_error("cannot write " + json_path);
+  if (!json) throw FileError({{json_path, 1, 1, "(root)", "cannot write the file"}});
   json << cwu_summary_json(scenario, result).dump(2) << '\n';
-  if (!json) throw std::runtime_error("cannot write " + json_path);
+  if (!json) throw FileError({{json_path, 1, 1, "(root)", "cannot write the file"}});
 }
 
 }  // namespace cdpr::io

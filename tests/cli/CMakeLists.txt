@@ -128,5 +128,10 @@ cli_case(cwu_pulley_inside 2 "cwu_pulley_inside\\.yaml:[0-9]+:[0-9]+: winch: .*l
   cwu ${DATA}/cwu_pulley_inside.yaml)
 cli_case(cwu_too_many_layers 2 "cwu_too_many_layers\\.yaml:[0-9]+:[0-9]+: winch: .*more than flange_height"
   cwu ${DATA}/cwu_too_many_layers.yaml)
+cli_case(cwu_negative_inertia 2 "cwu_negative_inertia\\.yaml:37:20: actuator\\.motor\\.rotor_inertia: must be >= 0 kg m\\^2"
+  cwu ${DATA}/cwu_negative_inertia.yaml)
+cli_case(cwu_zero_inertia 2 "cwu_zero_inertia\\.yaml:30:1: actuator: the drum-referred inertia"
+  cwu ${DATA}/cwu_zero_inertia.yaml)
+cli_case(cwu_unwritable_out 2 "cannot create the directory" cwu seed-two-cylinder --out /proc/cdprsim-no-such-dir)
 cli_case(cwu_unknown_key 2 "cwu_unknown_key\\.yaml:23:3: load\\.colour: unknown key"
   cwu ${DATA}/cwu_unknown_key.yaml)
