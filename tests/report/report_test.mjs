@@ -1,0 +1,187 @@
+#!/usr/bin/env node
+// Browser test of cdprsim HTML reports (docs/report-format.md, "DOM the tests rely on").
+//
+//   node tests/report/report_test.mjs --chromium /usr/bin/chromium --screenshots DIR
+//        [--expect-kind K] [--expect-events KIND]... [--node-modules DIR] [--timeout MS] FILE.html...
+//
+// Each file is opened from a file:// URL in headless Chromium. One PASS/FAIL line per check;
+// exit 0 when all pass, 1 on any failure, 2 on a usage error.
+import { readFileSync, mkdirSync, existsSync } from "node:fs";
+import path from "node:path";
+import { pathToFileURL, fileURLToPath } from "node:url";
+import { createRequire } from "node:module";
+
+const USAGE =
+  "usage: node tests/report/report_test.mjs --chromium PATH --screenshots DIR " +
+  "[--expect-kind simulate|compare|cwu] [--expect-events KIND]... [--node-modules DIR] " +
+  "[--timeout MS] FILE.html...";
+
+// Minimum chart counts per kind: six panels a-f; compare adds three q overlays; cwu has
+// Figs. 24-29 as twelve charts.
+const MIN_PLOTS = { simulate: 6, compare: 9, cwu: 12 };
+// Chromium flags that keep it from reaching for the network on this closed machine.
+const CHROMIUM_ARGS = [
+  "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+];
+
+function usage(message) {
+  if (message) console.error("report_test: " + message);
+  console.error(USAGE);
+  process.exit(2);
+}
+
+function parseArgs(argv) {
+  const opts = { chromium: null, screenshots: null, kind: null, events: [], nodeModules: null,
+                 timeout: 20000, files: [] };
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i];
+    const value = () => {
+      if (i + 1 >= argv.length) usage(a + " needs a value");
+      return argv[++i];
+    };
+    if (a === "--chromium") opts.chromium = value();
+    else if (a === "--screenshots") opts.screenshots = value();
+    else if (a === "--expect-kind") opts.kind = value();
+    else if (a === "--expect-events") opts.events.push(value());
+    else if (a === "--node-modules") opts.nodeModules = value();
+    else if (a === "--timeout") opts.timeout = Number(value());
+    else if (a === "-h" || a === "--help") usage();
+    else if (a.startsWith("--")) usage("unknown option " + a);
+    else opts.files.push(a);
+  }
+  if (!opts.chromium) usage("--chromium is required");
+  if (!opts.screenshots) usage("--screenshots is required");
+  if (!opts.files.length) usage("no FILE.html given");
+  if (opts.kind && !(opts.kind in MIN_PLOTS)) usage("--expect-kind must be simulate, compare or cwu");
+  if (!(opts.timeout > 0)) usage("--timeout must be a positive number of milliseconds");
+  if (!existsSync(opts.chromium)) usage("no Chromium at " + opts.chromium);
+  for (const f of opts.files) if (!existsSync(f)) usage("no such file " + f);
+  return opts;
+}
+
+// playwright-core lives in web/node_modules (a devDependency of web/package.json), which is
+// not on Node's module path when the script runs from the repository root.
+function loadPlaywright(nodeModules) {
+  const here = path.dirname(fileURLToPath(import.meta.url));
+  const dir = nodeModules ?? path.resolve(here, "../../web/node_modules");
+  const require = createRequire(path.join(dir, "noop.js"));
+  try {
+    return require("playwright-core");
+  } catch (e) {
+    usage("cannot load playwright-core from " + dir + " (run npm ci in web/, or pass " +
+          "--node-modules): " + e.message);
+  }
+}
+
+// Addresses in the file text other than XML namespace identifiers (www.w3.org).
+export function foreignAddresses(text) {
+  const found = text.match(/https?:\/\/[^\s"'<>)\\]*/g) ?? [];
+  return found.filter((u) => !/^https?:\/\/www\.w3\.org\//.test(u));
+}
+
+let failures = 0;
+function check(file, name, ok, detail) {
+  if (!ok) failures++;
+  console.log(`${ok ? "PASS" : "FAIL"} ${path.basename(file)}: ${name}${detail ? " (" + detail + ")" : ""}`);
+  return ok;
+}
+
+async function testFile(browser, file, opts) {
+  const text = readFileSync(file, "utf8");
+  const foreign = foreignAddresses(text);
+  check(file, "no http(s) address besides www.w3.org namespaces", foreign.length === 0,
+        foreign.slice(0, 3).join(", "));
+
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  const consoleErrors = [];
+  const blocked = [];
+  page.on("console", (m) => { if (m.type() === "error") consoleErrors.push(m.text()); });
+  page.on("pageerror", (e) => consoleErrors.push("pageerror: " + e.message));
+  // Every request that is not the file itself or inline data is aborted and counted.
+  await page.route("**/*", (route) => {
+    const url = route.request().url();
+    if (/^(file|data|blob):/.test(url)) return route.continue();
+    blocked.push(url);
+    return route.abort();
+  });
+
+  try {
+    await page.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: "load", timeout: opts.timeout });
+    const ready = await page
+      .waitForFunction(() => window.cdprReport && window.cdprReport.ready === true, null,
+                       { timeout: opts.timeout })
+      .then(() => true, () => false);
+    if (!check(file, "window.cdprReport.ready", ready)) return;
+    const rep = await page.evaluate(() => window.cdprReport);
+    const kind = rep.kind;
+    if (opts.kind) check(file, "kind is " + opts.kind, kind === opts.kind, "got " + kind);
+    const dom = await page.evaluate(() => {
+      const plots = [...document.querySelectorAll(".cdpr-plot")];
+      return {
+        plots: plots.length,
+        withoutCanvas: plots.filter((p) => !p.querySelector("canvas")).map((p) => p.dataset.panel),
+        anims: document.querySelectorAll(".cdpr-anim").length,
+        errorBox: document.querySelector(".cdpr-error")?.textContent ?? null,
+      };
+    });
+    check(file, "no error box", dom.errorBox === null, dom.errorBox ?? "");
+    const min = MIN_PLOTS[kind] ?? Infinity;
+    check(file, `plots >= ${min} for ${kind}`, rep.plots >= min && dom.plots >= min,
+          `cdprReport.plots ${rep.plots}, .cdpr-plot ${dom.plots}`);
+    check(file, "every .cdpr-plot holds a canvas", dom.plots > 0 && dom.withoutCanvas.length === 0,
+          dom.withoutCanvas.join(", "));
+    if (check(file, "at least one .cdpr-anim", dom.anims >= 1 && rep.animations >= 1,
+              `${dom.anims} in the DOM, cdprReport.animations ${rep.animations}`)) {
+      const anim = page.locator(".cdpr-anim").first();
+      const parts = await anim.evaluate((el) => ({
+        canvas: !!el.querySelector("canvas"), play: !!el.querySelector(".cdpr-play"),
+        time: !!el.querySelector(".cdpr-time"), label: !!el.querySelector(".cdpr-time-label"),
+      }));
+      check(file, ".cdpr-anim holds canvas, .cdpr-play, .cdpr-time, .cdpr-time-label",
+            parts.canvas && parts.play && parts.time && parts.label, JSON.stringify(parts));
+      if (parts.play && parts.time) {
+        const time = anim.locator(".cdpr-time").first();
+        const before = Number(await time.inputValue());
+        await anim.locator(".cdpr-play").first().click();
+        await page.waitForTimeout(600);
+        const after = Number(await time.inputValue());
+        check(file, "playing advances .cdpr-time", after > before, `${before} -> ${after}`);
+      }
+    }
+    for (const ev of opts.events) {
+      const n = await page.locator(`.cdpr-event[data-kind="${ev}"]`).count();
+      check(file, `event ${ev} listed`, n > 0, `${n} .cdpr-event[data-kind=${ev}]`);
+    }
+    mkdirSync(opts.screenshots, { recursive: true });
+    const shot = path.join(opts.screenshots, `${path.basename(file, ".html")}-${kind}.png`);
+    await page.screenshot({ path: shot, fullPage: true });
+    console.log(`     screenshot ${shot}`);
+  } catch (e) {
+    check(file, "page opens and runs", false, e.message.split("\n")[0]);
+  } finally {
+    check(file, "no console error or page error", consoleErrors.length === 0,
+          consoleErrors.slice(0, 3).join(" | "));
+    check(file, "no request other than file:, data:, blob:", blocked.length === 0,
+          blocked.slice(0, 3).join(", "));
+    await page.close();
+  }
+}
+
+async function main() {
+  const opts = parseArgs(process.argv.slice(2));
+  const { chromium } = loadPlaywright(opts.nodeModules);
+  const browser = await chromium.launch({ executablePath: opts.chromium, args: CHROMIUM_ARGS });
+  try {
+    for (const f of opts.files) await testFile(browser, f, opts);
+  } finally {
+    await browser.close();
+  }
+  console.log(failures ? `FAIL ${failures} check(s) failed` : "PASS all checks");
+  process.exit(failures ? 1 : 0);
+}
+
+main().catch((e) => {
+  console.error("report_test: " + (e.stack || e));
+  process.exit(1);
+});
