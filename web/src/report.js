@@ -1,7 +1,1054 @@
-// cdprsim HTML report (docs/report-format.md). Placeholder until the report front end lands.
+// cdprsim HTML report: draws the DATA block of docs/report-format.md (format cdprsim-report/1).
+// Inlined after uPlot's IIFE build (global `uPlot`); no other library, no network, no build step.
 (function () {
   "use strict";
-  const data = JSON.parse(document.getElementById("cdpr-data").textContent);
-  document.getElementById("cdpr-app").textContent = data.title;
-  window.cdprReport = { ready: true, kind: data.kind, plots: 0, animations: 0 };
+
+  const FORMAT = "cdprsim-report/1";
+  const KINDS = ["simulate", "compare", "cwu"];
+  // Curve colours, one per axis / motor / configuration (colour-blind friendly set).
+  const PALETTE = ["#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9", "#8c564b", "#555555"];
+  // Shading of event intervals on the time axes (docs/scenario-format.md sec. 7).
+  const EVENT_COLOURS = {
+    slack_rope: "rgba(220, 30, 30, 0.16)",
+    voltage_saturation: "rgba(230, 140, 0, 0.20)",
+    current_saturation: "rgba(150, 60, 200, 0.18)",
+    left_workspace: "rgba(120, 80, 30, 0.20)",
+    singular_jacobian: "rgba(80, 80, 80, 0.20)",
+    blow_up: "rgba(0, 0, 0, 0.25)",
+  };
+  // CWU phase kinds (summary.phases[].kind): colour for the label, a lighter fill for the bands.
+  const PHASE_COLOURS = {
+    con: "#2166ac", smvar: "#e08214", layer: "#5e3c99", riser: "#c51b7d",
+    spiral: "#1b7837", constant: "#666666", jump: "#b2182b",
+  };
+  // Tension colour ramp (viridis anchor colours), low -> high.
+  const RAMP = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
+  const SLACK_COLOUR = "#e41a1c";
+
+  const app = document.getElementById("cdpr-app");
+  const charts = [];     // live uPlot instances (compare rebuilds the per-run part)
+  const anims = [];      // live animated views
+
+  // ------------------------------------------------------------------------------------------
+  // Small DOM and number helpers
+
+  function el(tag, attrs, ...children) {
+    const e = document.createElement(tag);
+    for (const [k, v] of Object.entries(attrs || {})) {
+      if (v == null || v === false) continue;
+      if (k === "class") e.className = v;
+      else if (k === "text") e.textContent = v;
+      else if (k.startsWith("on")) e.addEventListener(k.slice(2), v);
+      else if (k.startsWith("data-")) e.setAttribute(k, v);
+      else if (k in e && typeof v !== "string") e[k] = v;
+      else e.setAttribute(k, v);
+    }
+    for (const c of children.flat()) if (c != null) e.append(c instanceof Node ? c : String(c));
+    return e;
+  }
+
+  // Four significant digits; exponent form for very small or large magnitudes.
+  function fmt(v, digits = 4) {
+    if (v == null || typeof v !== "number") return v == null ? "–" : String(v);
+    if (!Number.isFinite(v)) return String(v);
+    if (v === 0) return "0";
+    const a = Math.abs(v);
+    if (a < 1e-3 || a >= 1e6) return v.toExponential(digits - 1).replace("e", "·10^").replace("^+", "^");
+    return String(Number(v.toPrecision(digits)));
+  }
+
+  function pct(v) {
+    if (typeof v !== "number" || !Number.isFinite(v)) return "–";
+    if (Math.abs(v) < 5e-5) return "0.00 %";
+    return (v > 0 ? "+" : "") + v.toFixed(2) + " %";
+  }
+
+  class ReportError extends Error {}
+  function need(cond, what) { if (!cond) throw new ReportError(what); }
+
+  // ------------------------------------------------------------------------------------------
+  // DATA access and validation: every place the drawing relies on is checked up front so that a
+  // malformed file gives one clear message instead of a half-drawn page.
+
+  function validate(data) {
+    need(data && typeof data === "object", "DATA is not a JSON object");
+    need(data.format === FORMAT, `DATA.format is ${JSON.stringify(data.format)}, expected "${FORMAT}"`);
+    need(KINDS.includes(data.kind), `DATA.kind is ${JSON.stringify(data.kind)}, expected one of ${KINDS.join(", ")}`);
+    need(Array.isArray(data.runs) && data.runs.length > 0, "DATA.runs is missing or empty");
+    if (data.kind !== "compare") need(data.runs.length === 1, `a ${data.kind} report holds one run, got ${data.runs.length}`);
+    if (data.kind === "compare") {
+      need(data.comparison && Array.isArray(data.comparison.rows), "DATA.comparison.rows is missing (compare report)");
+    }
+    data.runs.forEach((run, i) => {
+      const where = `DATA.runs[${i}] (${run && run.name})`;
+      need(run && typeof run === "object", `${where} is not an object`);
+      need(Array.isArray(run.columns) && Array.isArray(run.data), `${where}: columns or data missing`);
+      need(run.columns.length === run.data.length, `${where}: ${run.columns.length} columns but ${run.data.length} data arrays`);
+      need(run.columns.includes("t[s]"), `${where}: no t[s] column`);
+      const n = run.data[0].length;
+      need(n >= 1, `${where}: no samples`);
+      run.data.forEach((col, k) => {
+        need(Array.isArray(col) && col.length === n, `${where}: column ${run.columns[k]} has ${col && col.length} values, t[s] has ${n}`);
+      });
+      need(run.summary && typeof run.summary === "object", `${where}: summary missing`);
+      run.events = Array.isArray(run.events) ? run.events : [];
+      run.text_columns = run.text_columns || {};
+      if (data.kind !== "cwu") {
+        const g = run.geometry;
+        need(g && g.box && Array.isArray(g.anchors) && Array.isArray(g.segments), `${where}: geometry (box, anchors, segments) missing`);
+        for (const c of g.carrier_columns || []) need(run.columns.includes(c), `${where}: geometry.carrier_columns names ${c}, not a column`);
+      } else {
+        need(run.winch && run.winch.parameters, `${where}: winch block missing (cwu report)`);
+      }
+    });
+  }
+
+  // Column lookup by exact CSV name; null when absent.
+  function col(run, name) {
+    if (!run._index) run._index = new Map(run.columns.map((c, k) => [c, k]));
+    const k = run._index.get(name);
+    return k == null ? null : run.data[k];
+  }
+  const scaled = (a, f) => (a ? a.map((v) => (v == null ? null : v * f)) : null);
+
+  // Index of the last sample with t <= time (binary search; t is increasing).
+  function sampleAt(t, time) {
+    let lo = 0, hi = t.length - 1;
+    if (time <= t[0]) return 0;
+    if (time >= t[hi]) return hi;
+    while (hi - lo > 1) {
+      const mid = (lo + hi) >> 1;
+      if (t[mid] <= time) lo = mid; else hi = mid;
+    }
+    return lo;
+  }
+
+  // Values of (tx, ty) at the times tBase, linear in between, null outside tx's range.
+  function resample(tx, ty, tBase) {
+    if (tx.length === tBase.length && tx.every((v, i) => v === tBase[i])) return ty;
+    return tBase.map((time) => {
+      if (time < tx[0] || time > tx[tx.length - 1]) return null;
+      const i = sampleAt(tx, time);
+      if (i >= tx.length - 1 || tx[i + 1] === tx[i]) return ty[i];
+      const w = (time - tx[i]) / (tx[i + 1] - tx[i]);
+      return ty[i] + w * (ty[i + 1] - ty[i]);
+    });
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // Charts (uPlot). Each chart sits in .cdpr-plot[data-panel]; bands (events, CWU phases) are
+  // painted under the curves in the drawClear hook; a DOM line marks the animation's time.
+
+  function bandPainter(bands) {
+    return (u) => {
+      if (!bands.length) return;
+      const ctx = u.ctx, b = u.bbox;
+      ctx.save();
+      for (const band of bands) {
+        let x0 = u.valToPos(band.t0, "x", true), x1 = u.valToPos(band.t1, "x", true);
+        x0 = Math.max(x0, b.left); x1 = Math.min(x1, b.left + b.width);
+        if (x1 < b.left || x0 > b.left + b.width) continue;
+        const w = Math.max(x1 - x0, 2 * devicePixelRatio);   // one-sample events stay visible
+        ctx.fillStyle = band.fill;
+        ctx.fillRect(x0, b.top, w, b.height);
+        if (band.label && x1 - x0 > 34 * devicePixelRatio) {
+          ctx.fillStyle = band.text || "#333";
+          ctx.font = `${10 * devicePixelRatio}px sans-serif`;
+          ctx.fillText(band.label, x0 + 3 * devicePixelRatio, b.top + 11 * devicePixelRatio);
+        }
+      }
+      ctx.restore();
+    };
+  }
+
+  // spec: {panel, title, yLabel, t, series: [{label, values, colour, ref}], bands, syncKey}
+  function makeChart(parent, spec) {
+    const box = el("figure", { class: "cdpr-plot", "data-panel": spec.panel });
+    box.append(el("figcaption", {}, spec.title));
+    const holder = el("div", { class: "cdpr-plot-body" });
+    box.append(holder);
+    parent.append(box);
+    const width = Math.max(300, Math.floor(holder.clientWidth || parent.clientWidth || 600));
+    const series = [{ label: "t [s]", value: (u, v) => (v == null ? "–" : v.toFixed(3)) }];
+    const values = [spec.t];
+    for (const s of spec.series) {
+      if (!s.values) continue;
+      series.push({
+        label: s.label,
+        stroke: s.colour,
+        width: s.ref ? 1.25 : 1.6,
+        dash: s.ref ? [6, 4] : undefined,
+        show: s.show !== false,
+        points: { show: false },
+        value: (u, v) => (v == null ? "–" : fmt(v)),
+      });
+      values.push(s.values);
+    }
+    const opts = {
+      width,
+      height: spec.height || 230,
+      scales: { x: { time: false } },
+      legend: { live: true },
+      cursor: { sync: { key: spec.syncKey || "cdpr" }, drag: { x: true, y: false } },
+      series,
+      axes: [
+        { label: "time t [s]", labelSize: 18, size: 36, grid: { stroke: "#ececec" }, ticks: { stroke: "#ccc" } },
+        { label: spec.yLabel, labelSize: 18, size: 62, grid: { stroke: "#ececec" }, ticks: { stroke: "#ccc" },
+          values: (u, vals) => vals.map((v) => fmt(v, 3)) },
+      ],
+      hooks: { drawClear: [bandPainter(spec.bands || [])] },
+    };
+    const u = new uPlot(opts, values, holder);
+    // Time marker of the linked animation (a DOM line: moving it needs no redraw).
+    const marker = el("div", { class: "cdpr-tmark" });
+    u.over.append(marker);
+    u._cdprMark = (time) => {
+      const x = u.valToPos(time, "x");
+      marker.style.left = `${x}px`;
+      marker.style.display = Number.isFinite(x) && x >= 0 && x <= u.over.clientWidth ? "block" : "none";
+    };
+    u._cdprBox = box;
+    charts.push(u);
+    return u;
+  }
+
+  function destroyCharts(list) {
+    for (const u of list) {
+      const i = charts.indexOf(u);
+      if (i >= 0) charts.splice(i, 1);
+      u.destroy();
+      u._cdprBox.remove();
+    }
+  }
+
+  // Charts follow their cell's width (the grid reflows at narrow windows and in print).
+  const resizer = new ResizeObserver((entries) => {
+    for (const entry of entries) {
+      const u = charts.find((c) => c._cdprBox.querySelector(".cdpr-plot-body") === entry.target);
+      if (!u) continue;
+      const w = Math.max(300, Math.floor(entry.contentRect.width));
+      if (Math.abs(w - u.width) > 2) u.setSize({ width: w, height: u.height });
+    }
+  });
+  function observe(list) { for (const u of list) resizer.observe(u._cdprBox.querySelector(".cdpr-plot-body")); }
+
+  function eventBands(run) {
+    return run.events.map((e) => ({
+      t0: e.t_start, t1: e.t_end, fill: EVENT_COLOURS[e.kind] || "rgba(120,120,120,0.2)",
+    }));
+  }
+
+  function phaseList(run) {
+    const ph = run.summary.phases;
+    return Array.isArray(ph) ? ph.filter((p) => p && p.t_end > p.t_start) : [];
+  }
+
+  function phaseBands(run) {
+    return phaseList(run).map((p, i) => ({
+      t0: p.t_start, t1: p.t_end,
+      fill: hexAlpha(PHASE_COLOURS[p.kind] || "#888888", p.kind === "layer" ? (i % 2 ? 0.16 : 0.07) : 0.13),
+      label: `${p.kind} ${p.layer}`, text: PHASE_COLOURS[p.kind] || "#444",
+    }));
+  }
+
+  function hexAlpha(hex, a) {
+    const n = parseInt(hex.slice(1), 16);
+    return `rgba(${(n >> 16) & 255}, ${(n >> 8) & 255}, ${n & 255}, ${a})`;
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // Tables
+
+  function table(headers, rows, cls) {
+    return el("table", { class: cls || "cdpr-table" },
+      el("thead", {}, el("tr", {}, headers.map((h) => el("th", {}, h)))),
+      el("tbody", {}, rows.map((r) => el("tr", {}, r.map((c) => (c instanceof Node ? el("td", {}, c) : el("td", {}, c == null ? "–" : String(c))))))));
+  }
+
+  // key/value rows; values that are objects are flattened as "parent.child".
+  function flatten(obj, prefix, out) {
+    for (const [k, v] of Object.entries(obj)) {
+      const key = prefix ? `${prefix}.${k}` : k;
+      if (v && typeof v === "object" && !Array.isArray(v)) flatten(v, key, out);
+      else out.push([key, v]);
+    }
+    return out;
+  }
+
+  function valueText(v) {
+    if (Array.isArray(v)) return v.map((x) => (typeof x === "object" ? JSON.stringify(x) : String(x))).join("\n");
+    if (typeof v === "number") return fmt(v, 6);
+    return v == null ? "–" : String(v);
+  }
+
+  function kvTable(pairs) {
+    return el("table", { class: "cdpr-kv" }, el("tbody", {}, pairs.map(([k, v, unit]) =>
+      el("tr", {}, el("th", {}, k), el("td", {}, typeof v === "number" ? fmt(v, 5) : valueText(v)), el("td", { class: "cdpr-unit" }, unit || "")))));
+  }
+
+  function eventTotal(events) {
+    return events ? Object.values(events).reduce((a, b) => a + (Number(b) || 0), 0) : 0;
+  }
+
+  function eventText(events) {
+    if (!events) return "–";
+    const nz = Object.entries(events).filter(([, n]) => n > 0);
+    return nz.length ? nz.map(([k, n]) => `${n} ${k}`).join(", ") : "none";
+  }
+
+  // A key-figure card: label, value, unit; `bad` marks a figure worth a look (events, slack).
+  function figure(label, value, unit, bad) {
+    return el("div", { class: "cdpr-fig" + (bad ? " cdpr-bad" : "") },
+      el("div", { class: "cdpr-fig-label" }, label),
+      el("div", { class: "cdpr-fig-value" }, typeof value === "number" ? fmt(value) : value, el("span", { class: "cdpr-unit" }, unit ? ` ${unit}` : "")));
+  }
+
+  function simulateSummary(run) {
+    const s = run.summary;
+    const minT = run.geometry ? run.geometry.min_tension : 0;
+    const wrap = el("section", { class: "cdpr-summary" }, el("h2", {}, "Summary"));
+    wrap.append(el("div", { class: "cdpr-figs" },
+      figure("carrier error max", s.carrier_error_max * 1e3, "mm"),
+      figure("|u| max", s.voltage_max, "V"),
+      figure("tension min", s.tension_min, "N", s.tension_min != null && s.tension_min < minT),
+      figure("events (samples)", eventText(s.events), "", eventTotal(s.events) > 0),
+      figure("energy residual max", s.energy ? s.energy.residual_max_J : null, "J"),
+      figure("realtime factor", s.realtime_factor, "×")));
+    const units = {
+      carrier_error_max: "m", carrier_error_rms: "m", motor_error_max: "rad", voltage_max: "V",
+      tension_min: "N", tension_max: "N", simulated_time_s: "s", wall_time_s: "s",
+      "energy.input_J": "J", "energy.dissipated_J": "J", "energy.residual_max_J": "J",
+    };
+    const rows = flatten(s, "", []).filter(([k]) => k !== "actuators").map(([k, v]) => [k, v, units[k] || (k.startsWith("events.") ? "samples" : "")]);
+    wrap.append(el("details", {}, el("summary", {}, "All summary figures"), kvTable(rows),
+      Array.isArray(s.actuators) ? el("div", {}, el("h4", {}, "Drive data sources"), el("ol", { class: "cdpr-sources" }, s.actuators.map((a) => el("li", {}, a)))) : null));
+    return wrap;
+  }
+
+  function cwuSummary(run) {
+    const s = run.summary;
+    const phases = phaseList(run);
+    const wrap = el("section", { class: "cdpr-summary" }, el("h2", {}, "Summary"));
+    wrap.append(el("div", { class: "cdpr-figs" },
+      figure("θ total", s.theta_total, "rad"),
+      figure("θ' max", s.theta_dot_max, "rad/s"),
+      figure("phases", `${phases.length}`, ""),
+      figure("R initial → final", `${fmt(s.R_initial * 1e3)} → ${fmt(s.R_final * 1e3)}`, "mm"),
+      figure("|M| max", s.torque_max * 1e3, "mN m"),
+      figure("|u| max", s.voltage_max, "V"),
+      figure("events", eventText(s.events), "", eventTotal(s.events) > 0)));
+    if (s.seed_comparison && typeof s.seed_comparison === "object") {
+      const rows = Object.entries(s.seed_comparison).map(([k, c]) => [k, fmt(c.seed, 5), fmt(c.reference, 5), pct(c.reference_diff_percent), fmt(c.response, 5), pct(c.response_diff_percent)]);
+      wrap.append(el("h3", {}, "Against the seed's published figures"),
+        table(["quantity", "published (seed)", "cdprsim reference", "Δ", "cdprsim response", "Δ"], rows, "cdpr-table cdpr-seed"),
+        el("p", { class: "cdpr-note" }, "Reference: kinematics of the reference trajectory (CWUSOFT subroutine 1). Response: simulated closed loop. Δ relative to the published value."));
+    }
+    if (phases.length) {
+      wrap.append(el("details", {}, el("summary", {}, `Phases (${phases.length})`),
+        table(["phase", "t start [s]", "t end [s]", "θ start [rad]", "θ end [rad]"],
+          phases.map((p) => [phaseChip(`${p.kind} ${p.layer}`), fmt(p.t_start), fmt(p.t_end), fmt(p.theta_start), fmt(p.theta_end)]))));
+    }
+    const rest = flatten(Object.fromEntries(Object.entries(s).filter(([k]) => !["phases", "seed_comparison", "units"].includes(k))), "", [])
+      .filter(([k]) => !/\.phases$/.test(k));
+    const units = s.units || {};
+    wrap.append(el("details", {}, el("summary", {}, "All summary figures"),
+      kvTable(rest.map(([k, v]) => [k, v, units[k] || units[k.split(".").pop()] || ""]))));
+    return wrap;
+  }
+
+  function phaseChip(text) {
+    const kind = String(text).split(" ")[0];
+    return el("span", { class: "cdpr-chip", style: `background:${PHASE_COLOURS[kind] || "#777"}` }, text);
+  }
+
+  function eventList(run, label) {
+    const box = el("div", { class: "cdpr-events" });
+    if (!run.events.length) {
+      box.append(el("p", { class: "cdpr-note" }, `${label ? label + ": " : ""}no events.`));
+      return box;
+    }
+    box.append(el("p", { class: "cdpr-note" }, `${label ? label + ": " : ""}${run.events.length} event interval(s), shaded on every time axis:`));
+    box.append(el("ul", {}, run.events.map((e) =>
+      el("li", { class: "cdpr-event", "data-kind": e.kind, "data-run": run.name },
+        el("span", { class: "cdpr-swatch", style: `background:${EVENT_COLOURS[e.kind] || "#ccc"}` }),
+        `${e.kind}: ${fmt(e.t_start)} – ${fmt(e.t_end)} s (${e.samples} samples)`))));
+    return box;
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // The six panels of the seed's Figs. 14-17 for one simulate run.
+
+  function tensionRuns(run) {
+    return run.columns.map((c) => /^T_(.+)\[N\]$/.exec(c)).filter((m) => m && !m[1].endsWith("_ref")).map((m) => m[1]);
+  }
+
+  function sixPanels(parent, run) {
+    const t = col(run, "t[s]");
+    const bands = eventBands(run);
+    const key = "run-" + run.name;
+    const grid = el("div", { class: "cdpr-grid" });
+    parent.append(grid);
+    const pairs = (names, unitSuffix, f, labelOf) => names.flatMap((n, i) => [
+      { label: labelOf(n), values: scaled(col(run, `${n}${unitSuffix}`), f), colour: PALETTE[i % PALETTE.length] },
+      { label: labelOf(n) + " ref", values: scaled(col(run, `${n}_ref${unitSuffix}`), f), colour: PALETTE[i % PALETTE.length], ref: true },
+    ]);
+    const list = [];
+    const add = (panel, title, yLabel, series) => list.push(makeChart(grid, { panel, title, yLabel, t, series, bands, syncKey: key }));
+    add("a", "a) carrier position: reference (dashed) and real", "position [m]", pairs(["x", "y", "z"], "[m]", 1, (n) => n));
+    add("b", "b) motor angles θ (pay-out positive)", "angle [rad]", pairs(["q1", "q2", "q3"], "[rad]", 1, (n) => n));
+    const runs = tensionRuns(run);
+    add("c", "c) rope forces (run tensions)", "tension [N]", pairs(runs.map((r) => "T_" + r), "[N]", 1, (n) => n.slice(2)));
+    add("d", "d) carrier deviation p − p°", "deviation [mm]",
+      ["ex", "ey", "ez"].map((n, i) => ({ label: n, values: scaled(col(run, `${n}[m]`), 1e3), colour: PALETTE[i] })));
+    add("e", "e) motor deviations θ − θ°", "deviation [mrad]",
+      ["eq1", "eq2", "eq3"].map((n, i) => ({ label: n, values: scaled(col(run, `${n}[rad]`), 1e3), colour: PALETTE[i] })));
+    add("f", "f) control signals: reference (dashed) and applied", "voltage [V]", pairs(["u1", "u2", "u3"], "[V]", 1, (n) => n));
+    observe(list);
+    return list;
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // Animation controls shared by the 3-D view and the winch view.
+  //
+  // view: {n, t, draw(index)}; the slider value is the sample index, time advances in real time
+  // scaled by the speed choice.
+
+  function animControls(container, view, onTime) {
+    const play = el("button", { class: "cdpr-play", type: "button" }, "▶ play");
+    const slider = el("input", { class: "cdpr-time", type: "range", min: 0, max: view.n - 1, step: 1, value: 0, "aria-label": "sample index" });
+    const label = el("span", { class: "cdpr-time-label" });
+    const speed = el("select", { class: "cdpr-speed", "aria-label": "playback speed" },
+      [0.1, 0.25, 0.5, 1, 2, 4].map((s) => el("option", { value: s, selected: s === 1 }, `${s}×`)));
+    const bar = el("div", { class: "cdpr-controls" }, play, slider, label, el("label", {}, "speed ", speed));
+    container.append(bar);
+    const t = view.t;
+    let playing = false, simTime = t[0], last = 0, raf = 0;
+
+    function show(index) {
+      slider.value = String(index);
+      label.textContent = `t = ${t[index].toFixed(3)} s / ${t[t.length - 1].toFixed(3)} s   (sample ${index + 1} of ${t.length})`;
+      view.draw(index);
+      if (onTime) onTime(t[index]);
+    }
+    function frame(now) {
+      if (!playing) return;
+      const dt = Math.min(0.1, (now - last) / 1000);   // a background tab must not jump ahead
+      last = now;
+      simTime += dt * Number(speed.value);
+      let i = sampleAt(t, simTime);
+      if (simTime >= t[t.length - 1]) { i = t.length - 1; setPlaying(false); }
+      if (String(i) !== slider.value || !playing) show(i);
+      if (playing) raf = requestAnimationFrame(frame);
+    }
+    function setPlaying(on) {
+      playing = on;
+      play.textContent = on ? "❚❚ pause" : "▶ play";
+      play.setAttribute("aria-pressed", on ? "true" : "false");
+      if (on) {
+        if (Number(slider.value) >= t.length - 1) show(0);     // replay from the start
+        simTime = t[Number(slider.value)];
+        last = performance.now();
+        raf = requestAnimationFrame(frame);
+      } else cancelAnimationFrame(raf);
+    }
+    play.addEventListener("click", () => setPlaying(!playing));
+    slider.addEventListener("input", () => { show(Number(slider.value)); simTime = t[Number(slider.value)]; });
+    show(0);
+    return { show, stop: () => setPlaying(false), index: () => Number(slider.value) };
+  }
+
+  // Canvas sized to its CSS box at the device pixel ratio; returns a 2-D context in CSS pixels.
+  function fitCanvas(canvas) {
+    const r = canvas.getBoundingClientRect();
+    const w = Math.max(200, Math.round(r.width)), h = Math.max(150, Math.round(r.height));
+    const dpr = window.devicePixelRatio || 1;
+    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
+      canvas.width = Math.round(w * dpr);
+      canvas.height = Math.round(h * dpr);
+    }
+    const ctx = canvas.getContext("2d");
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    return { ctx, w, h };
+  }
+
+  function rampColour(f) {
+    const x = Math.min(1, Math.max(0, f)) * (RAMP.length - 1);
+    const i = Math.min(RAMP.length - 2, Math.floor(x)), w = x - i;
+    const c = RAMP[i].map((v, k) => Math.round(v + w * (RAMP[i + 1][k] - v)));
+    return `rgb(${c[0]}, ${c[1]}, ${c[2]})`;
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // 3-D view of one CPR run: own perspective projection on a 2-D canvas (no WebGL in headless
+  // test browsers). World frame of docs/conventions.md: x along d, y along s, z up, anchors at
+  // z = 0, carrier below.
+
+  function view3d(parent, run, onTime) {
+    const g = run.geometry;
+    const { d, s, v } = g.box;
+    const t = col(run, "t[s]");
+    const [cx, cy, cz] = (g.carrier_columns || ["x[m]", "y[m]", "z[m]"]).map((c) => col(run, c));
+    const ref = (g.reference_columns || []).map((c) => col(run, c));
+    const hasRef = ref.length === 3 && ref.every(Boolean);
+    const segs = g.segments.map((sg) => ({ ...sg, T: col(run, sg.tension_column), a: g.anchors[sg.anchor] }));
+    const minT = Number(g.min_tension) || 0;
+    // Colour scale over every rope tension of the run (slack values are drawn red anyway).
+    let tLo = Infinity, tHi = -Infinity;
+    for (const sg of segs) if (sg.T) for (const x of sg.T) { if (x < tLo) tLo = x; if (x > tHi) tHi = x; }
+    tLo = Math.max(tLo, minT);
+    if (!(tHi > tLo)) { tLo = minT; tHi = minT + 1; }
+    // Ropes that share an anchor are the same direction passed by two rope runs: they are drawn
+    // side by side a few pixels apart so both colours show.
+    const perAnchor = new Map();
+    for (const sg of segs) { const k = sg.anchor; sg.slot = perAnchor.get(k) || 0; perAnchor.set(k, sg.slot + 1); }
+    for (const sg of segs) sg.slots = perAnchor.get(sg.anchor);
+
+    const box = el("div", { class: "cdpr-anim cdpr-anim3d" });
+    const canvas = el("canvas", { class: "cdpr-canvas", "aria-label": "3-D view of the robot; drag to orbit, wheel to zoom" });
+    const readout = el("div", { class: "cdpr-readout" });
+    box.append(el("div", { class: "cdpr-canvas-wrap" }, canvas, readout));
+    parent.append(box);
+
+    const centre = [d / 2, s / 2, -v / 2];
+    const home = { yaw: -2.05, pitch: 0.42, dist: 2.3 * Math.hypot(d, s, v) };
+    const cam = { ...home };
+    let current = 0;
+
+    function basis() {
+      const ce = Math.cos(cam.pitch);
+      const eye = [centre[0] + cam.dist * ce * Math.cos(cam.yaw), centre[1] + cam.dist * ce * Math.sin(cam.yaw), centre[2] + cam.dist * Math.sin(cam.pitch)];
+      const f = norm(sub(centre, eye));
+      const r = norm(cross(f, [0, 0, 1]));
+      const up = cross(r, f);
+      return { eye, f, r, up };
+    }
+    function projector(w, h) {
+      const B = basis();
+      const focal = 0.5 * Math.min(w, h) / Math.tan(0.5 * 0.62);   // ~36 degree field of view
+      return (p) => {
+        const q = sub(p, B.eye);
+        const z = Math.max(1e-3, dot(q, B.f));
+        return [w / 2 + focal * dot(q, B.r) / z, h / 2 - focal * dot(q, B.up) / z, z];
+      };
+    }
+    function line(ctx, P, a, b) { const p = P(a), q = P(b); ctx.beginPath(); ctx.moveTo(p[0], p[1]); ctx.lineTo(q[0], q[1]); ctx.stroke(); }
+    function path(ctx, P, xs, ys, zs, upto) {
+      ctx.beginPath();
+      for (let i = 0; i <= upto; i++) { const p = P([xs[i], ys[i], zs[i]]); if (i) ctx.lineTo(p[0], p[1]); else ctx.moveTo(p[0], p[1]); }
+      ctx.stroke();
+    }
+
+    function draw(index) {
+      current = index;
+      const { ctx, w, h } = fitCanvas(canvas);
+      const P = projector(w, h);
+      ctx.clearRect(0, 0, w, h);
+      ctx.fillStyle = "#fbfbfd"; ctx.fillRect(0, 0, w, h);
+      ctx.lineCap = "round";
+      // floor grid (z = -v), 0.5 m spacing, for depth cues
+      ctx.strokeStyle = "#e6e8ee"; ctx.lineWidth = 1;
+      for (let x = 0; x <= d + 1e-9; x += 0.5) line(ctx, P, [x, 0, -v], [x, s, -v]);
+      for (let y = 0; y <= s + 1e-9; y += 0.5) line(ctx, P, [0, y, -v], [d, y, -v]);
+      // box wireframe: anchor plane darker than the rest
+      const C = (i) => [i & 1 ? d : 0, i & 2 ? s : 0, i & 4 ? -v : 0];
+      const edges = [[0, 1], [1, 3], [3, 2], [2, 0], [4, 5], [5, 7], [7, 6], [6, 4], [0, 4], [1, 5], [2, 6], [3, 7]];
+      for (const [a, b] of edges) {
+        const top = a < 4 && b < 4;
+        ctx.strokeStyle = top ? "#5a6270" : "#a9afba"; ctx.lineWidth = top ? 1.6 : 1;
+        line(ctx, P, C(a), C(b));
+      }
+      // axes at the origin (corner k)
+      const axisLen = 0.35;
+      [["x", [axisLen, 0, 0], "#c0392b"], ["y", [0, axisLen, 0], "#27ae60"], ["z", [0, 0, axisLen], "#2980b9"]].forEach(([name, e, c]) => {
+        ctx.strokeStyle = c; ctx.lineWidth = 2; line(ctx, P, [0, 0, 0], e);
+        const p = P(e); ctx.fillStyle = c; ctx.font = "bold 12px sans-serif"; ctx.fillText(name, p[0] + 3, p[1] - 3);
+      });
+      // reference path (dashed) and travelled path up to now
+      if (hasRef) { ctx.strokeStyle = "#888"; ctx.lineWidth = 1.3; ctx.setLineDash([5, 4]); path(ctx, P, ref[0], ref[1], ref[2], t.length - 1); ctx.setLineDash([]); }
+      ctx.strokeStyle = "#0072b2"; ctx.lineWidth = 2; path(ctx, P, cx, cy, cz, index);
+      // shadow of the carrier on the floor and its plumb line
+      const pc = [cx[index], cy[index], cz[index]];
+      ctx.strokeStyle = "rgba(0,0,0,0.25)"; ctx.lineWidth = 1; ctx.setLineDash([2, 3]);
+      line(ctx, P, pc, [pc[0], pc[1], -v]); ctx.setLineDash([]);
+      const sh = P([pc[0], pc[1], -v]); ctx.fillStyle = "rgba(0,0,0,0.18)"; ctx.beginPath(); ctx.ellipse(sh[0], sh[1], 7, 3.5, 0, 0, 2 * Math.PI); ctx.fill();
+      // ropes: anchor -> carrier + attachment, coloured by tension, slack dashed red
+      let slackNow = 0;
+      for (const sg of segs) {
+        const att = sg.attachment || [0, 0, 0];
+        const a = P(sg.a.p), b = P([pc[0] + att[0], pc[1] + att[1], pc[2] + att[2]]);
+        const T = sg.T ? sg.T[index] : null;
+        const slack = T != null && T < minT;
+        if (slack) slackNow++;
+        const off = (sg.slot - (sg.slots - 1) / 2) * 3;
+        const nx = -(b[1] - a[1]), ny = b[0] - a[0], nl = Math.hypot(nx, ny) || 1;
+        ctx.strokeStyle = T == null ? "#999" : slack ? SLACK_COLOUR : rampColour((T - tLo) / (tHi - tLo));
+        ctx.lineWidth = slack ? 2 : 2.4;
+        ctx.setLineDash(slack ? [6, 4] : []);
+        ctx.beginPath(); ctx.moveTo(a[0] + off * nx / nl, a[1] + off * ny / nl); ctx.lineTo(b[0] + off * nx / nl, b[1] + off * ny / nl); ctx.stroke();
+      }
+      ctx.setLineDash([]);
+      // anchors
+      for (const an of g.anchors) {
+        const p = P(an.p);
+        ctx.fillStyle = "#222"; ctx.beginPath(); ctx.arc(p[0], p[1], 4, 0, 2 * Math.PI); ctx.fill();
+        ctx.font = "bold 13px sans-serif"; ctx.fillText(an.name, p[0] + 6, p[1] - 6);
+      }
+      // carrier, with the reference point for this sample
+      if (hasRef) { const r = P([ref[0][index], ref[1][index], ref[2][index]]); ctx.strokeStyle = "#555"; ctx.lineWidth = 1.2; ctx.beginPath(); ctx.arc(r[0], r[1], 7, 0, 2 * Math.PI); ctx.stroke(); }
+      const pp = P(pc);
+      ctx.fillStyle = "#0b3d91"; ctx.strokeStyle = "#fff"; ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.rect(pp[0] - 6, pp[1] - 6, 12, 12); ctx.fill(); ctx.stroke();
+      legend3d(ctx, w, h);
+      readout.textContent = `p = (${pc.map((x) => x.toFixed(3)).join(", ")}) m` +
+        (hasRef ? `   |p − p°| = ${(1e3 * Math.hypot(pc[0] - ref[0][index], pc[1] - ref[1][index], pc[2] - ref[2][index])).toFixed(2)} mm` : "") +
+        `   slack ropes: ${slackNow}`;
+    }
+
+    function legend3d(ctx, w, h) {
+      const x0 = w - 200, y0 = 14, bw = 150, bh = 10;
+      ctx.fillStyle = "rgba(255,255,255,0.85)"; ctx.fillRect(x0 - 10, y0 - 8, 200, 116);
+      ctx.fillStyle = "#222"; ctx.font = "12px sans-serif"; ctx.fillText("rope tension [N]", x0, y0 + 6);
+      for (let i = 0; i < bw; i++) { ctx.fillStyle = rampColour(i / (bw - 1)); ctx.fillRect(x0 + i, y0 + 12, 1, bh); }
+      ctx.fillStyle = "#222"; ctx.font = "11px sans-serif";
+      ctx.fillText(fmt(tLo, 3), x0, y0 + 36); const hi = fmt(tHi, 3); ctx.fillText(hi, x0 + bw - ctx.measureText(hi).width, y0 + 36);
+      ctx.strokeStyle = SLACK_COLOUR; ctx.lineWidth = 2; ctx.setLineDash([6, 4]);
+      ctx.beginPath(); ctx.moveTo(x0, y0 + 52); ctx.lineTo(x0 + 30, y0 + 52); ctx.stroke(); ctx.setLineDash([]);
+      ctx.fillStyle = "#222"; ctx.fillText(`slack (< ${fmt(minT, 3)} N)`, x0 + 36, y0 + 56);
+      ctx.strokeStyle = "#888"; ctx.lineWidth = 1.3; ctx.setLineDash([5, 4]);
+      ctx.beginPath(); ctx.moveTo(x0, y0 + 72); ctx.lineTo(x0 + 30, y0 + 72); ctx.stroke(); ctx.setLineDash([]);
+      ctx.fillText("reference path", x0 + 36, y0 + 76);
+      ctx.strokeStyle = "#0072b2"; ctx.lineWidth = 2;
+      ctx.beginPath(); ctx.moveTo(x0, y0 + 92); ctx.lineTo(x0 + 30, y0 + 92); ctx.stroke();
+      ctx.fillText("travelled path", x0 + 36, y0 + 96);
+    }
+
+    // orbit by dragging, zoom with the wheel, double-click resets the view
+    let drag = null;
+    canvas.addEventListener("pointerdown", (e) => { drag = { x: e.clientX, y: e.clientY, yaw: cam.yaw, pitch: cam.pitch }; canvas.setPointerCapture(e.pointerId); });
+    canvas.addEventListener("pointermove", (e) => {
+      if (!drag) return;
+      cam.yaw = drag.yaw - (e.clientX - drag.x) * 0.008;
+      cam.pitch = Math.max(-1.45, Math.min(1.45, drag.pitch + (e.clientY - drag.y) * 0.008));
+      draw(current);
+    });
+    canvas.addEventListener("pointerup", () => { drag = null; });
+    canvas.addEventListener("wheel", (e) => {
+      e.preventDefault();
+      cam.dist = Math.max(0.6 * Math.hypot(d, s, v), Math.min(8 * Math.hypot(d, s, v), cam.dist * Math.exp(e.deltaY * 0.001)));
+      draw(current);
+    }, { passive: false });
+    canvas.addEventListener("dblclick", () => { Object.assign(cam, home); draw(current); });
+    new ResizeObserver(() => draw(current)).observe(canvas);
+
+    const ctl = animControls(box, { n: t.length, t, draw }, onTime);
+    box.append(el("p", { class: "cdpr-note cdpr-hint" }, "Drag to orbit, wheel to zoom, double-click to reset. Square: carrier; circle: reference point; the two ropes of one direction are drawn side by side."));
+    const a = { box, stop: ctl.stop };
+    anims.push(a);
+    return a;
+  }
+
+  const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+  const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const norm = (a) => { const l = Math.hypot(a[0], a[1], a[2]) || 1; return [a[0] / l, a[1] / l, a[2] / l]; };
+
+  function destroyAnim(a) { a.stop(); a.box.remove(); const i = anims.indexOf(a); if (i >= 0) anims.splice(i, 1); }
+
+  // One run's full view: 3-D animation, event list, six panels; the animation's time is marked
+  // on the charts.
+  function runView(parent, run) {
+    const part = el("div", { class: "cdpr-runview" });
+    parent.append(part);
+    part.append(el("h2", {}, "3-D view"));
+    let list = [];
+    const anim = view3d(part, run, (time) => list.forEach((u) => u._cdprMark(time)));
+    part.append(el("h2", {}, "Time series (seed Figs. 14-17, panels a-f)"), eventList(run));
+    list = sixPanels(part, run);
+    list.forEach((u) => u._cdprMark(col(run, "t[s]")[0]));
+    return { destroy() { destroyCharts(list); destroyAnim(anim); part.remove(); } };
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // Pages per kind
+
+  function header(data) {
+    const runs = data.runs;
+    const statuses = [...new Set(runs.map((r) => r.summary.status || "–"))];
+    const strides = [...new Set(runs.map((r) => r.stride))];
+    const head = el("header", { class: "cdpr-header" },
+      el("h1", {}, data.title || "cdprsim report"),
+      el("div", { class: "cdpr-meta" },
+        el("span", { class: "cdpr-badge" }, data.kind),
+        el("span", {}, `generator: ${data.generator || "–"}`),
+        el("span", { class: statuses.every((s) => s === "completed") ? "cdpr-ok" : "cdpr-warn" }, `status: ${statuses.join(", ")}`),
+        el("span", {}, `source: ${data.source_folder || "–"}`),
+        el("span", {}, `samples shown: every ${strides.join("/")}. CSV row (max ${data.max_samples})`)));
+    return head;
+  }
+
+  function simulatePage(data) {
+    const run = data.runs[0];
+    app.append(simulateSummary(run));
+    runView(app, run);
+    yamlSections(run);
+  }
+
+  function comparePage(data) {
+    const rows = data.comparison.rows;
+    const sec = el("section", {}, el("h2", {}, "Comparison"));
+    if (data.comparison.case) sec.append(el("p", { class: "cdpr-note" }, `Case: ${data.comparison.case}`));
+    const best = (key, f) => Math.min(...rows.filter((r) => r.moment_mapping === "exact").map((r) => f(r[key])));
+    const bErr = best("carrier_error_max", (x) => x);
+    sec.append(table(["configuration", "mapping", "status", "carrier error max [mm]", "carrier error rms [mm]", "motor error max [rad]", "|u| max [V]", "tension min [N]", "tension max [N]", "events (samples)"],
+      rows.map((r) => [
+        r.configuration, r.moment_mapping, r.status,
+        el("span", { class: r.carrier_error_max === bErr ? "cdpr-best" : "" }, fmt(r.carrier_error_max * 1e3)),
+        fmt(r.carrier_error_rms * 1e3), fmt(r.motor_error_max), fmt(r.voltage_max),
+        el("span", { class: r.tension_min < 0 ? "cdpr-badval" : "" }, fmt(r.tension_min)), fmt(r.tension_max),
+        el("span", { class: eventTotal(r.events) ? "cdpr-badval" : "" }, eventText(r.events)),
+      ]), "cdpr-table cdpr-compare"));
+    sec.append(el("p", { class: "cdpr-note" }, "Bold: the smallest carrier error among the exact-map runs. Red: a negative tension (slack) or flagged samples."));
+    app.append(sec);
+
+    // Overlays of q1..q3 (and the carrier error) across configurations, one curve per run.
+    const base = data.runs[0];
+    const tBase = col(base, "t[s]");
+    const mapOf = (r) => r.summary.moment_mapping || (r.name.endsWith("seed_adapted") ? "seed_adapted" : "exact");
+    const configOf = (r) => r.summary.model || r.name;
+    const configs = [...new Set(data.runs.map(configOf))];
+    const ov = el("section", {}, el("h2", {}, "Motor angles across configurations"));
+    const toggle = el("div", { class: "cdpr-toggle" }, "show: ",
+      ["exact", "seed_adapted", "both"].map((m) => el("label", {}, el("input", { type: "radio", name: "cdpr-map", value: m, checked: m === "exact" }), ` ${m} `)));
+    ov.append(toggle, el("p", { class: "cdpr-note" }, "Solid: exact map; dashed: seed_adapted. Colour: configuration. The angles differ because the four routings wind different rope runs."));
+    const grid = el("div", { class: "cdpr-grid" });
+    ov.append(grid);
+    app.append(ov);
+    const overlays = [];
+    const overlay = (panel, title, yLabel, valuesOf) => {
+      const series = data.runs.map((r) => ({
+        label: `${configOf(r)}${mapOf(r) === "exact" ? "" : " (seed)"}`,
+        values: (() => { const y = valuesOf(r); return y ? resample(col(r, "t[s]"), y, tBase) : null; })(),
+        colour: PALETTE[configs.indexOf(configOf(r)) % PALETTE.length],
+        ref: mapOf(r) !== "exact",
+        show: mapOf(r) === "exact",
+      }));
+      overlays.push(makeChart(grid, { panel, title, yLabel, t: tBase, series, bands: [], syncKey: "overlay" }));
+    };
+    ["q1", "q2", "q3"].forEach((q) => overlay(`overlay-${q}`, `${q}: motor ${q.slice(1)} angle θ`, "angle [rad]", (r) => col(r, `${q}[rad]`)));
+    overlay("overlay-e", "|p − p°|: carrier error", "error [mm]", (r) => {
+      const e = ["ex[m]", "ey[m]", "ez[m]"].map((c) => col(r, c));
+      return e.every(Boolean) ? e[0].map((x, i) => 1e3 * Math.hypot(x, e[1][i], e[2][i])) : null;
+    });
+    observe(overlays);
+    toggle.addEventListener("change", (e) => {
+      const m = e.target.value;
+      for (const u of overlays) data.runs.forEach((r, i) => u.setSeries(i + 1, { show: m === "both" || mapOf(r) === m }));
+    });
+
+    // Every run's event intervals, then one run's full view chosen by a selector.
+    const evs = el("section", {}, el("h2", {}, "Events of all runs"));
+    data.runs.forEach((r) => evs.append(eventList(r, r.name)));
+    app.append(el("details", { class: "cdpr-allevents", open: data.runs.some((r) => r.events.length) }, el("summary", {}, "Events of all runs"), evs));
+
+    const pick = el("select", { class: "cdpr-run-select", "aria-label": "run to show" }, data.runs.map((r, i) => el("option", { value: i }, `${r.name} (${mapOf(r)})`)));
+    const holder = el("section", { class: "cdpr-run" });
+    app.append(el("section", {}, el("h2", {}, "One run in detail"), el("label", {}, "run: ", pick)), holder);
+    let view = null;
+    const yamlHolder = el("div");
+    const showRun = () => {
+      if (view) view.destroy();
+      holder.textContent = "";
+      const run = data.runs[Number(pick.value)];
+      holder.append(simulateSummary(run));
+      view = runView(holder, run);
+      yamlHolder.textContent = "";
+      yamlSections(run, yamlHolder);
+      updateStatus();
+    };
+    pick.addEventListener("change", showRun);
+    app.append(yamlHolder);
+    showRun();
+  }
+
+  // CWU: Figs. 24-29 and the winch animation.
+  function cwuPage(data) {
+    const run = data.runs[0];
+    app.append(cwuSummary(run));
+    const t = col(run, "t[s]");
+    const bands = phaseBands(run).concat(eventBands(run));
+    app.append(el("h2", {}, "Winch animation"));
+    let list = [];
+    winchView(app, run, (time) => list.forEach((u) => u._cdprMark(time)));
+    const sec = el("section", {}, el("h2", {}, "Time series (seed Figs. 24-29)"));
+    sec.append(phaseKey(run), eventList(run));
+    const grid = el("div", { class: "cdpr-grid" });
+    sec.append(grid);
+    app.append(sec);
+    const c = (name, f = 1) => scaled(col(run, name), f);
+    const one = (label, values, colour = PALETTE[0]) => ({ label, values, colour });
+    const refOf = (label, values, colour = PALETTE[0]) => ({ label: label + " ref", values, colour, ref: true });
+    const specs = [
+      ["cwu-24a", "Fig. 24a: load position y", "y [m]", [one("y", c("y[m]")), refOf("y", c("y_ref[m]"))]],
+      ["cwu-24b", "Fig. 24b: load velocity y'", "y' [m/s]", [one("y'", c("y'[m/s]"))]],
+      ["cwu-25a", "Fig. 25a: winch angle θ (winding positive)", "θ [rad]", [one("θ", c("theta[rad]")), refOf("θ", c("theta_ref[rad]"))]],
+      ["cwu-25b", "Fig. 25b: winch rate θ'", "θ' [rad/s]", [one("θ'", c("theta'[rad/s]"))]],
+      ["cwu-26a", "Fig. 26a: winding radius R", "R [mm]", [one("R", c("R[m]", 1e3))]],
+      ["cwu-26b", "Fig. 26b: radius rate R'", "R' [mm/s]", [one("R'", c("R'[m/s]", 1e3))]],
+      ["cwu-27a", "Fig. 27a: free rope length l_w (winch to pulley)", "l_w [mm]", [one("l_w", c("l_w[m]", 1e3))]],
+      ["cwu-27b", "Fig. 27b: rate l_w'", "l_w' [mm/s]", [one("l_w'", c("l_w'[m/s]", 1e3))]],
+      ["cwu-28a", "Fig. 28a: rope angle γ", "γ [rad]", [one("γ", c("gamma[rad]"))]],
+      ["cwu-28b", "Fig. 28b: rate γ'", "γ' [rad/s]", [one("γ'", c("gamma'[rad/s]"))]],
+      ["cwu-29a", "Fig. 29a: control signal u", "u [V]", [one("u", c("u[V]"))]],
+      ["cwu-29b", "Fig. 29b: load torque M (winding sense)", "M [mN m]", [one("M", c("M[N m]", 1e3))]],
+    ];
+    if (col(run, "c_theta[m]") && col(run, "c_theta[m]").some((x) => x !== 0)) specs.push(["cwu-ctheta", "axial travel c_θ (multi-row winch)", "c_θ [mm]", [one("c_θ", c("c_theta[m]", 1e3))]]);
+    specs.push(["cwu-i", "armature current i and rope force F", "i [A], F [N]", [one("i [A]", c("i[A]")), one("F [N]", c("F[N]"), PALETTE[1])]]);
+    for (const [panel, title, yLabel, series] of specs) list.push(makeChart(grid, { panel, title, yLabel, t, series, bands, syncKey: "cwu" }));
+    list.forEach((u) => u._cdprMark(t[0]));
+    observe(list);
+    yamlSections(run);
+  }
+
+  function phaseKey(run) {
+    const kinds = [...new Set(phaseList(run).map((p) => p.kind))];
+    if (!kinds.length) return el("span");
+    return el("p", { class: "cdpr-note" }, "Shaded phases (summary.phases): ", kinds.map((k) => el("span", { class: "cdpr-chip", style: `background:${PHASE_COLOURS[k] || "#777"}` }, k)), " with the layer number.");
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // CWU winch view (2-D canvas): left, the rig to scale (winch at O, pulley B at (a, b), load on
+  // the vertical below B at height y); right, the drum enlarged, turning by theta, with the
+  // rope leaving at the tangent point and the current phase.
+  //
+  // Geometry (include/cdpr/cwu/winch_geometry.hpp): gamma is the direction of the free rope AB;
+  // on the tangent branch with sign s (+1 plus, -1 minus) the tangent point A lies at the angle
+  // gamma - s pi/2 from O. Winding moves the drum surface at A away from B, i.e. the drum turns
+  // by -s theta; a drum-frame angle phi (measured in the sense s from the two-cylinder's smooth
+  // junction) sits at the space angle rho0 - s theta + s phi, and A's drum-frame angle is the
+  // sector phase psi (con: psi mod 2 pi in [0, pi), smvar: [pi, 2 pi)).
+
+  function winchView(parent, run, onTime) {
+    const W = run.winch, P = W.parameters || {};
+    const pulley = P.pulley || {};
+    const a = Number(pulley.a), b = Number(pulley.b);
+    need(Number.isFinite(a) && Number.isFinite(b), "winch.parameters.pulley {a, b} missing");
+    const sign = pulley.branch === "minus" ? -1 : 1;
+    const t = col(run, "t[s]");
+    const y = col(run, "y[m]"), yRef = col(run, "y_ref[m]");
+    const theta = col(run, "theta[rad]"), R = col(run, "R[m]"), gamma = col(run, "gamma[rad]");
+    need(y && theta && R && gamma, "cwu run lacks y[m], theta[rad], R[m] or gamma[rad]");
+    const phase = run.text_columns.phase || null;
+    const d = Number(P.rope_diameter) || 0;
+    const two = W.type === "two_cylinder";
+    const r1 = Number(P.small_radius), r2 = Number(P.large_radius), eps = two ? r2 - r1 : 0;
+    const core = Number(P.core_radius || P.small_radius || P.radius) || Math.min(...R) * 0.9;
+    const Rmax = Math.max(...R);
+    const alpha0 = gamma[0] - sign * Math.PI / 2;
+    const psi0 = two ? Number(P.initial_phase) || 0 : 0;
+    const rho0 = alpha0 - sign * psi0;
+    const D = Math.hypot(a, b);
+
+    const box = el("div", { class: "cdpr-anim cdpr-animwinch" });
+    const canvas = el("canvas", { class: "cdpr-canvas", "aria-label": "winch, pulley and load" });
+    const readout = el("div", { class: "cdpr-readout" });
+    box.append(el("div", { class: "cdpr-canvas-wrap" }, canvas, readout));
+    parent.append(box);
+
+    // psi (two-cylinder) from theta: psi = psi0 + theta + asin(R/D) - asin(R0/D).
+    const psiAt = (i) => psi0 + theta[i] + Math.asin(Math.min(1, R[i] / D)) - Math.asin(Math.min(1, R[0] / D));
+
+    function draw(i) {
+      const { ctx, w, h } = fitCanvas(canvas);
+      ctx.clearRect(0, 0, w, h);
+      ctx.fillStyle = "#fbfbfd"; ctx.fillRect(0, 0, w, h);
+      const split = Math.round(w * 0.42);
+      const ph = phase ? String(phase[i]) : (run.summary.winch_type || W.type);
+      const phKind = ph.split(" ")[0];
+      const phColour = PHASE_COLOURS[phKind] || "#444";
+      const alpha = gamma[i] - sign * Math.PI / 2;
+
+      // ---- left: the rig to scale --------------------------------------------------------
+      const yLo = Math.min(...y, ...(yRef || [])) - 0.06, yHi = Math.max(b, 0) + 0.06;
+      const xLo = -0.08, xHi = a + 0.08;
+      const sc = Math.min((split - 40) / (xHi - xLo), (h - 50) / (yHi - yLo));
+      const ox = 20 + ((split - 40) - sc * (xHi - xLo)) / 2 - sc * xLo, oy = 30 + sc * yHi;
+      const X = (x) => ox + sc * x, Y = (v) => oy - sc * v;
+      ctx.fillStyle = "#222"; ctx.font = "bold 13px sans-serif"; ctx.fillText("rig (to scale)", 12, 18);
+      // ground hatch at the winch axis level
+      ctx.strokeStyle = "#c8ccd4"; ctx.lineWidth = 1; ctx.setLineDash([3, 3]);
+      ctx.beginPath(); ctx.moveTo(X(xLo), Y(0)); ctx.lineTo(X(xHi), Y(0)); ctx.stroke(); ctx.setLineDash([]);
+      // drum (to scale, tiny) and the free rope A -> B
+      ctx.fillStyle = "#9aa3b2"; ctx.beginPath(); ctx.arc(X(0), Y(0), Math.max(2, sc * R[i]), 0, 2 * Math.PI); ctx.fill();
+      const A = [R[i] * Math.cos(alpha), R[i] * Math.sin(alpha)];
+      ctx.strokeStyle = "#333"; ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.moveTo(X(A[0]), Y(A[1])); ctx.lineTo(X(a), Y(b)); ctx.lineTo(X(a), Y(y[i])); ctx.stroke();
+      // pulley B
+      ctx.fillStyle = "#fff"; ctx.strokeStyle = "#333"; ctx.beginPath(); ctx.arc(X(a), Y(b), 5, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+      ctx.fillStyle = "#222"; ctx.font = "12px sans-serif"; ctx.fillText("B (pulley)", X(a) - 72, Y(b) - 8); ctx.fillText("O", X(0) - 14, Y(0) + 14);
+      // reference height and the load
+      if (yRef) {
+        ctx.strokeStyle = "#777"; ctx.setLineDash([5, 4]); ctx.beginPath(); ctx.moveTo(X(a) - 26, Y(yRef[i])); ctx.lineTo(X(a) + 26, Y(yRef[i])); ctx.stroke(); ctx.setLineDash([]);
+      }
+      const lw = 26, lh = 18;
+      ctx.fillStyle = "#0b3d91"; ctx.fillRect(X(a) - lw / 2, Y(y[i]), lw, lh);
+      ctx.fillStyle = "#222"; ctx.fillText(`load ${fmt(W.load_mass)} kg`, X(a) + 18, Y(y[i]) + 13);
+      ctx.fillText(`y = ${y[i].toFixed(4)} m`, X(a) + 18, Y(y[i]) + 28);
+      // scale bar 0.1 m
+      ctx.strokeStyle = "#222"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(16, h - 14); ctx.lineTo(16 + sc * 0.1, h - 14); ctx.stroke();
+      ctx.font = "11px sans-serif"; ctx.fillText("0.1 m", 20 + sc * 0.1, h - 10);
+      // separator
+      ctx.strokeStyle = "#dde"; ctx.lineWidth = 1; ctx.beginPath(); ctx.moveTo(split, 8); ctx.lineTo(split, h - 8); ctx.stroke();
+
+      // ---- right: the drum enlarged ------------------------------------------------------
+      const cw = w - split;
+      const ccx = split + cw * 0.42, ccy = h * 0.52;
+      const k = Math.min(cw * 0.36, h * 0.40) / (Rmax + d);   // px per metre
+      const S = (p) => [ccx + k * p[0], ccy - k * p[1]];
+      const rho = rho0 - sign * theta[i];
+      const sp = (phi) => rho + sign * phi;   // space angle of a drum-frame angle
+      ctx.fillStyle = "#222"; ctx.font = "bold 13px sans-serif";
+      ctx.fillText(`drum ×${fmt(k / sc, 2)} (${W.type})`, split + 12, 18);
+      // the free rope from A towards B, leaving the detail frame
+      const dir = [Math.cos(gamma[i]), Math.sin(gamma[i])];
+      const As = S(A);
+      ctx.strokeStyle = "#333"; ctx.lineWidth = Math.max(1.5, k * d);
+      ctx.beginPath(); ctx.moveTo(As[0], As[1]); ctx.lineTo(As[0] + dir[0] * cw, As[1] - dir[1] * cw); ctx.stroke();
+      if (two) drawTwoCylinder(ctx, S, sp, k, i); else drawRound(ctx, S, rho, k, i);
+      // current winding circle R (dashed, phase colour), O, and the tangent point A
+      ctx.strokeStyle = phColour; ctx.lineWidth = 1.2; ctx.setLineDash([4, 3]);
+      ctx.beginPath(); ctx.arc(ccx, ccy, k * R[i], 0, 2 * Math.PI); ctx.stroke(); ctx.setLineDash([]);
+      ctx.fillStyle = "#222"; ctx.beginPath(); ctx.arc(ccx, ccy, 2.5, 0, 2 * Math.PI); ctx.fill();
+      ctx.fillStyle = phColour; ctx.beginPath(); ctx.arc(As[0], As[1], 4.5, 0, 2 * Math.PI); ctx.fill();
+      ctx.fillStyle = "#222"; ctx.font = "12px sans-serif"; ctx.fillText("A", As[0] + 7, As[1] + 14); ctx.fillText("O", ccx - 14, ccy + 14);
+      // phase badge
+      ctx.font = "bold 18px sans-serif";
+      const tw = ctx.measureText(ph).width;
+      ctx.fillStyle = phColour; ctx.fillRect(w - tw - 30, 10, tw + 20, 28);
+      ctx.fillStyle = "#fff"; ctx.fillText(ph, w - tw - 20, 31);
+      ctx.fillStyle = "#222"; ctx.font = "12px sans-serif";
+      const lines = [`θ = ${theta[i].toFixed(3)} rad`, `R = ${(R[i] * 1e3).toFixed(3)} mm`, `γ = ${gamma[i].toFixed(4)} rad`];
+      lines.forEach((s, j) => ctx.fillText(s, w - 150, 58 + 16 * j));
+      readout.textContent = `phase ${ph}; θ = ${theta[i].toFixed(3)} rad, R = ${(R[i] * 1e3).toFixed(3)} mm, y = ${y[i].toFixed(4)} m` + (yRef ? `, y − y° = ${((y[i] - yRef[i]) * 1e3).toFixed(3)} mm` : "");
+    }
+
+    // Two-cylinder profile: body 1 arc (O, r1) over phi in [0, pi], body 2 arc (O2, r2) over
+    // [pi, 2 pi] with O2 at eps along phi = 0; the wound layers follow the same profile offset
+    // by d/2 + n d; the current layer is drawn up to A.
+    function drawTwoCylinder(ctx, S, sp, k, i) {
+      const O2 = [eps * Math.cos(sp(0)), eps * Math.sin(sp(0))];
+      const profilePath = (off, phiFrom, phiTo) => {
+        const pts = [];
+        const n = 96;
+        for (let j = 0; j <= n; j++) {
+          const phi = phiFrom + (phiTo - phiFrom) * j / n;
+          const m = ((phi % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI);
+          const onBody2 = m >= Math.PI - 1e-12 || (phi >= 2 * Math.PI - 1e-12 && m < 1e-9);
+          const c = onBody2 ? O2 : [0, 0], r = (onBody2 ? r2 : r1) + off;
+          pts.push(S([c[0] + r * Math.cos(sp(phi)), c[1] + r * Math.sin(sp(phi))]));
+        }
+        return pts;
+      };
+      const stroke = (pts) => { ctx.beginPath(); pts.forEach((p, j) => (j ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1]))); ctx.stroke(); };
+      // drum body
+      ctx.fillStyle = "#d9dde5"; ctx.strokeStyle = "#5a6270"; ctx.lineWidth = 1.5;
+      const body = profilePath(0, 0, 2 * Math.PI);
+      ctx.beginPath(); body.forEach((p, j) => (j ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1]))); ctx.closePath(); ctx.fill(); ctx.stroke();
+      // wound rope: complete layers, then the current one from its start to A
+      const psi = psiAt(i);
+      const layer = Math.max(0, Math.floor(psi / (2 * Math.PI)));
+      ctx.lineWidth = Math.max(1.2, k * d * 0.9);
+      for (let n = 0; n < layer; n++) { ctx.strokeStyle = n % 2 ? "#b08d57" : "#c9a66b"; stroke(profilePath(d / 2 + n * d, 0, 2 * Math.PI)); }
+      ctx.strokeStyle = layer % 2 ? "#b08d57" : "#c9a66b";
+      stroke(profilePath(d / 2 + layer * d, 0, psi - 2 * Math.PI * layer));
+      // the step E (where body 2 ends on the larger radius) and the smooth junction
+      const e0 = S([O2[0] + r2 * Math.cos(sp(0)), O2[1] + r2 * Math.sin(sp(0))]);
+      ctx.fillStyle = "#222"; ctx.font = "bold 12px sans-serif"; ctx.fillText("E", e0[0] + 5 * Math.cos(sp(0)), e0[1] - 5 * Math.sin(sp(0)));
+      // sector key: con on body 1, smvar on body 2 (drum-frame halves)
+      ctx.lineWidth = 4;
+      ctx.strokeStyle = hexAlpha(PHASE_COLOURS.con, 0.55); stroke(profilePath(-0.35 * r1, 0.04, Math.PI - 0.04));
+      ctx.strokeStyle = hexAlpha(PHASE_COLOURS.smvar, 0.55); stroke(profilePath(-0.35 * r1, Math.PI + 0.04, 2 * Math.PI - 0.04));
+    }
+
+    // Round drums (constant, standard, spiral, multi-row): core and a spoke marker for the
+    // rotation; the wound rope as a ring from the core to the current R.
+    function drawRound(ctx, S, rho, k, i) {
+      const c = S([0, 0]);
+      ctx.fillStyle = "#d9dde5"; ctx.strokeStyle = "#5a6270"; ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.arc(c[0], c[1], k * core, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+      if (R[i] - core > 1e-9) {
+        ctx.strokeStyle = "#c9a66b"; ctx.lineWidth = Math.max(1.5, k * (R[i] - core) * 2 - 1);
+        ctx.beginPath(); ctx.arc(c[0], c[1], k * (R[i] + core) / 2, 0, 2 * Math.PI); ctx.stroke();
+      }
+      for (let j = 0; j < 3; j++) {
+        const ang = rho + j * 2 * Math.PI / 3;
+        ctx.strokeStyle = j ? "#8c94a3" : "#b2182b"; ctx.lineWidth = j ? 1.5 : 3;
+        ctx.beginPath(); ctx.moveTo(c[0], c[1]); ctx.lineTo(c[0] + 0.85 * k * core * Math.cos(ang), c[1] - 0.85 * k * core * Math.sin(ang)); ctx.stroke();
+      }
+    }
+
+    new ResizeObserver(() => draw(Number(box.querySelector(".cdpr-time")?.value || 0))).observe(canvas);
+    const ctl = animControls(box, { n: t.length, t, draw }, onTime);
+    box.append(el("p", { class: "cdpr-note cdpr-hint" },
+      "Left: winch O, pulley B at (a, b) = (" + fmt(a) + ", " + fmt(b) + ") m and the load on the vertical below B, to scale. " +
+      "Right: the drum enlarged; the dashed circle is the current winding radius R, A the tangent point of the free rope. " +
+      (two ? "Two-cylinder: con while A is on the concentric half (r = " + fmt(r1 * 1e3) + " mm), smvar on the offset half (r = " + fmt(r2 * 1e3) + " mm); E is the step." : "The red spoke shows the drum's rotation.")));
+    const an = { box, stop: ctl.stop };
+    anims.push(an);
+    return an;
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // Texts: model and scenario YAML, licences
+
+  function yamlSections(run, target) {
+    const into = target || app;
+    const sec = el("section", { class: "cdpr-texts" }, el("h2", {}, "Inputs"));
+    if (run.model_yaml) sec.append(el("details", {}, el("summary", {}, `Model file (${run.summary.model || "model"})`), el("pre", {}, run.model_yaml)));
+    if (run.scenario_yaml) sec.append(el("details", {}, el("summary", {}, `Scenario file (${run.summary.scenario || run.name})`), el("pre", {}, run.scenario_yaml)));
+    into.append(sec);
+  }
+
+  function licences() {
+    const node = document.getElementById("cdpr-licenses");
+    const text = node ? node.textContent.replace(/<\\\//g, "</") : "";
+    return el("section", { class: "cdpr-texts" }, el("details", {}, el("summary", {}, "Licences of the inlined libraries"), el("pre", {}, text || "(none given)")));
+  }
+
+  function updateStatus() {
+    if (window.cdprReport) Object.assign(window.cdprReport, { plots: charts.length, animations: anims.length });
+  }
+
+  function showError(e) {
+    const msg = e instanceof ReportError || e instanceof SyntaxError ? e.message : String(e && e.stack || e);
+    app.textContent = "";
+    app.append(el("div", { class: "cdpr-error", role: "alert" },
+      el("h1", {}, "This report cannot be drawn"),
+      el("p", {}, msg),
+      el("p", {}, "The embedded data (script#cdpr-data) does not follow docs/report-format.md (format cdprsim-report/1). Re-create the file with `cdprsim report DIR`.")));
+    window.cdprReport = { ready: false, error: msg, kind: null, plots: 0, animations: 0 };
+  }
+
+  function main() {
+    const node = document.getElementById("cdpr-data");
+    need(node, "no <script id=\"cdpr-data\"> element in the file");
+    let data;
+    try { data = JSON.parse(node.textContent); } catch (e) { throw new ReportError("DATA is not valid JSON: " + e.message); }
+    need(typeof uPlot === "function", "uPlot is not loaded (the inlined uPlot.iife.min.js is missing)");
+    validate(data);
+    document.title = data.title || document.title;
+    app.textContent = "";
+    app.classList.add("cdpr-report");
+    app.append(header(data));
+    if (data.kind === "simulate") simulatePage(data);
+    else if (data.kind === "compare") comparePage(data);
+    else cwuPage(data);
+    app.append(licences());
+    app.append(el("footer", { class: "cdpr-footer" }, `${data.generator || "cdprsim"} · ${data.format} · ${data.runs.length} run(s)`));
+    // Ready once the browser has laid out and painted the first frame.
+    requestAnimationFrame(() => setTimeout(() => {
+      window.cdprReport = { ready: true, kind: data.kind, plots: charts.length, animations: anims.length };
+    }, 0));
+  }
+
+  try { main(); } catch (e) { showError(e); }
 })();
