@@ -108,12 +108,19 @@ async function testFile(browser, file, opts) {
 
   try {
     await page.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: "load", timeout: opts.timeout });
-    const ready = await page
-      .waitForFunction(() => window.cdprReport && window.cdprReport.ready === true, null,
-                       { timeout: opts.timeout })
+    // The report sets window.cdprReport once: ready true when drawn, ready false with an error
+    // message when its DATA cannot be drawn (then the page shows .cdpr-error).
+    const settled = await page
+      .waitForFunction(() => window.cdprReport && (window.cdprReport.ready === true || "error" in window.cdprReport),
+                       null, { timeout: opts.timeout })
       .then(() => true, () => false);
-    if (!check(file, "window.cdprReport.ready", ready)) return;
-    const rep = await page.evaluate(() => window.cdprReport);
+    const rep = settled ? await page.evaluate(() => window.cdprReport) : null;
+    if (!check(file, "window.cdprReport.ready", rep && rep.ready === true,
+               rep ? "error: " + rep.error : `not set within ${opts.timeout} ms`)) {
+      mkdirSync(opts.screenshots, { recursive: true });
+      await page.screenshot({ path: path.join(opts.screenshots, `${path.basename(file, ".html")}-failed.png`), fullPage: true });
+      return;
+    }
     const kind = rep.kind;
     if (opts.kind) check(file, "kind is " + opts.kind, kind === opts.kind, "got " + kind);
     const dom = await page.evaluate(() => {

@@ -21,8 +21,8 @@
     con: "#2166ac", smvar: "#e08214", layer: "#5e3c99", riser: "#c51b7d",
     spiral: "#1b7837", constant: "#666666", jump: "#b2182b",
   };
-  // Tension colour ramp (viridis anchor colours), low -> high.
-  const RAMP = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
+  // Tension colour ramp (viridis anchor colours, the pale yellow end darkened for a white page), low -> high.
+  const RAMP = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [200, 224, 32]];
   const SLACK_COLOUR = "#e41a1c";
 
   const app = document.getElementById("cdpr-app");
@@ -53,8 +53,21 @@
     if (!Number.isFinite(v)) return String(v);
     if (v === 0) return "0";
     const a = Math.abs(v);
-    if (a < 1e-3 || a >= 1e6) return v.toExponential(digits - 1).replace("e", "·10^").replace("^+", "^");
+    if (a < 1e-3 || a >= 1e6) {
+      const [m, e] = v.toExponential(digits - 1).split("e");
+      return `${m}×10${[...String(Number(e))].map((c) => SUP[c]).join("")}`;
+    }
     return String(Number(v.toPrecision(digits)));
+  }
+  const SUP = { "-": "⁻", 0: "⁰", 1: "¹", 2: "²", 3: "³", 4: "⁴", 5: "⁵", 6: "⁶", 7: "⁷", 8: "⁸", 9: "⁹" };
+
+  // Axis tick labels: as many decimals as the tick spacing needs (153.0, 152.8, ... not 153).
+  function ticks(vals) {
+    const step = vals.length > 1 ? Math.abs(vals[1] - vals[0]) : Math.abs(vals[0]) || 1;
+    const big = Math.max(...vals.map(Math.abs));
+    if (big !== 0 && (big < 1e-3 || big >= 1e6)) return vals.map((v) => fmt(v, 3));
+    const dec = Math.max(0, Math.min(8, -Math.floor(Math.log10(step) + 1e-9)));
+    return vals.map((v) => (v == null ? "" : v.toFixed(dec)));
   }
 
   function pct(v) {
@@ -194,7 +207,7 @@
       axes: [
         { label: "time t [s]", labelSize: 18, size: 36, grid: { stroke: "#ececec" }, ticks: { stroke: "#ccc" } },
         { label: spec.yLabel, labelSize: 18, size: 62, grid: { stroke: "#ececec" }, ticks: { stroke: "#ccc" },
-          values: (u, vals) => vals.map((v) => fmt(v, 3)) },
+          values: (u, vals) => ticks(vals) },
       ],
       hooks: { drawClear: [bandPainter(spec.bands || [])] },
     };
@@ -303,10 +316,10 @@
       el("div", { class: "cdpr-fig-value" }, typeof value === "number" ? fmt(value) : value, el("span", { class: "cdpr-unit" }, unit ? ` ${unit}` : "")));
   }
 
-  function simulateSummary(run) {
+  function simulateSummary(run, title) {
     const s = run.summary;
     const minT = run.geometry ? run.geometry.min_tension : 0;
-    const wrap = el("section", { class: "cdpr-summary" }, el("h2", {}, "Summary"));
+    const wrap = el("section", { class: "cdpr-summary" }, el("h2", {}, title || "Summary"));
     wrap.append(el("div", { class: "cdpr-figs" },
       figure("carrier error max", s.carrier_error_max * 1e3, "mm"),
       figure("|u| max", s.voltage_max, "V"),
@@ -510,7 +523,7 @@
     parent.append(box);
 
     const centre = [d / 2, s / 2, -v / 2];
-    const home = { yaw: -2.05, pitch: 0.42, dist: 2.3 * Math.hypot(d, s, v) };
+    const home = { yaw: -2.05, pitch: 0.5, dist: 1.55 * Math.hypot(d, s, v) };
     const cam = { ...home };
     let current = 0;
 
@@ -682,7 +695,8 @@
         el("span", {}, `generator: ${data.generator || "–"}`),
         el("span", { class: statuses.every((s) => s === "completed") ? "cdpr-ok" : "cdpr-warn" }, `status: ${statuses.join(", ")}`),
         el("span", {}, `source: ${data.source_folder || "–"}`),
-        el("span", {}, `samples shown: every ${strides.join("/")}. CSV row (max ${data.max_samples})`)));
+        el("span", {}, strides.every((k) => k === 1) ? `samples shown: every CSV row (max ${data.max_samples})`
+          : `samples shown: 1 in ${strides.join("/")} CSV rows (max ${data.max_samples} per run)`)));
     return head;
   }
 
@@ -746,7 +760,7 @@
     });
 
     // Every run's event intervals, then one run's full view chosen by a selector.
-    const evs = el("section", {}, el("h2", {}, "Events of all runs"));
+    const evs = el("div", { class: "cdpr-events-all" });
     data.runs.forEach((r) => evs.append(eventList(r, r.name)));
     app.append(el("details", { class: "cdpr-allevents", open: data.runs.some((r) => r.events.length) }, el("summary", {}, "Events of all runs"), evs));
 
@@ -759,7 +773,7 @@
       if (view) view.destroy();
       holder.textContent = "";
       const run = data.runs[Number(pick.value)];
-      holder.append(simulateSummary(run));
+      holder.append(simulateSummary(run, `Summary of ${run.name} (${mapOf(run)})`));
       view = runView(holder, run);
       yamlHolder.textContent = "";
       yamlSections(run, yamlHolder);
@@ -844,7 +858,8 @@
     const core = Number(P.core_radius || P.small_radius || P.radius) || Math.min(...R) * 0.9;
     const Rmax = Math.max(...R);
     const alpha0 = gamma[0] - sign * Math.PI / 2;
-    const psi0 = two ? Number(P.initial_phase) || 0 : 0;
+    // absolute sector phase at theta = 0: whole turns of the layers below, then the phase
+    const psi0 = two ? 2 * Math.PI * (Number(P.initial_layer) || 0) + (Number(P.initial_phase) || 0) : 0;
     const rho0 = alpha0 - sign * psi0;
     const D = Math.hypot(a, b);
 
@@ -967,6 +982,11 @@
       ctx.lineWidth = 4;
       ctx.strokeStyle = hexAlpha(PHASE_COLOURS.con, 0.55); stroke(profilePath(-0.35 * r1, 0.04, Math.PI - 0.04));
       ctx.strokeStyle = hexAlpha(PHASE_COLOURS.smvar, 0.55); stroke(profilePath(-0.35 * r1, Math.PI + 0.04, 2 * Math.PI - 0.04));
+      ctx.font = "bold 11px sans-serif";
+      [["con", Math.PI / 2, PHASE_COLOURS.con], ["smvar", 1.5 * Math.PI, PHASE_COLOURS.smvar]].forEach(([name, phi, c]) => {
+        const p = S([0.5 * r1 * Math.cos(sp(phi)), 0.5 * r1 * Math.sin(sp(phi))]);
+        ctx.fillStyle = c; ctx.fillText(name, p[0] - ctx.measureText(name).width / 2, p[1] + 4);
+      });
     }
 
     // Round drums (constant, standard, spiral, multi-row): core and a spoke marker for the
