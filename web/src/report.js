@@ -174,6 +174,14 @@
     };
   }
 
+  // y range: uPlot's own padding, except that a flat curve (R' = 0 on a standard drum) gets a
+  // small symmetric range around its value instead of uPlot's 0..100.
+  function yRange(u, min, max) {
+    if (min == null || max == null) return [0, 1];
+    if (min === max) { const h = Math.abs(min) * 0.05 || 1; return [min - h, max + h]; }
+    return uPlot.rangeNum(min, max, 0.1, true);
+  }
+
   // spec: {panel, title, yLabel, t, series: [{label, values, colour, ref}], bands, syncKey}
   function makeChart(parent, spec) {
     const box = el("figure", { class: "cdpr-plot", "data-panel": spec.panel });
@@ -200,7 +208,7 @@
     const opts = {
       width,
       height: spec.height || 230,
-      scales: { x: { time: false } },
+      scales: { x: { time: false }, y: { range: yRange } },
       legend: { live: true },
       cursor: { sync: { key: spec.syncKey || "cdpr" }, drag: { x: true, y: false } },
       series,
@@ -349,7 +357,8 @@
       figure("R initial → final", `${fmt(s.R_initial * 1e3)} → ${fmt(s.R_final * 1e3)}`, "mm"),
       figure("|M| max", s.torque_max * 1e3, "mN m"),
       figure("|u| max", s.voltage_max, "V"),
-      figure("events", eventText(s.events), "", eventTotal(s.events) > 0)));
+      // jumps are the standard drum's layer changes, expected: not marked as a problem
+      figure("events", eventText(s.events), "", eventTotal(s.events) - ((s.events && s.events.jumps) || 0) > 0)));
     if (s.seed_comparison && typeof s.seed_comparison === "object") {
       const rows = Object.entries(s.seed_comparison).map(([k, c]) => [k, fmt(c.seed, 5), fmt(c.reference, 5), pct(c.reference_diff_percent), fmt(c.response, 5), pct(c.response_diff_percent)]);
       wrap.append(el("h3", {}, "Against the seed's published figures"),
