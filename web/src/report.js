@@ -164,10 +164,13 @@
         const w = Math.max(x1 - x0, 2 * devicePixelRatio);   // one-sample events stay visible
         ctx.fillStyle = band.fill;
         ctx.fillRect(x0, b.top, w, b.height);
-        if (band.label && x1 - x0 > 34 * devicePixelRatio) {
-          ctx.fillStyle = band.text || "#333";
+        if (band.label) {
           ctx.font = `${10 * devicePixelRatio}px sans-serif`;
-          ctx.fillText(band.label, x0 + 3 * devicePixelRatio, b.top + 11 * devicePixelRatio);
+          // a label only where it fits inside its band
+          if (ctx.measureText(band.label).width + 5 * devicePixelRatio < x1 - x0) {
+            ctx.fillStyle = band.text || "#333";
+            ctx.fillText(band.label, x0 + 3 * devicePixelRatio, b.top + 11 * devicePixelRatio);
+          }
         }
       }
       ctx.restore();
@@ -393,7 +396,7 @@
     box.append(el("ul", {}, run.events.map((e) =>
       el("li", { class: "cdpr-event", "data-kind": e.kind, "data-run": run.name },
         el("span", { class: "cdpr-swatch", style: `background:${EVENT_COLOURS[e.kind] || "#ccc"}` }),
-        `${e.kind}: ${fmt(e.t_start)} – ${fmt(e.t_end)} s (${e.samples} samples)`))));
+        `${e.kind}: ${fmt(e.t_start)} – ${fmt(e.t_end)} s (${e.samples} sample${e.samples === 1 ? "" : "s"})`))));
     return box;
   }
 
@@ -528,7 +531,16 @@
     const box = el("div", { class: "cdpr-anim cdpr-anim3d" });
     const canvas = el("canvas", { class: "cdpr-canvas", "aria-label": "3-D view of the robot; drag to orbit, wheel to zoom" });
     const readout = el("div", { class: "cdpr-readout" });
-    box.append(el("div", { class: "cdpr-canvas-wrap" }, canvas, readout));
+    // per-run tensions at the current sample, one line per rope run (its anchors in brackets)
+    const runNames = [...new Set(segs.map((sg) => sg.run))];
+    const ropeRows = runNames.map((r) => {
+      const sg = segs.find((x) => x.run === r);
+      const where = segs.filter((x) => x.run === r).map((x) => x.a.name).join("+");
+      const sw = el("span", { class: "cdpr-swatch" }), val = el("span", { class: "cdpr-num" });
+      return { T: sg.T, sw, val, row: el("tr", {}, el("td", {}, sw, `${r} (${where})`), el("td", {}, val)) };
+    });
+    const ropes = el("table", { class: "cdpr-ropes" }, el("thead", {}, el("tr", {}, el("th", {}, "rope run"), el("th", {}, "T [N]"))), el("tbody", {}, ropeRows.map((r) => r.row)));
+    box.append(el("div", { class: "cdpr-canvas-wrap" }, canvas, readout, ropes));
     parent.append(box);
 
     const centre = [d / 2, s / 2, -v / 2];
@@ -621,6 +633,12 @@
       ctx.fillStyle = "#0b3d91"; ctx.strokeStyle = "#fff"; ctx.lineWidth = 1.5;
       ctx.beginPath(); ctx.rect(pp[0] - 6, pp[1] - 6, 12, 12); ctx.fill(); ctx.stroke();
       legend3d(ctx, w, h);
+      for (const r of ropeRows) {
+        const T = r.T ? r.T[index] : null;
+        r.val.textContent = T == null ? "–" : T.toFixed(1);
+        r.sw.style.background = T == null ? "#999" : T < minT ? SLACK_COLOUR : rampColour((T - tLo) / (tHi - tLo));
+        r.row.classList.toggle("cdpr-slack", T != null && T < minT);
+      }
       readout.textContent = `p = (${pc.map((x) => x.toFixed(3)).join(", ")}) m` +
         (hasRef ? `   |p − p°| = ${(1e3 * Math.hypot(pc[0] - ref[0][index], pc[1] - ref[1][index], pc[2] - ref[2][index])).toFixed(2)} mm` : "") +
         `   slack ropes: ${slackNow}`;
@@ -709,8 +727,18 @@
     return head;
   }
 
+  // A run that did not complete says so above its figures (partial results).
+  function statusNotice(run) {
+    const s = run.summary;
+    if (!s.status || s.status === "completed") return null;
+    const b = s.blow_up;
+    const detail = b && typeof b === "object" ? ` at t = ${fmt(b.t)} s; last finite position (${(b.position || []).map((x) => fmt(x)).join(", ")}) m` : "";
+    return el("div", { class: "cdpr-notice" }, `${run.name}: status ${s.status}${detail}. The curves end there: these are partial results.`);
+  }
+
   function simulatePage(data) {
     const run = data.runs[0];
+    app.append(statusNotice(run) || "");
     app.append(simulateSummary(run));
     runView(app, run);
     yamlSections(run);
@@ -782,7 +810,7 @@
       if (view) view.destroy();
       holder.textContent = "";
       const run = data.runs[Number(pick.value)];
-      holder.append(simulateSummary(run, `Summary of ${run.name} (${mapOf(run)})`));
+      holder.append(statusNotice(run) || "", simulateSummary(run, `Summary of ${run.name} (${mapOf(run)})`));
       view = runView(holder, run);
       yamlHolder.textContent = "";
       yamlSections(run, yamlHolder);
@@ -796,6 +824,7 @@
   // CWU: Figs. 24-29 and the winch animation.
   function cwuPage(data) {
     const run = data.runs[0];
+    app.append(statusNotice(run) || "");
     app.append(cwuSummary(run));
     const t = col(run, "t[s]");
     const bands = phaseBands(run).concat(eventBands(run));
