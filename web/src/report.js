@@ -231,6 +231,15 @@
       marker.style.left = `${x}px`;
       marker.style.display = Number.isFinite(x) && x >= 0 && x <= u.over.clientWidth ? "block" : "none";
     };
+    // A click (not a drag-zoom) on the plot area moves the linked animation to that time.
+    let downX = null;
+    u.over.addEventListener("pointerdown", (e) => { downX = e.clientX; }, true);
+    u.over.addEventListener("click", (e) => {
+      if (downX != null && Math.abs(e.clientX - downX) < 3 && u._cdprSeek) {
+        u._cdprSeek(u.posToVal(e.clientX - u.over.getBoundingClientRect().left, "x"));
+      }
+      downX = null;
+    }, true);
     u._cdprBox = box;
     charts.push(u);
     return u;
@@ -479,7 +488,8 @@
     play.addEventListener("click", () => setPlaying(!playing));
     slider.addEventListener("input", () => { show(Number(slider.value)); simTime = t[Number(slider.value)]; });
     show(0);
-    return { show, stop: () => setPlaying(false), index: () => Number(slider.value) };
+    const seek = (time) => { const i = sampleAt(t, time); show(i); simTime = t[i]; };
+    return { show, seek, stop: () => setPlaying(false), index: () => Number(slider.value) };
   }
 
   // Canvas sized to its CSS box at the device pixel ratio; returns a 2-D context in CSS pixels.
@@ -682,7 +692,7 @@
 
     const ctl = animControls(box, { n: t.length, t, draw }, onTime);
     box.append(el("p", { class: "cdpr-note cdpr-hint" }, "Drag to orbit, wheel to zoom, double-click to reset. Square: carrier; circle: reference point; the two ropes of one direction are drawn side by side."));
-    const a = { box, stop: ctl.stop };
+    const a = { box, stop: ctl.stop, seek: ctl.seek };
     anims.push(a);
     return a;
   }
@@ -704,7 +714,7 @@
     const anim = view3d(part, run, (time) => list.forEach((u) => u._cdprMark(time)));
     part.append(el("h2", {}, "Time series (seed Figs. 14-17, panels a-f)"), eventList(run));
     list = sixPanels(part, run);
-    list.forEach((u) => u._cdprMark(col(run, "t[s]")[0]));
+    list.forEach((u) => { u._cdprMark(col(run, "t[s]")[0]); u._cdprSeek = anim.seek; });
     return { destroy() { destroyCharts(list); destroyAnim(anim); part.remove(); } };
   }
 
@@ -830,7 +840,7 @@
     const bands = phaseBands(run).concat(eventBands(run));
     app.append(el("h2", {}, "Winch animation"));
     let list = [];
-    winchView(app, run, (time) => list.forEach((u) => u._cdprMark(time)));
+    const anim = winchView(app, run, (time) => list.forEach((u) => u._cdprMark(time)));
     const sec = el("section", {}, el("h2", {}, "Time series (seed Figs. 24-29)"));
     sec.append(phaseKey(run), eventList(run));
     const grid = el("div", { class: "cdpr-grid" });
@@ -856,7 +866,7 @@
     if (col(run, "c_theta[m]") && col(run, "c_theta[m]").some((x) => x !== 0)) specs.push(["cwu-ctheta", "axial travel c_θ (multi-row winch)", "c_θ [mm]", [one("c_θ", c("c_theta[m]", 1e3))]]);
     specs.push(["cwu-i", "armature current i and rope force F", "i [A], F [N]", [one("i [A]", c("i[A]")), one("F [N]", c("F[N]"), PALETTE[1])]]);
     for (const [panel, title, yLabel, series] of specs) list.push(makeChart(grid, { panel, title, yLabel, t, series, bands, syncKey: "cwu" }));
-    list.forEach((u) => u._cdprMark(t[0]));
+    list.forEach((u) => { u._cdprMark(t[0]); u._cdprSeek = anim.seek; });
     observe(list);
     yamlSections(run);
   }
@@ -1050,7 +1060,7 @@
       "Left: winch O, pulley B at (a, b) = (" + fmt(a) + ", " + fmt(b) + ") m and the load on the vertical below B, to scale. " +
       "Right: the drum enlarged; the dashed circle is the current winding radius R, A the tangent point of the free rope. " +
       (two ? "Two-cylinder: con while A is on the concentric half (r = " + fmt(r1 * 1e3) + " mm), smvar on the offset half (r = " + fmt(r2 * 1e3) + " mm); E is the step." : "The red spoke shows the drum's rotation.")));
-    const an = { box, stop: ctl.stop };
+    const an = { box, stop: ctl.stop, seek: ctl.seek };
     anims.push(an);
     return an;
   }
