@@ -372,7 +372,7 @@
       // jumps are the standard drum's layer changes, expected: not marked as a problem
       figure("events", eventText(s.events), "", eventTotal(s.events) - ((s.events && s.events.jumps) || 0) > 0)));
     if (s.seed_comparison && typeof s.seed_comparison === "object") {
-      const rows = Object.entries(s.seed_comparison).map(([k, c]) => [k, fmt(c.seed, 5), fmt(c.reference, 5), pct(c.reference_diff_percent), fmt(c.response, 5), pct(c.response_diff_percent)]);
+      const rows = Object.entries(s.seed_comparison).map(([k, c]) => [SEED_LABELS[k] || k, fmt(c.seed, 5), fmt(c.reference, 5), pct(c.reference_diff_percent), fmt(c.response, 5), pct(c.response_diff_percent)]);
       wrap.append(el("h3", {}, "Against the seed's published figures"),
         table(["quantity", "published (seed)", "cdprsim reference", "Δ", "cdprsim response", "Δ"], rows, "cdpr-table cdpr-seed"),
         el("p", { class: "cdpr-note" }, "Reference: kinematics of the reference trajectory (CWUSOFT subroutine 1). Response: simulated closed loop. Δ relative to the published value."));
@@ -389,6 +389,17 @@
       kvTable(rest.map(([k, v]) => [k, v, units[k] || units[k.split(".").pop()] || ""]))));
     return wrap;
   }
+
+  // Readable names of summary.seed_comparison's keys (seed sec. 3.6-3.7); unknown keys show as is.
+  const SEED_LABELS = {
+    theta_total: "θ total [rad]",
+    theta_total_vs_experiment: "θ total vs the experiment [rad]",
+    theta_dot_max: "θ' max [rad/s]",
+    R_first_con: "R in the first con phase [m]",
+    con_end: "end of the first con phase [s]",
+    smvar_start: "start of the first smvar phase [s]",
+    smvar_end: "end of the first smvar phase [s]",
+  };
 
   function phaseChip(text) {
     const kind = String(text).split(" ")[0];
