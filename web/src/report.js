@@ -249,6 +249,7 @@
     for (const u of list) {
       const i = charts.indexOf(u);
       if (i >= 0) charts.splice(i, 1);
+      resizer.unobserve(u._cdprBox.querySelector(".cdpr-plot-body"));
       u.destroy();
       u._cdprBox.remove();
     }
@@ -500,7 +501,7 @@
     slider.addEventListener("input", () => { show(Number(slider.value)); simTime = t[Number(slider.value)]; });
     show(0);
     const seek = (time) => { const i = sampleAt(t, time); show(i); simTime = t[i]; };
-    return { show, seek, stop: () => setPlaying(false), index: () => Number(slider.value) };
+    return { show, seek, stop: () => setPlaying(false) };
   }
 
   // Canvas sized to its CSS box at the device pixel ratio; returns a 2-D context in CSS pixels.
@@ -699,11 +700,12 @@
       draw(current);
     }, { passive: false });
     canvas.addEventListener("dblclick", () => { Object.assign(cam, home); draw(current); });
-    new ResizeObserver(() => draw(current)).observe(canvas);
+    const ro = new ResizeObserver(() => draw(current));
+    ro.observe(canvas);
 
     const ctl = animControls(box, { n: t.length, t, draw }, onTime);
     box.append(el("p", { class: "cdpr-note cdpr-hint" }, "Drag to orbit, wheel to zoom, double-click to reset. Square: carrier; circle: reference point; the two ropes of one direction are drawn side by side."));
-    const a = { box, stop: ctl.stop, seek: ctl.seek };
+    const a = { box, stop() { ctl.stop(); ro.disconnect(); }, seek: ctl.seek };
     anims.push(a);
     return a;
   }
