@@ -70,6 +70,7 @@ add_library(cdpr_io
   src/io/actuator_yaml.cpp
   src/io/scenario_yaml.cpp
   src/io/cwu_scenario.cpp
+  src/io/winch_yaml.cpp
   src/io/results.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_cwu_scenarios.cpp

@@ -13,6 +13,7 @@
 #include "cdpr/error.hpp"
 #include "cdpr/io/catalogue.hpp"
 #include "strict_yaml.hpp"
+#include "winch_yaml.hpp"
 
 namespace cdpr::internal {
 extern const std::pair<std::string_view, std::string_view> kBuiltinCwuScenarios[];
@@ -23,152 +24,9 @@ namespace cdpr::io {
 namespace {
 
 using internal::MapReader;
+using internal::positive;
 using internal::ReadContext;
 using Json = nlohmann::ordered_json;
-
-std::string scalar_of(const YAML::Node& map, const char* key) {
-  if (!map.IsMap()) return "";
-  const YAML::Node value = map[key];
-  return value.IsDefined() && value.IsScalar() ? value.Scalar() : "";
-}
-
-// A number that must be > 0 (or >= 0); the error sits at the key.
-double positive(ReadContext& context, const MapReader& map, const char* key, bool required,
-                double fallback, bool allow_zero = false) {
-  const auto v = map.number(key, required);
-  if (!v) return fallback;
-  if (allow_zero ? *v < 0.0 : !(*v > 0.0)) {
-    context.error(map.get(key, false), map.child_path(key),
-                  fmt::format("must be {} 0, got {}", allow_zero ? ">=" : ">", *v));
-    return fallback;
-  }
-  return *v;
-}
-
-int integer_or(const MapReader& map, const char* key, bool required, int fallback) {
-  return map.integer(key, required).value_or(fallback);
-}
-
-std::optional<WinchGeometry> read_winch(ReadContext& context, const MapReader& root) {
-  const YAML::Node node = root.get("winch", true);
-  if (!node.IsDefined()) return std::nullopt;
-  const std::string type = scalar_of(node, "type");
-  std::optional<WinchGeometry::Spec> spec;
-  // each list lives for the MapReader constructor call only (it checks the keys there)
-  const auto make_reader = [&]() -> MapReader {
-    if (type == "two_cylinder") {
-      return MapReader(context, node, "winch",
-                       {"type", "pulley", "small_radius", "large_radius", "rope_diameter", "layers",
-                        "initial_layer", "initial_phase"});
-    }
-    if (type == "standard") {
-      return MapReader(context, node, "winch",
-                       {"type", "pulley", "core_radius", "rope_diameter", "layers", "initial_layer",
-                        "jump_angle"});
-    }
-    if (type == "spiral") {
-      return MapReader(
-          context, node, "winch",
-          {"type", "pulley", "core_radius", "rope_diameter", "turns", "initial_angle"});
-    }
-    if (type == "multi_row") {
-      return MapReader(
-          context, node, "winch",
-          {"type", "pulley", "core_radius", "rope_diameter", "drum_width", "flange_height",
-           "layers", "initial_angle", "section_cc_angle", "riser_angle"});
-    }
-    return MapReader(context, node, "winch", {"type", "pulley", "radius"});
-  };
-  const bool known = type == "two_cylinder" || type == "standard" || type == "spiral" ||
-                     type == "multi_row" || type == "constant";
-  if (!known) {
-    // no field checks without a type: only the type is reported
-    const MapReader w(
-        context, node, "winch",
-        {"type", "pulley", "radius", "small_radius", "large_radius", "core_radius", "rope_diameter",
-         "layers", "initial_layer", "initial_phase", "jump_angle", "turns", "initial_angle",
-         "drum_width", "flange_height", "section_cc_angle", "riser_angle"});
-    if (!w.valid()) return std::nullopt;
-    if (!w.has("type")) {
-      (void)w.get("type", true);
-    } else {
-      context.error(w.get("type", true), "winch.type",
-                    "unknown winch type '" + type +
-                        "' (two_cylinder, standard, spiral, multi_row, constant)");
-    }
-    return std::nullopt;
-  }
-  const MapReader w = make_reader();
-  if (!w.valid()) return std::nullopt;
-  if (type == "two_cylinder") {
-    TwoCylinderWinch s;
-    s.small_radius = positive(context, w, "small_radius", true, 0.0);
-    s.large_radius = positive(context, w, "large_radius", true, 0.0);
-    s.rope_diameter = positive(context, w, "rope_diameter", true, 0.0);
-    s.layers = integer_or(w, "layers", true, 1);
-    s.initial_layer = integer_or(w, "initial_layer", false, 0);
-    s.initial_phase = w.number("initial_phase", false).value_or(0.0);
-    if (s.small_radius > 0 && s.large_radius > 0 && !(s.large_radius > s.small_radius)) {
-      context.error(w.get("large_radius", true), "winch.large_radius",
-                    fmt::format("R~_i0 = {} m must be > R_i0 = small_radius = {} m", s.large_radius,
-                                s.small_radius));
-    }
-    spec = s;
-  } else if (type == "standard") {
-    StandardDrum s;
-    s.core_radius = positive(context, w, "core_radius", true, 0.0);
-    s.rope_diameter = positive(context, w, "rope_diameter", true, 0.0);
-    s.layers = integer_or(w, "layers", true, 1);
-    s.initial_layer = integer_or(w, "initial_layer", false, 0);
-    s.jump_angle = w.number("jump_angle", false).value_or(s.jump_angle);
-    spec = s;
-  } else if (type == "spiral") {
-    SpiralWinch s;
-    s.core_radius = positive(context, w, "core_radius", true, 0.0);
-    s.rope_diameter = positive(context, w, "rope_diameter", true, 0.0);
-    s.turns = positive(context, w, "turns", true, 0.0);
-    s.initial_angle = w.number("initial_angle", false).value_or(0.0);
-    spec = s;
-  } else if (type == "multi_row") {
-    MultiRowWinch s;
-    s.core_radius = positive(context, w, "core_radius", true, 0.0);
-    s.rope_diameter = positive(context, w, "rope_diameter", true, 0.0);
-    s.drum_width = positive(context, w, "drum_width", true, 0.0);
-    s.flange_height = positive(context, w, "flange_height", true, 0.0);
-    s.layers = integer_or(w, "layers", true, 1);
-    s.initial_angle = w.number("initial_angle", false).value_or(0.0);
-    s.section_cc_angle = w.number("section_cc_angle", false).value_or(0.0);
-    s.riser_angle = w.number("riser_angle", false).value_or(s.riser_angle);
-    spec = s;
-  } else {
-    ConstantDrum s;
-    s.radius = positive(context, w, "radius", true, 0.0);
-    spec = s;
-  }
-  PulleyPosition pulley;
-  const MapReader p(context, w.get("pulley", true), "winch.pulley", {"a", "b", "branch"});
-  if (p.valid()) {
-    pulley.a = p.number("a", true).value_or(0.0);
-    pulley.b = p.number("b", true).value_or(0.0);
-    if (const auto branch = p.string("branch", false)) {
-      if (*branch == "plus") {
-        pulley.branch = TangentBranch::kPlus;
-      } else if (*branch == "minus") {
-        pulley.branch = TangentBranch::kMinus;
-      } else {
-        context.error(p.get("branch", false), "winch.pulley.branch",
-                      "unknown branch '" + *branch + "' (plus, minus)");
-      }
-    }
-  }
-  if (!context.ok()) return std::nullopt;
-  try {
-    return WinchGeometry(*spec, pulley);
-  } catch (const InvalidArgument& e) {
-    context.error_at_path("winch", e.what());
-  }
-  return std::nullopt;
-}
 
 void read_trajectory(ReadContext& context, const MapReader& root, CwuScenario& scenario) {
   const YAML::Node node = root.get("trajectory", true);
@@ -324,7 +182,9 @@ CwuScenario parse_cwu_scenario(std::string_view text, const std::string& file_na
     context.error(root.get("name", true), "name", "must not be empty");
   }
   scenario.description = root.string("description", false).value_or("");
-  scenario.geometry = read_winch(context, root);
+  if (const YAML::Node winch = root.get("winch", true); winch.IsDefined()) {
+    scenario.geometry = internal::read_winch_geometry(context, winch, "winch");
+  }
   read_trajectory(context, root, scenario);
   read_actuator(context, root, scenario);
   read_settings(context, root, scenario);

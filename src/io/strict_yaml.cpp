@@ -77,6 +77,18 @@ void ReadContext::error_at_path(const std::string& path, std::string message) {
   error(YAML::Mark(), path, std::move(message));
 }
 
+double positive(ReadContext& context, const MapReader& map, std::string_view key, bool required,
+                double fallback, bool allow_zero) {
+  const auto v = map.number(key, required);
+  if (!v) return fallback;
+  if (allow_zero ? *v < 0.0 : !(*v > 0.0)) {
+    context.error(map.get(key, false), map.child_path(key),
+                  fmt::format("must be {} 0, got {}", allow_zero ? ">=" : ">", *v));
+    return fallback;
+  }
+  return *v;
+}
+
 void ReadContext::throw_if_errors() {
   if (diagnostics_.empty()) return;
   std::stable_sort(diagnostics_.begin(), diagnostics_.end(), [](const auto& a, const auto& b) {

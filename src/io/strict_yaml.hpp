@@ -85,6 +85,11 @@ class MapReader {
 [[nodiscard]] std::optional<bool> read_bool(ReadContext& context, const YAML::Node& node,
                                             const std::string& path);
 
+/// A number at key that must be > 0 (>= 0 with allow_zero); the error sits at the key. fallback
+/// when absent or bad.
+double positive(ReadContext& context, const MapReader& map, std::string_view key, bool required,
+                double fallback, bool allow_zero = false);
+
 /// Checks a mapping whose keys are user-chosen names (anchors, segments, runs): each name must be
 /// a non-empty plain string and appear once. Returns false (after recording errors) otherwise.
 bool check_named_map(ReadContext& context, const YAML::Node& node, const std::string& path);
