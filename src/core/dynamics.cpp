@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include "cdpr/kinematics/inverse_kinematics.hpp"
+#include "cdpr/statics/statics.hpp"
 
 namespace cdpr {
 namespace {
@@ -76,7 +77,7 @@ void forward_dynamics(const RobotModel& model, const DriveTrains& drives, Moment
   out.winch_rates = theta_rate;
   out.jacobian = J;
   out.torques = net + d.inertia.cwiseProduct(J * acceleration);
-  out.tensions = model.tension_map() * out.torques;
+  out.tensions = run_tensions(model, out.torques, ik.winch_angles);
   out.electrical_power = voltage.dot(out.current);
   // gear loss: the motor's C_M N i q' minus the k_t i q' that reaches the drum
   const Vec3 gear_loss = (d.efficiency.cwiseInverse().array() - 1.0)
@@ -107,7 +108,7 @@ InverseDynamicsResult inverse_dynamics(const RobotModel& model, const DriveTrain
   result.current = drive_torque.cwiseQuotient(d.torque_constant);
   result.voltage = d.resistance.cwiseProduct(result.current) +
                    d.inductance.cwiseProduct(current_rate) - d.back_emf.cwiseProduct(theta_rate);
-  result.tensions = model.tension_map() * result.torques;
+  result.tensions = run_tensions(model, result.torques, ik.winch_angles);
   return result;
 }
 

@@ -38,10 +38,9 @@ SearchRegion search_region(const RobotModel& model) {
 constexpr double kLambdaInitial = 1e-8;  // near-Newton from the start: warm starts are close
 constexpr double kLambdaMax = 1e12;      // beyond this the solve has stalled
 
-}  // namespace
-
-FkResult forward_kinematics(const RobotModel& model, const Vec3& angles, const Vec3& initial_guess,
-                            const FkOptions& options) {
+// Levenberg-Marquardt on the tables' angles theta_lin(p) (= theta(p) without drums).
+FkResult solve_linear(const RobotModel& model, const Vec3& angles, const Vec3& initial_guess,
+                      const FkOptions& options) {
   FkResult result;
   result.residual = std::numeric_limits<double>::infinity();
   const SearchRegion region = search_region(model);
@@ -51,7 +50,7 @@ FkResult forward_kinematics(const RobotModel& model, const Vec3& angles, const V
   // itself: start a guess on or above it a little below.
   Vec3 p = initial_guess.cwiseMax(region.lower).cwiseMin(region.upper);
   p.z() = std::min(p.z(), region.start_z_max);
-  InverseKinematicsResult ik = inverse_kinematics(model, p);
+  InverseKinematicsResult ik = linear_inverse_kinematics(model, p);
   Vec3 r = angles - ik.winch_angles;
   double cost = r.norm();
   double lambda = kLambdaInitial;
@@ -68,7 +67,7 @@ FkResult forward_kinematics(const RobotModel& model, const Vec3& angles, const V
     const Vec3 candidate = p + step;
     bool accepted = false;
     if (step.allFinite() && region.contains(candidate)) {
-      const InverseKinematicsResult ik_new = inverse_kinematics(model, candidate);
+      const InverseKinematicsResult ik_new = linear_inverse_kinematics(model, candidate);
       const Vec3 r_new = angles - ik_new.winch_angles;
       const double cost_new = r_new.norm();
       if (cost_new < cost) {
@@ -96,6 +95,29 @@ FkResult forward_kinematics(const RobotModel& model, const Vec3& angles, const V
     result.status = FkStatus::kUnreachable;
   } else {
     result.status = FkStatus::kMaxIterations;
+  }
+  return result;
+}
+
+}  // namespace
+
+// With drums the pay-outs are a monotone function of the angles (u = -G(-theta)), so the solve
+// runs on the tables' linear angles theta_lin = u / R_ref exactly as for constant drums, with the
+// tolerance scaled so that |theta(p) - theta*| meets it (dtheta = (R_ref / R_eff) dtheta_lin).
+FkResult forward_kinematics(const RobotModel& model, const Vec3& angles, const Vec3& initial_guess,
+                            const FkOptions& options) {
+  if (!model.has_drums()) return solve_linear(model, angles, initial_guess, options);
+  FkResult result;
+  result.residual = std::numeric_limits<double>::infinity();
+  if (!angles.allFinite() || !initial_guess.allFinite()) return result;
+  const std::optional<Vec3> target = linear_winch_angles(model, angles);
+  if (!target) return result;  // an angle beyond a drum's range: kUnreachable
+  const double ratio = effective_radii(model, angles).cwiseQuotient(model.radii()).minCoeff();
+  FkOptions linear_options = options;
+  linear_options.tolerance = options.tolerance * std::min(1.0, ratio);
+  result = solve_linear(model, *target, initial_guess, linear_options);
+  if (result.status == FkStatus::kConverged || result.status == FkStatus::kOutsideBox) {
+    result.residual = (angles - winch_angles(model, result.position)).norm();
   }
   return result;
 }

@@ -144,7 +144,7 @@ void validate_structure(IssueList& issues, const ModelSpec& spec) {
     const std::string path = "winches[" + std::to_string(i) + "]";
     if (winch.name.empty()) issues.add(path + ".name", "must not be empty");
     if (!names.insert(winch.name).second) issues.add(path + ".name", "duplicate winch name");
-    issues.positive(path + ".radius", winch.radius);
+    if (!winch.drum) issues.positive(path + ".radius", winch.radius);
     issues.non_negative(path + ".drum_inertia", winch.drum_inertia);
     const std::size_t expected = winch.drive == DriveType::kSingle ? 1 : 2;
     if (winch.runs.size() != expected) {
@@ -261,7 +261,20 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
   }
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(num_runs, kNumWinches);
   for (int i = 0; i < kNumWinches; ++i) {
-    radii_(i) = spec_.winches[index(i)].radius;
+    auto& winch = spec_.winches[index(i)];
+    if (winch.drum) {
+      // the reference radius: the rope paid out per radian at theta = 0 (physical form,
+      // models.md sec. 6 note 2), so the tables are exact at p_ref
+      const CwuKinematics winding(*winch.drum, CwuForm::kPhysical);
+      winch.radius = winding.effective_radius(0.0);
+      if (!(winch.radius > 0.0)) {
+        issues.add("winches[" + std::to_string(i) + "].drum",
+                   "the rope paid out per radian at the reference, R + dl_w/dtheta = " +
+                       fmt_number(winch.radius) + " m, must be > 0");
+        throw ModelError(issues.take());
+      }
+    }
+    radii_(i) = winch.radius;
     for (const auto& drive : spec_.winches[index(i)].runs) S(drive.run, i) += drive.sign;
   }
 
@@ -345,6 +358,16 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
     issues.add("reference_position", "the Jacobian is singular at the reference position");
   }
   if (!issues.empty()) throw ModelError(issues.take());
+
+  // Last: the offset and the checks above use the tables alone (a row scale changes no
+  // singularity); from here on the kinematics map pay-outs through the drums.
+  for (int i = 0; i < kNumWinches; ++i) {
+    const auto& winch = spec_.winches[index(i)];
+    if (winch.drum) {
+      windings_[index(i)].emplace(*winch.drum, CwuForm::kPhysical);
+      has_drums_ = true;
+    }
+  }
 }
 
 const char* to_string(MomentMapping mapping) noexcept {

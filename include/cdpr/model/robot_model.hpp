@@ -2,11 +2,14 @@
 /// The robot model: frame, carrier, rope segments, rope runs and winches (docs/model-format.md).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "cdpr/cwu/cwu_kinematics.hpp"
+#include "cdpr/cwu/winch_geometry.hpp"
 #include "cdpr/error.hpp"
 #include "cdpr/types.hpp"
 
@@ -82,11 +85,17 @@ struct Gearbox {
   std::string source;
 };
 
-/// A winch: a drum of constant radius driven by one motor.
+/// A winch: a drum driven by one motor, of constant radius or with a CWU winding geometry.
 struct Winch {
   std::string name;
   DriveType drive{DriveType::kSingle};
-  double radius{0.0};          ///< drum winding radius R_i [m]
+  /// Constant drum winding radius R_i [m]. With a `drum` it is not read: RobotModel sets it to the
+  /// drum's reference radius R_eff(0) (docs/model-format.md sec. 5).
+  double radius{0.0};
+  /// Variable-radius winding (seed sec. 3, models.md sec. 6): the rope paid out is the physical
+  /// wound length, theta = 0 at the reference pose is the geometry's initial state. Empty: a
+  /// constant drum of `radius`.
+  std::optional<WinchGeometry> drum;
   double drum_inertia{0.0};    ///< [kg m^2]
   std::vector<RunDrive> runs;  ///< one run (single) or two (differential, double)
   std::optional<Motor> motor;  ///< optional until the dynamics use it
@@ -147,7 +156,17 @@ class RobotModel {
   [[nodiscard]] int num_runs() const noexcept { return static_cast<int>(spec_.runs.size()); }
   [[nodiscard]] int num_lines() const noexcept { return num_lines_; }
   [[nodiscard]] const Vec3& reference_position() const noexcept { return spec_.reference_position; }
+  /// R_i for constant drums; the reference radius R_eff,i(0) for winches with a drum [m].
   [[nodiscard]] Vec3 radii() const noexcept { return radii_; }
+  /// True if some winch has a drum geometry (then the tables are linearised at p_ref and the
+  /// kinematics map each pay-out through the drum's wound length, docs/dynamics.md sec. 9).
+  [[nodiscard]] bool has_drums() const noexcept { return has_drums_; }
+  /// The physical CWU kinematics of winch i's drum (winding-positive angle, load rise = rope taken
+  /// up), or nullptr for a constant drum.
+  [[nodiscard]] const CwuKinematics* winding(int i) const noexcept {
+    const auto& w = windings_[static_cast<std::size_t>(i)];
+    return w ? &*w : nullptr;
+  }
   /// Lowest anchor height: the carrier must stay strictly below it [m].
   [[nodiscard]] double anchor_plane_z() const noexcept { return anchor_plane_z_; }
 
@@ -157,7 +176,8 @@ class RobotModel {
       const noexcept {
     return line_points_;
   }
-  /// A_il = c_il / R_i [1/m]: theta = A (l(p) - l(p_ref)), J = A grad l (3 x lines).
+  /// A_il = c_il / R_i [1/m]: theta = A (l(p) - l(p_ref)), J = A grad l (3 x lines). For a winch
+  /// with a drum, row i gives theta_lin,i = u_i / R_i with u_i the rope paid out.
   [[nodiscard]] const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxSegments>& angle_map()
       const noexcept {
     return angle_map_;
@@ -196,6 +216,8 @@ class RobotModel {
   std::vector<int> segment_line_;
   Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxRuns, 3> tension_map_;
   std::vector<int> ropes_per_anchor_;
+  bool has_drums_{false};
+  std::array<std::optional<CwuKinematics>, kNumWinches> windings_;
 };
 
 [[nodiscard]] const char* to_string(MomentMapping mapping) noexcept;

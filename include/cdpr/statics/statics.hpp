@@ -33,6 +33,12 @@ struct StaticsResult {
 [[nodiscard]] StaticsResult statics(const RobotModel& model, const Vec3& p_WA,
                                     const Vec3& external_force = Vec3::Zero());
 
+/// Run tensions T = S (S^T S)^-1 R_eff^-1 M for torques M at winch angles theta (the minimum-norm
+/// set, docs/conventions.md sec. 4.2): a drum's torque is R_eff(theta) times its net rope force
+/// (seed eq. 34 in the finite form of models.md sec. 6). Without drums, tension_map() * M.
+[[nodiscard]] RunVector run_tensions(const RobotModel& model, const Vec3& torques,
+                                     const Vec3& winch_angles);
+
 /// The seed's moment mapping matrix O = (J_xDelta^T)^-1 (eq. 19), or (J^T)^-1 in exact mode.
 [[nodiscard]] Mat3 moment_map(const RobotModel& model, const Vec3& p_WA, MomentMapping mapping);
 
