@@ -194,7 +194,10 @@ std::string Diagnostic::str() const {
 FileError::FileError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error([&] {
         std::string text;
-        for (const auto& d : diagnostics) text += (text.empty() ? "" : "\n") + d.str();
+        for (const auto& d : diagnostics) {
+          if (!text.empty()) text += '\n';
+          text += d.str();
+        }
         return text;
       }()),
       diagnostics_(std::move(diagnostics)) {}
