@@ -781,7 +781,8 @@
         el("span", { class: r.tension_min < 0 ? "cdpr-badval" : "" }, fmt(r.tension_min)), fmt(r.tension_max),
         el("span", { class: eventTotal(r.events) ? "cdpr-badval" : "" }, eventText(r.events)),
       ]), "cdpr-table cdpr-compare"));
-    sec.append(el("p", { class: "cdpr-note" }, "Bold: the smallest carrier error among the exact-map runs. Red: a negative tension (slack) or flagged samples."));
+    sec.append(el("p", { class: "cdpr-note" }, "Bold: the smallest carrier error among the exact-map runs. Red: a negative tension (slack) or flagged samples. Click a row to show that run in detail below."));
+    const compareTable = sec.querySelector(".cdpr-compare");
     app.append(sec);
 
     // Overlays of q1..q3 (and the carrier error) across configurations, one curve per run.
@@ -840,6 +841,14 @@
       updateStatus();
     };
     pick.addEventListener("change", showRun);
+    // a row of the comparison table opens its run (rows name their run folder)
+    compareTable.querySelectorAll("tbody tr").forEach((tr, k) => {
+      const folder = String(rows[k].folder || "").split(/[\\/]/).pop();
+      const i = data.runs.findIndex((r) => r.name === folder);
+      if (i < 0) return;
+      tr.classList.add("cdpr-clickable");
+      tr.addEventListener("click", () => { pick.value = String(i); showRun(); pick.scrollIntoView({ behavior: "smooth", block: "start" }); });
+    });
     app.append(yamlHolder);
     showRun();
   }
