@@ -354,9 +354,20 @@
       "energy.input_J": "J", "energy.dissipated_J": "J", "energy.residual_max_J": "J",
     };
     const rows = flatten(s, "", []).filter(([k]) => k !== "actuators").map(([k, v]) => [k, v, units[k] || (k.startsWith("events.") ? "samples" : "")]);
+    const acts = Array.isArray(s.actuators) ? s.actuators : [];
+    wrap.append(placeholderNote(acts.join(" ")) || "");
+    // the three winches usually share one drive train: say it once
+    const sources = acts.length > 1 && acts.every((a) => a === acts[0]) ? [`winches 1-${acts.length}: ${acts[0]}`] : acts.map((a, i) => `winch ${i + 1}: ${a}`);
     wrap.append(el("details", {}, el("summary", {}, "All summary figures"), kvTable(rows),
-      Array.isArray(s.actuators) ? el("div", {}, el("h4", {}, "Drive data sources"), el("ol", { class: "cdpr-sources" }, s.actuators.map((a) => el("li", {}, a)))) : null));
+      sources.length ? el("div", {}, el("h4", {}, "Drive data sources"), el("ul", { class: "cdpr-sources" }, sources.map((a) => el("li", {}, a)))) : null));
     return wrap;
+  }
+
+  // The catalogue marks motor data without a datasheet as PLACEHOLDER; the figures that depend
+  // on them (voltages, currents, energies) are then illustrations, and the page says so.
+  function placeholderNote(text) {
+    if (!/PLACEHOLDER/.test(text || "")) return null;
+    return el("p", { class: "cdpr-note cdpr-caveat" }, "Drive data of this run are PLACEHOLDER figures, not datasheet values (see the sources under All summary figures): every figure that depends on the drives (voltages, currents, energies and, through them, the tracking errors) illustrates the model and predicts no real hardware.");
   }
 
   function cwuSummary(run) {
@@ -372,6 +383,7 @@
       figure("|u| max", s.voltage_max, "V"),
       // jumps are the standard drum's layer changes, expected: not marked as a problem
       figure("events", eventText(s.events), "", eventTotal(s.events) - ((s.events && s.events.jumps) || 0) > 0)));
+    wrap.append(placeholderNote(s.actuator && s.actuator.source) || "");
     if (s.seed_comparison && typeof s.seed_comparison === "object") {
       const rows = Object.entries(s.seed_comparison).map(([k, c]) => [SEED_LABELS[k] || k, fmt(c.seed, 5), fmt(c.reference, 5), pct(c.reference_diff_percent), fmt(c.response, 5), pct(c.response_diff_percent)]);
       wrap.append(el("h3", {}, "Against the seed's published figures"),
