@@ -74,10 +74,11 @@ function loadPlaywright(nodeModules) {
   }
 }
 
-// Addresses in the file text other than XML namespace identifiers (www.w3.org).
-export function foreignAddresses(text) {
-  const found = text.match(/https?:\/\/[^\s"'<>)\\]*/g) ?? [];
-  return found.filter((u) => !/^https?:\/\/www\.w3\.org\//.test(u));
+// Addresses in the file text other than XML namespace identifiers (www.w3.org), also when
+// written with JSON-escaped slashes (https:\/\/...).
+function foreignAddresses(text) {
+  const found = text.match(/https?:(\\?\/){2}[^\s"'<>)]*/g) ?? [];
+  return found.filter((u) => !/^https?:(\\?\/){2}www\.w3\.org\\?\//.test(u));
 }
 
 let failures = 0;

@@ -367,7 +367,10 @@
   // on them (voltages, currents, energies) are then illustrations, and the page says so.
   function placeholderNote(text) {
     if (!/PLACEHOLDER/.test(text || "")) return null;
-    return el("p", { class: "cdpr-note cdpr-caveat" }, "Drive data of this run are PLACEHOLDER figures, not datasheet values (see the sources under All summary figures): every figure that depends on the drives (voltages, currents, energies and, through them, the tracking errors) illustrates the model and predicts no real hardware.");
+    return el("p", { class: "cdpr-note cdpr-caveat" },
+      "Drive data of this run are PLACEHOLDER figures, not datasheet values (see the sources under " +
+      "All summary figures): every figure that depends on the drives (voltages, currents, energies " +
+      "and, through them, the tracking errors) illustrates the model and predicts no real hardware.");
   }
 
   function cwuSummary(run) {
@@ -385,7 +388,11 @@
       figure("events", eventText(s.events), "", eventTotal(s.events) - ((s.events && s.events.jumps) || 0) > 0)));
     wrap.append(placeholderNote(s.actuator && s.actuator.source) || "");
     if (s.seed_comparison && typeof s.seed_comparison === "object") {
-      const rows = Object.entries(s.seed_comparison).map(([k, c]) => [SEED_LABELS[k] || k, fmt(c.seed, 5), fmt(c.reference, 5), pct(c.reference_diff_percent), fmt(c.response, 5), pct(c.response_diff_percent)]);
+      const rows = Object.entries(s.seed_comparison).map(([k, c]) => [
+        SEED_LABELS[k] || k, fmt(c.seed, 5),
+        fmt(c.reference, 5), pct(c.reference_diff_percent),
+        fmt(c.response, 5), pct(c.response_diff_percent),
+      ]);
       wrap.append(el("h3", {}, "Against the seed's published figures"),
         table(["quantity", "published (seed)", "cdprsim reference", "Δ", "cdprsim response", "Δ"], rows, "cdpr-table cdpr-seed"),
         el("p", { class: "cdpr-note" }, "Reference: kinematics of the reference trajectory (CWUSOFT subroutine 1). Response: simulated closed loop. Δ relative to the published value."));
@@ -716,7 +723,9 @@
     ro.observe(canvas);
 
     const ctl = animControls(box, { n: t.length, t, draw }, onTime);
-    box.append(el("p", { class: "cdpr-note cdpr-hint" }, "Drag to orbit, wheel to zoom, double-click to reset. Square: carrier; circle: reference point; the two ropes of one direction are drawn side by side."));
+    box.append(el("p", { class: "cdpr-note cdpr-hint" },
+      "Drag to orbit, wheel to zoom, double-click to reset. Square: carrier; circle: reference " +
+      "point; the two ropes of one direction are drawn side by side."));
     const a = { box, stop() { ctl.stop(); ro.disconnect(); }, seek: ctl.seek };
     anims.push(a);
     return a;
@@ -1093,7 +1102,9 @@
     box.append(el("p", { class: "cdpr-note cdpr-hint" },
       "Left: winch O, pulley B at (a, b) = (" + fmt(a) + ", " + fmt(b) + ") m and the load on the vertical below B, to scale. " +
       "Right: the drum enlarged; the dashed circle is the current winding radius R, A the tangent point of the free rope. " +
-      (two ? "Two-cylinder: con while A is on the concentric half (r = " + fmt(r1 * 1e3) + " mm), smvar on the offset half (r = " + fmt(r2 * 1e3) + " mm); E is the step." : "The red spoke shows the drum's rotation.")));
+      (two ? `Two-cylinder: con while A is on the concentric half (r = ${fmt(r1 * 1e3)} mm), smvar on ` +
+             `the offset half (r = ${fmt(r2 * 1e3)} mm); E is the step.`
+           : "The red spoke shows the drum's rotation.")));
     const an = { box, stop: ctl.stop, seek: ctl.seek };
     anims.push(an);
     return an;
