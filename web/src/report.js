@@ -999,6 +999,18 @@
       ctx.fillStyle = "#0b3d91"; ctx.fillRect(X(a) - lw / 2, Y(y[i]), lw, lh);
       ctx.fillStyle = "#222"; ctx.fillText(`load ${fmt(W.load_mass)} kg`, X(a) + 18, Y(y[i]) + 13);
       ctx.fillText(`y = ${y[i].toFixed(4)} m`, X(a) + 18, Y(y[i]) + 28);
+      // the lift: start and end heights of the reference, as a ruler beside the rope
+      if (yRef) {
+        const y0 = yRef[0], y1 = yRef[yRef.length - 1], xr = X(a) - 34;
+        ctx.strokeStyle = "#8a93a3"; ctx.lineWidth = 1;
+        ctx.beginPath(); ctx.moveTo(xr, Y(y0)); ctx.lineTo(xr, Y(y1)); ctx.stroke();
+        ctx.fillStyle = "#5d6677"; ctx.font = "11px sans-serif";
+        [[y0, "start"], [y1, "end"]].forEach(([yy, name]) => {
+          ctx.beginPath(); ctx.moveTo(xr - 4, Y(yy)); ctx.lineTo(xr + 4, Y(yy)); ctx.stroke();
+          const txt = `${name} ${yy.toFixed(3)} m`;
+          ctx.fillText(txt, xr - 8 - ctx.measureText(txt).width, Y(yy) + 4);
+        });
+      }
       // scale bar 0.1 m
       ctx.strokeStyle = "#222"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(16, h - 14); ctx.lineTo(16 + sc * 0.1, h - 14); ctx.stroke();
       ctx.font = "11px sans-serif"; ctx.fillText("0.1 m", 20 + sc * 0.1, h - 10);
