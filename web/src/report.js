@@ -15,6 +15,7 @@
     left_workspace: "rgba(120, 80, 30, 0.20)",
     singular_jacobian: "rgba(80, 80, 80, 0.20)",
     blow_up: "rgba(0, 0, 0, 0.25)",
+    out_of_range: "rgba(0, 110, 110, 0.22)",   // cwu: the winch ran empty or full
   };
   // CWU phase kinds (summary.phases[].kind): colour for the label, a lighter fill for the bands.
   const PHASE_COLOURS = {
@@ -162,6 +163,18 @@
         x0 = Math.max(x0, b.left); x1 = Math.min(x1, b.left + b.width);
         if (x1 < b.left || x0 > b.left + b.width) continue;
         const w = Math.max(x1 - x0, 2 * devicePixelRatio);   // one-sample events stay visible
+        if (band.strip) {
+          // events over phase shading: a solid strip along the bottom, edges at full height
+          const hS = 9 * devicePixelRatio;
+          ctx.fillStyle = band.strip;
+          ctx.fillRect(x0, b.top + b.height - hS, w, hS);
+          ctx.strokeStyle = band.strip; ctx.lineWidth = devicePixelRatio;
+          ctx.setLineDash([3 * devicePixelRatio, 3 * devicePixelRatio]);
+          ctx.beginPath(); ctx.moveTo(x0, b.top); ctx.lineTo(x0, b.top + b.height);
+          ctx.moveTo(x0 + w, b.top); ctx.lineTo(x0 + w, b.top + b.height); ctx.stroke();
+          ctx.setLineDash([]);
+          continue;
+        }
         ctx.fillStyle = band.fill;
         ctx.fillRect(x0, b.top, w, b.height);
         if (band.label) {
@@ -266,11 +279,14 @@
   });
   function observe(list) { for (const u of list) resizer.observe(u._cdprBox.querySelector(".cdpr-plot-body")); }
 
-  function eventBands(run) {
-    return run.events.map((e) => ({
-      t0: e.t_start, t1: e.t_end, fill: EVENT_COLOURS[e.kind] || "rgba(120,120,120,0.2)",
-    }));
+  // asStrip: draw as a strip (on CWU charts, whose background already shows the phases)
+  function eventBands(run, asStrip) {
+    return run.events.map((e) => {
+      const fill = EVENT_COLOURS[e.kind] || "rgba(120,120,120,0.2)";
+      return { t0: e.t_start, t1: e.t_end, fill, strip: asStrip ? opaque(fill) : null };
+    });
   }
+  const opaque = (rgba) => rgba.replace(/,\s*[\d.]+\)$/, ", 0.85)");
 
   function phaseList(run) {
     const ph = run.summary.phases;
@@ -880,7 +896,7 @@
     app.append(statusNotice(run) || "");
     app.append(cwuSummary(run));
     const t = col(run, "t[s]");
-    const bands = phaseBands(run).concat(eventBands(run));
+    const bands = phaseBands(run).concat(eventBands(run, true));
     app.append(el("h2", {}, "Winch animation"));
     let list = [];
     const anim = winchView(app, run, (time) => list.forEach((u) => u._cdprMark(time)));
