@@ -81,6 +81,13 @@ function foreignAddresses(text) {
   return found.filter((u) => !/^https?:(\\?\/){2}www\.w3\.org\\?\//.test(u));
 }
 
+// Screenshot name: the folder and the file name, since the cli writes every report as
+// RESULTS/report.html (cmp/report.html -> cmp_report-compare.png).
+function shotName(file) {
+  const abs = path.resolve(file);
+  return `${path.basename(path.dirname(abs))}_${path.basename(abs, ".html")}`;
+}
+
 let failures = 0;
 function check(file, name, ok, detail) {
   if (!ok) failures++;
@@ -119,7 +126,7 @@ async function testFile(browser, file, opts) {
     if (!check(file, "window.cdprReport.ready", rep && rep.ready === true,
                rep ? "error: " + rep.error : `not set within ${opts.timeout} ms`)) {
       mkdirSync(opts.screenshots, { recursive: true });
-      await page.screenshot({ path: path.join(opts.screenshots, `${path.basename(file, ".html")}-failed.png`), fullPage: true });
+      await page.screenshot({ path: path.join(opts.screenshots, `${shotName(file)}-failed.png`), fullPage: true });
       return;
     }
     const kind = rep.kind;
@@ -162,7 +169,7 @@ async function testFile(browser, file, opts) {
       check(file, `event ${ev} listed`, n > 0, `${n} .cdpr-event[data-kind=${ev}]`);
     }
     mkdirSync(opts.screenshots, { recursive: true });
-    const shot = path.join(opts.screenshots, `${path.basename(file, ".html")}-${kind}.png`);
+    const shot = path.join(opts.screenshots, `${shotName(file)}-${kind}.png`);
     await page.screenshot({ path: shot, fullPage: true });
     console.log(`     screenshot ${shot}`);
   } catch (e) {
