@@ -15,6 +15,7 @@
     left_workspace: "rgba(120, 80, 30, 0.20)",
     singular_jacobian: "rgba(80, 80, 80, 0.20)",
     blow_up: "rgba(0, 0, 0, 0.25)",
+    out_of_range: "rgba(0, 110, 110, 0.22)",   // cwu: the winch ran empty or full
   };
   // CWU phase kinds (summary.phases[].kind): colour for the label, a lighter fill for the bands.
   const PHASE_COLOURS = {
@@ -162,6 +163,18 @@
         x0 = Math.max(x0, b.left); x1 = Math.min(x1, b.left + b.width);
         if (x1 < b.left || x0 > b.left + b.width) continue;
         const w = Math.max(x1 - x0, 2 * devicePixelRatio);   // one-sample events stay visible
+        if (band.strip) {
+          // events over phase shading: a solid strip along the bottom, edges at full height
+          const hS = 9 * devicePixelRatio;
+          ctx.fillStyle = band.strip;
+          ctx.fillRect(x0, b.top + b.height - hS, w, hS);
+          ctx.strokeStyle = band.strip; ctx.lineWidth = devicePixelRatio;
+          ctx.setLineDash([3 * devicePixelRatio, 3 * devicePixelRatio]);
+          ctx.beginPath(); ctx.moveTo(x0, b.top); ctx.lineTo(x0, b.top + b.height);
+          ctx.moveTo(x0 + w, b.top); ctx.lineTo(x0 + w, b.top + b.height); ctx.stroke();
+          ctx.setLineDash([]);
+          continue;
+        }
         ctx.fillStyle = band.fill;
         ctx.fillRect(x0, b.top, w, b.height);
         if (band.label) {
@@ -266,11 +279,14 @@
   });
   function observe(list) { for (const u of list) resizer.observe(u._cdprBox.querySelector(".cdpr-plot-body")); }
 
-  function eventBands(run) {
-    return run.events.map((e) => ({
-      t0: e.t_start, t1: e.t_end, fill: EVENT_COLOURS[e.kind] || "rgba(120,120,120,0.2)",
-    }));
+  // asStrip: draw as a strip (on CWU charts, whose background already shows the phases)
+  function eventBands(run, asStrip) {
+    return run.events.map((e) => {
+      const fill = EVENT_COLOURS[e.kind] || "rgba(120,120,120,0.2)";
+      return { t0: e.t_start, t1: e.t_end, fill, strip: asStrip ? opaque(fill) : null };
+    });
   }
+  const opaque = (rgba) => rgba.replace(/,\s*[\d.]+\)$/, ", 0.85)");
 
   function phaseList(run) {
     const ph = run.summary.phases;
@@ -354,9 +370,23 @@
       "energy.input_J": "J", "energy.dissipated_J": "J", "energy.residual_max_J": "J",
     };
     const rows = flatten(s, "", []).filter(([k]) => k !== "actuators").map(([k, v]) => [k, v, units[k] || (k.startsWith("events.") ? "samples" : "")]);
+    const acts = Array.isArray(s.actuators) ? s.actuators : [];
+    wrap.append(placeholderNote(acts.join(" ")) || "");
+    // the three winches usually share one drive train: say it once
+    const sources = acts.length > 1 && acts.every((a) => a === acts[0]) ? [`winches 1-${acts.length}: ${acts[0]}`] : acts.map((a, i) => `winch ${i + 1}: ${a}`);
     wrap.append(el("details", {}, el("summary", {}, "All summary figures"), kvTable(rows),
-      Array.isArray(s.actuators) ? el("div", {}, el("h4", {}, "Drive data sources"), el("ol", { class: "cdpr-sources" }, s.actuators.map((a) => el("li", {}, a)))) : null));
+      sources.length ? el("div", {}, el("h4", {}, "Drive data sources"), el("ul", { class: "cdpr-sources" }, sources.map((a) => el("li", {}, a)))) : null));
     return wrap;
+  }
+
+  // The catalogue marks motor data without a datasheet as PLACEHOLDER; the figures that depend
+  // on them (voltages, currents, energies) are then illustrations, and the page says so.
+  function placeholderNote(text) {
+    if (!/PLACEHOLDER/.test(text || "")) return null;
+    return el("p", { class: "cdpr-note cdpr-caveat" },
+      "Drive data of this run are PLACEHOLDER figures, not datasheet values (see the sources under " +
+      "All summary figures): every figure that depends on the drives (voltages, currents, energies " +
+      "and, through them, the tracking errors) illustrates the model and predicts no real hardware.");
   }
 
   function cwuSummary(run) {
@@ -372,8 +402,13 @@
       figure("|u| max", s.voltage_max, "V"),
       // jumps are the standard drum's layer changes, expected: not marked as a problem
       figure("events", eventText(s.events), "", eventTotal(s.events) - ((s.events && s.events.jumps) || 0) > 0)));
+    wrap.append(placeholderNote(s.actuator && s.actuator.source) || "");
     if (s.seed_comparison && typeof s.seed_comparison === "object") {
-      const rows = Object.entries(s.seed_comparison).map(([k, c]) => [SEED_LABELS[k] || k, fmt(c.seed, 5), fmt(c.reference, 5), pct(c.reference_diff_percent), fmt(c.response, 5), pct(c.response_diff_percent)]);
+      const rows = Object.entries(s.seed_comparison).map(([k, c]) => [
+        SEED_LABELS[k] || k, fmt(c.seed, 5),
+        fmt(c.reference, 5), pct(c.reference_diff_percent),
+        fmt(c.response, 5), pct(c.response_diff_percent),
+      ]);
       wrap.append(el("h3", {}, "Against the seed's published figures"),
         table(["quantity", "published (seed)", "cdprsim reference", "Δ", "cdprsim response", "Δ"], rows, "cdpr-table cdpr-seed"),
         el("p", { class: "cdpr-note" }, "Reference: kinematics of the reference trajectory (CWUSOFT subroutine 1). Response: simulated closed loop. Δ relative to the published value."));
@@ -704,7 +739,9 @@
     ro.observe(canvas);
 
     const ctl = animControls(box, { n: t.length, t, draw }, onTime);
-    box.append(el("p", { class: "cdpr-note cdpr-hint" }, "Drag to orbit, wheel to zoom, double-click to reset. Square: carrier; circle: reference point; the two ropes of one direction are drawn side by side."));
+    box.append(el("p", { class: "cdpr-note cdpr-hint" },
+      "Drag to orbit, wheel to zoom, double-click to reset. Square: carrier; circle: reference " +
+      "point; the two ropes of one direction are drawn side by side."));
     const a = { box, stop() { ctl.stop(); ro.disconnect(); }, seek: ctl.seek };
     anims.push(a);
     return a;
@@ -781,7 +818,8 @@
         el("span", { class: r.tension_min < 0 ? "cdpr-badval" : "" }, fmt(r.tension_min)), fmt(r.tension_max),
         el("span", { class: eventTotal(r.events) ? "cdpr-badval" : "" }, eventText(r.events)),
       ]), "cdpr-table cdpr-compare"));
-    sec.append(el("p", { class: "cdpr-note" }, "Bold: the smallest carrier error among the exact-map runs. Red: a negative tension (slack) or flagged samples."));
+    sec.append(el("p", { class: "cdpr-note" }, "Bold: the smallest carrier error among the exact-map runs. Red: a negative tension (slack) or flagged samples. Click a row to show that run in detail below."));
+    const compareTable = sec.querySelector(".cdpr-compare");
     app.append(sec);
 
     // Overlays of q1..q3 (and the carrier error) across configurations, one curve per run.
@@ -840,6 +878,14 @@
       updateStatus();
     };
     pick.addEventListener("change", showRun);
+    // a row of the comparison table opens its run (rows name their run folder)
+    compareTable.querySelectorAll("tbody tr").forEach((tr, k) => {
+      const folder = String(rows[k].folder || "").split(/[\\/]/).pop();
+      const i = data.runs.findIndex((r) => r.name === folder);
+      if (i < 0) return;
+      tr.classList.add("cdpr-clickable");
+      tr.addEventListener("click", () => { pick.value = String(i); showRun(); pick.scrollIntoView({ behavior: "smooth", block: "start" }); });
+    });
     app.append(yamlHolder);
     showRun();
   }
@@ -850,7 +896,7 @@
     app.append(statusNotice(run) || "");
     app.append(cwuSummary(run));
     const t = col(run, "t[s]");
-    const bands = phaseBands(run).concat(eventBands(run));
+    const bands = phaseBands(run).concat(eventBands(run, true));
     app.append(el("h2", {}, "Winch animation"));
     let list = [];
     const anim = winchView(app, run, (time) => list.forEach((u) => u._cdprMark(time)));
@@ -969,6 +1015,18 @@
       ctx.fillStyle = "#0b3d91"; ctx.fillRect(X(a) - lw / 2, Y(y[i]), lw, lh);
       ctx.fillStyle = "#222"; ctx.fillText(`load ${fmt(W.load_mass)} kg`, X(a) + 18, Y(y[i]) + 13);
       ctx.fillText(`y = ${y[i].toFixed(4)} m`, X(a) + 18, Y(y[i]) + 28);
+      // the lift: start and end heights of the reference, as a ruler beside the rope
+      if (yRef) {
+        const y0 = yRef[0], y1 = yRef[yRef.length - 1], xr = X(a) - 34;
+        ctx.strokeStyle = "#8a93a3"; ctx.lineWidth = 1;
+        ctx.beginPath(); ctx.moveTo(xr, Y(y0)); ctx.lineTo(xr, Y(y1)); ctx.stroke();
+        ctx.fillStyle = "#5d6677"; ctx.font = "11px sans-serif";
+        [[y0, "start"], [y1, "end"]].forEach(([yy, name]) => {
+          ctx.beginPath(); ctx.moveTo(xr - 4, Y(yy)); ctx.lineTo(xr + 4, Y(yy)); ctx.stroke();
+          const txt = `${name} ${yy.toFixed(3)} m`;
+          ctx.fillText(txt, xr - 8 - ctx.measureText(txt).width, Y(yy) + 4);
+        });
+      }
       // scale bar 0.1 m
       ctx.strokeStyle = "#222"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(16, h - 14); ctx.lineTo(16 + sc * 0.1, h - 14); ctx.stroke();
       ctx.font = "11px sans-serif"; ctx.fillText("0.1 m", 20 + sc * 0.1, h - 10);
@@ -1072,7 +1130,9 @@
     box.append(el("p", { class: "cdpr-note cdpr-hint" },
       "Left: winch O, pulley B at (a, b) = (" + fmt(a) + ", " + fmt(b) + ") m and the load on the vertical below B, to scale. " +
       "Right: the drum enlarged; the dashed circle is the current winding radius R, A the tangent point of the free rope. " +
-      (two ? "Two-cylinder: con while A is on the concentric half (r = " + fmt(r1 * 1e3) + " mm), smvar on the offset half (r = " + fmt(r2 * 1e3) + " mm); E is the step." : "The red spoke shows the drum's rotation.")));
+      (two ? `Two-cylinder: con while A is on the concentric half (r = ${fmt(r1 * 1e3)} mm), smvar on ` +
+             `the offset half (r = ${fmt(r2 * 1e3)} mm); E is the step.`
+           : "The red spoke shows the drum's rotation.")));
     const an = { box, stop: ctl.stop, seek: ctl.seek };
     anims.push(an);
     return an;
