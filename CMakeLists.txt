@@ -61,6 +61,21 @@ cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_cwu_scenarios.cp
   FILES scenarios/cwu/seed-two-cylinder.yaml scenarios/cwu/standard-drum.yaml
         scenarios/cwu/spiral.yaml scenarios/cwu/multi-row.yaml scenarios/cwu/constant-drum.yaml)
 
+# The HTML report inlines uPlot (from npm, web/node_modules) and its own script and styles; they
+# are embedded here so the binary writes reports anywhere and nothing is fetched later.
+set(CDPR_UPLOT ${PROJECT_SOURCE_DIR}/web/node_modules/uplot)
+foreach(f dist/uPlot.iife.min.js dist/uPlot.min.css LICENSE package.json)
+  if(NOT EXISTS ${CDPR_UPLOT}/${f})
+    message(FATAL_ERROR "web/node_modules/uplot/${f} is missing: the HTML report inlines uPlot "
+      "from web/node_modules. Run `npm ci --prefix web` (or `make deps`) and configure again.")
+  endif()
+endforeach()
+cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
+  NAMESPACE cdpr::internal SYMBOL kWebAssets
+  FILES ${CDPR_UPLOT}/dist/uPlot.iife.min.js ${CDPR_UPLOT}/dist/uPlot.min.css
+        ${CDPR_UPLOT}/LICENSE ${CDPR_UPLOT}/package.json web/src/report.js web/src/report.css
+  NAMES uPlot.iife.min.js uPlot.min.css uplot-LICENSE uplot-package.json report.js report.css)
+
 # cdpr::io: model files (YAML in, YAML/JSON out).
 add_library(cdpr_io
   src/io/strict_yaml.cpp
@@ -71,6 +86,10 @@ add_library(cdpr_io
   src/io/scenario_yaml.cpp
   src/io/cwu_scenario.cpp
   src/io/results.cpp
+  src/io/csv_table.cpp
+  src/io/report.cpp
+  src/io/report_png.cpp
+  ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_cwu_scenarios.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_models.cpp
@@ -84,7 +103,8 @@ target_link_libraries(cdpr_io PUBLIC cdpr_core nlohmann_json::nlohmann_json
 
 # The command-line tool.
 add_executable(cdprsim apps/cdprsim/main.cpp apps/cdprsim/commands.cpp
-  apps/cdprsim/cwu_command.cpp)
+  apps/cdprsim/simulate_command.cpp apps/cdprsim/cwu_command.cpp apps/cdprsim/report_command.cpp
+  apps/cdprsim/demo_command.cpp apps/cdprsim/progress.cpp)
 target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt cdpr_warnings)
 
 if(CDPR_BUILD_TESTS)

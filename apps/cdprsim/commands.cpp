@@ -1,4 +1,4 @@
-// The subcommands: models, show, validate, ik, fk.
+// The subcommands: models, show, validate, ik, fk here; the others in their own files.
 #include "commands.hpp"
 
 #include <algorithm>
@@ -20,7 +20,10 @@
 #include "cdpr/io/results.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cwu_command.hpp"
+#include "demo_command.hpp"
 #include "exit_codes.hpp"
+#include "report_command.hpp"
+#include "simulate_command.hpp"
 
 namespace cdpr::cli {
 namespace {
@@ -247,167 +250,6 @@ int run_fk(const ModelOptions& options, const std::vector<double>& angles,
   return kExitInternal;
 }
 
-// Options of simulate and compare.
-struct RunOptions {
-  std::string scenario;
-  std::string out;
-  std::string mapping;
-  bool strict{false};
-  bool json{false};
-  int repeat{1};
-};
-
-// Sum of a summary's event counts.
-int summary_event_total(const Json& summary) {
-  int n = 0;
-  for (const auto& [name, count] : summary["events"].items()) n += count.get<int>();
-  return n;
-}
-
-// A summary number that may be null (no samples): NaN then.
-double summary_number(const Json& summary, const char* key) {
-  return summary[key].is_null() ? std::numeric_limits<double>::quiet_NaN()
-                                : summary[key].get<double>();
-}
-
-// Loads, checks the reference, runs and writes one scenario. Returns the exit code; *summary
-// receives the run's summary when it ran.
-int run_scenario(io::Scenario scenario, const std::string& mapping, const std::string& out_dir,
-                 Json* summary, int repeat = 1) {
-  if (!mapping.empty()) scenario.settings.mapping = *moment_mapping_from_string(mapping);
-  const RobotModel& model = *scenario.model;
-  const SimulationSettings& s = scenario.settings;
-  const double check_period = s.controller.period > 0 ? s.controller.period : s.output_period;
-  // The check is physical, so it uses the exact map whatever the run's mapping: under the
-  // seed's adapted map the tensions are the map's artefact and are flagged per step instead.
-  if (const auto issue =
-          check_trajectory(model, scenario.drives, MomentMapping::kExact, scenario.trajectory,
-                           scenario.disturbance, check_period, s.duration)) {
-    fmt::print(stderr,
-               "cdprsim: {}: trajectory refused before simulating: at t = {:.4f} s, p = ({:.4f}, "
-               "{:.4f}, {:.4f}) m, {}\n",
-               scenario.file, issue->t, issue->position.x(), issue->position.y(),
-               issue->position.z(), issue->reason);
-    return kExitInfeasible;
-  }
-  SimulationResult result =
-      simulate(model, scenario.drives, scenario.trajectory, scenario.disturbance, s);
-  // --repeat: run the same (deterministic) simulation again and report the median wall time,
-  // so a timing is not that of a cold process
-  std::vector<double> walls{result.wall_time_s};
-  for (int k = 1; k < repeat; ++k) {
-    walls.push_back(
-        simulate(model, scenario.drives, scenario.trajectory, scenario.disturbance, s).wall_time_s);
-  }
-  std::sort(walls.begin(), walls.end());
-  result.wall_time_s = walls[walls.size() / 2];
-  io::write_run(out_dir, scenario, result);
-  *summary = io::summary_json(scenario, result);
-  if (result.status == SimulationStatus::kBlowUp) {
-    fmt::print(stderr,
-               "cdprsim: {}: numerical blow-up at t = {:.6f} s; partial results and repro.yaml "
-               "in {}\n",
-               scenario.file, result.blow_up_time, out_dir);
-    return kExitNumerical;
-  }
-  return kExitOk;
-}
-
-int run_simulate(const RunOptions& options) {
-  io::Scenario scenario = io::load_scenario(options.scenario);
-  const std::string out = options.out.empty() ? "cdprsim-out/" + scenario.name : options.out;
-  Json summary;
-  const int code =
-      run_scenario(std::move(scenario), options.mapping, out, &summary, options.repeat);
-  if (summary.is_null()) return code;
-  if (options.json) {
-    fmt::print("{}\n", summary.dump(2));
-  } else {
-    fmt::print(
-        "{} ({}, {}): carrier error max {:.3e} m, rms {:.3e} m; motor error max {:.3e} rad; "
-        "|u| max {:.2f} V; tension {:.2f}..{:.2f} N\n",
-        summary["scenario"].get<std::string>(), summary["model"].get<std::string>(),
-        summary["moment_mapping"].get<std::string>(), summary["carrier_error_max"].get<double>(),
-        summary["carrier_error_rms"].get<double>(), summary["motor_error_max"].get<double>(),
-        summary["voltage_max"].get<double>(), summary_number(summary, "tension_min"),
-        summary_number(summary, "tension_max"));
-    std::string text;
-    for (const auto& [name, count] : summary["events"].items()) {
-      if (count.get<int>() > 0)
-        text += fmt::format("{}{} {}", text.empty() ? "" : ", ", count.get<int>(), name);
-    }
-    fmt::print("events: {}; {} steps, {:.3f} s wall ({:.0f}x real time)\n",
-               text.empty() ? "none" : text, summary["steps"].get<long>(),
-               summary["wall_time_s"].get<double>(), summary["realtime_factor"].get<double>());
-    fmt::print("results: {}/timeseries.csv, {}/summary.json\n", out, out);
-  }
-  if (code != kExitOk) return code;
-  const int events = summary_event_total(summary);
-  if (options.strict && events > 0) {
-    fmt::print(stderr, "cdprsim simulate: --strict: {} flagged sample(s)\n", events);
-    return kExitEvents;
-  }
-  return kExitOk;
-}
-
-// The seed's sec. 2.3 comparison: CPR-A..D on the same trajectory, disturbance, motors and gains.
-int run_compare(const RunOptions& options) {
-  const std::string out = options.out.empty() ? "cdprsim-compare" : options.out;
-  const std::vector<std::string> configurations = {"cpr-a", "cpr-b", "cpr-c", "cpr-d"};
-  std::vector<std::string> mappings = {"exact", "seed_adapted"};
-  if (!options.mapping.empty()) mappings = {options.mapping};
-  Json rows = Json::array();
-  std::string csv =
-      "configuration,moment_mapping,carrier_error_max[m],carrier_error_rms[m],"
-      "motor_error_max[rad],voltage_max[V],tension_min[N],tension_max[N],events,wall_time_s[s]\n";
-  int worst = kExitOk;
-  int flagged = 0;
-  fmt::print("{:<8} {:<13} {:>14} {:>14} {:>10} {:>11} {:>8}\n", "config", "mapping",
-             "carrier err [m]", "motor err [rad]", "|u| max [V]", "T min [N]", "events");
-  for (const auto& mapping : mappings) {
-    for (const auto& name : configurations) {
-      const std::string dir = out + "/" + name + (mapping == "exact" ? "" : "-" + mapping);
-      Json summary;
-      const int code = run_scenario(io::load_scenario(name), mapping, dir, &summary);
-      worst = std::max(worst, code);
-      if (summary.is_null()) continue;
-      const int events = summary_event_total(summary);
-      flagged += events;
-      const double t_min = summary_number(summary, "tension_min");
-      const double t_max = summary_number(summary, "tension_max");
-      csv += fmt::format(
-          "{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g}\n", name, mapping,
-          summary["carrier_error_max"].get<double>(), summary["carrier_error_rms"].get<double>(),
-          summary["motor_error_max"].get<double>(), summary["voltage_max"].get<double>(), t_min,
-          t_max, events, summary["wall_time_s"].get<double>());
-      fmt::print("{:<8} {:<13} {:>14.3e} {:>14.3e} {:>10.2f} {:>11.2f} {:>8}\n", name, mapping,
-                 summary["carrier_error_max"].get<double>(),
-                 summary["motor_error_max"].get<double>(), summary["voltage_max"].get<double>(),
-                 t_min, events);
-      Json row = {{"configuration", name}, {"folder", dir}};
-      for (const auto& [key, value] : summary.items()) row[key] = value;
-      rows.push_back(row);
-    }
-  }
-  std::filesystem::create_directories(out);
-  {
-    std::ofstream f(out + "/comparison.csv");
-    f << csv;
-    std::ofstream j(out + "/comparison.json");
-    j << Json{{"cdprsim_version", kVersion},
-              {"case",
-               "seed sec. 2.3: p_start [1.6, 1.3, -0.5] -> p_end [1.0, 0.7, -0.2] m, "
-               "trapezoid v_max 0.417 m/s, P_p = [0, 110 sin(4 pi t), 0] N"},
-              {"rows", rows}}
-             .dump(2)
-      << "\n";
-    if (!f || !j) throw io::FileError({{out, 1, 1, "(root)", "cannot write the comparison files"}});
-  }
-  fmt::print("results: {}/comparison.csv, {}/comparison.json, one folder per run\n", out, out);
-  if (worst != kExitOk) return worst;
-  if (options.strict && flagged > 0) return kExitEvents;
-  return kExitOk;
-}
 }  // namespace
 
 std::function<int()> register_commands(CLI::App& app) {
@@ -470,9 +312,14 @@ std::function<int()> register_commands(CLI::App& app) {
   auto* scenarios = app.add_subcommand("scenarios", "List the built-in scenario names");
 
   const CwuCommand cwu = register_cwu_command(app);
+  const ReportCommand report = register_report_command(app);
+  const DemoCommand demo = register_demo_command(app);
 
-  return [&app, state, models, show, validate, ik, fk, simulate, compare, scenarios, cwu]() -> int {
+  return [&app, state, models, show, validate, ik, fk, simulate, compare, scenarios, cwu, report,
+          demo]() -> int {
     if (cwu.command->parsed()) return cwu.run();
+    if (report.command->parsed()) return report.run();
+    if (demo.command->parsed()) return demo.run();
     if (simulate->parsed()) return run_simulate(state->simulate);
     if (compare->parsed()) return run_compare(state->compare);
     if (scenarios->parsed()) {

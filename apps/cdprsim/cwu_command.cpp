@@ -10,28 +10,27 @@
 
 #include "cdpr/io/cwu_scenario.hpp"
 #include "exit_codes.hpp"
+#include "progress.hpp"
 
 namespace cdpr::cli {
-namespace {
-
-struct CwuOptions {
-  std::string scenario;
-  std::string out;
-  std::string form;
-  bool json{false};
-};
+namespace {}  // namespace
 
 int run_cwu(const CwuOptions& options) {
   const io::CwuScenario scenario = io::load_cwu_scenario(options.scenario);
   std::optional<CwuForm> form;
   if (!options.form.empty()) form = parse_cwu_form(options.form);
-  const CwuDynamicsResult result = io::run_cwu_scenario(scenario, form);
+  CwuDynamicsResult result;
+  {
+    Progress progress(1);
+    progress.step(1, "cwu " + scenario.name);
+    result = io::run_cwu_scenario(scenario, form);
+  }
   const std::string out = options.out.empty() ? "cdprsim-out/cwu-" + scenario.name : options.out;
   io::write_cwu_results(out, scenario, result);
   const nlohmann::ordered_json summary = io::cwu_summary_json(scenario, result);
   if (options.json) {
     fmt::print("{}\n", summary.dump(2));
-  } else {
+  } else if (!options.quiet) {
     const CwuDynamicsSummary& s = result.summary;
     const CwuSummary& k = result.reference.summary;
     fmt::print(
@@ -57,8 +56,6 @@ int run_cwu(const CwuOptions& options) {
   }
   return kExitOk;
 }
-
-}  // namespace
 
 CwuCommand register_cwu_command(CLI::App& app) {
   auto options = std::make_shared<CwuOptions>();

@@ -11,10 +11,22 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 namespace cdpr::cli {
+
+struct CwuOptions {
+  std::string scenario;
+  std::string out;
+  std::string form;
+  bool json{false};
+  bool quiet{false};  ///< no summary lines on stdout (demo prints its own)
+};
+
+/// Runs a CWU scenario and writes its result folder; returns the exit code.
+int run_cwu(const CwuOptions& options);
 
 struct CwuCommand {
   CLI::App* command{nullptr};  ///< the `cwu` subcommand (test ->parsed())

@@ -10,6 +10,7 @@ inline constexpr int kExitModelError = 2;  ///< invalid or unreadable model/scen
 inline constexpr int kExitInfeasible = 3;  ///< valid input the robot cannot do (outside the box)
 inline constexpr int kExitNumerical = 4;   ///< a solve that failed (FK unreachable, blow-up)
 inline constexpr int kExitEvents = 5;      ///< --strict and the run flagged events
+inline constexpr int kExitTool = 6;        ///< an external program (gnuplot) missing or failing
 inline constexpr int kExitUsage = 64;      ///< bad command line (as sysexits.h EX_USAGE)
 
 }  // namespace cdpr::cli

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include "cdpr/io/model_io.hpp"
+#include "cdpr/io/report_png.hpp"
 #include "cdpr/version.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -28,6 +29,9 @@ int main(int argc, char** argv) {
   } catch (const cdpr::io::FileError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return kExitModelError;
+  } catch (const cdpr::io::ToolError& e) {
+    fmt::print(stderr, "cdprsim: {}\n", e.what());
+    return kExitTool;
   } catch (const std::exception& e) {
     fmt::print(stderr, "cdprsim: internal error: {}\n", e.what());
     return kExitInternal;

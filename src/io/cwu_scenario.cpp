@@ -350,6 +350,15 @@ std::vector<std::string> builtin_cwu_scenario_names() {
   return names;
 }
 
+std::string_view builtin_cwu_scenario_text(std::string_view name) {
+  for (int i = 0; i < cdpr::internal::kBuiltinCwuScenariosCount; ++i) {
+    if (cdpr::internal::kBuiltinCwuScenarios[i].first == name) {
+      return cdpr::internal::kBuiltinCwuScenarios[i].second;
+    }
+  }
+  return {};
+}
+
 CwuDynamicsResult run_cwu_scenario(const CwuScenario& scenario, std::optional<CwuForm> form) {
   if (!scenario.geometry) throw InvalidArgument("run_cwu_scenario: scenario has no winch");
   CwuDynamicsSettings settings = scenario.settings;
@@ -479,6 +488,11 @@ void write_cwu_results(const std::string& dir, const CwuScenario& scenario,
   if (!json) throw std::runtime_error("cannot write " + json_path);
   json << cwu_summary_json(scenario, result).dump(2) << '\n';
   if (!json) throw std::runtime_error("cannot write " + json_path);
+  // the scenario as loaded, so the folder describes itself (cdprsim report reads it)
+  const std::string yaml_path = (std::filesystem::path(dir) / "scenario.yaml").string();
+  std::ofstream yaml(yaml_path, std::ios::binary);
+  yaml << scenario.text;
+  if (!yaml) throw std::runtime_error("cannot write " + yaml_path);
 }
 
 }  // namespace cdpr::io

@@ -137,6 +137,9 @@ void write_run(const std::string& dir, const Scenario& scenario, const Simulatio
   }
   write_file(dir + "/timeseries.csv", std::string_view(csv.data(), csv.size()));
   write_file(dir + "/summary.json", summary_json(scenario, result).dump(2) + "\n");
+  // the source texts as loaded, so the folder describes itself (cdprsim report reads them)
+  write_file(dir + "/model.yaml", scenario.model_text);
+  write_file(dir + "/scenario.yaml", scenario.text);
   if (result.blow_up_state) {
     const auto& b = *result.blow_up_state;
     std::string repro = fmt::format(

@@ -55,10 +55,15 @@ void read_model(ReadContext& context, const MapReader& root, const std::string& 
   const auto reference = root.string("model", true);
   if (!reference) return;
   try {
-    if (!builtin_model_text(*reference).empty()) {
+    // the text is kept so a result folder carries the model it ran (model.yaml)
+    if (const auto builtin = builtin_model_text(*reference); !builtin.empty()) {
       scenario.model.emplace(load_model(*reference));
+      scenario.model_text = std::string(builtin);
     } else {
-      scenario.model.emplace(load_model_file(resolve_path(base_dir, *reference)));
+      const std::string path = resolve_path(base_dir, *reference);
+      std::string text = read_text_file(path);
+      scenario.model.emplace(parse_model(text, path));
+      scenario.model_text = std::move(text);
     }
   } catch (const FileError& e) {
     for (const auto& d : e.diagnostics()) {
@@ -443,6 +448,15 @@ std::vector<std::string> builtin_scenario_names() {
     names.emplace_back(cdpr::internal::kBuiltinScenarios[i].first);
   }
   return names;
+}
+
+std::string_view builtin_scenario_text(std::string_view name) {
+  for (int i = 0; i < cdpr::internal::kBuiltinScenariosCount; ++i) {
+    if (cdpr::internal::kBuiltinScenarios[i].first == name) {
+      return cdpr::internal::kBuiltinScenarios[i].second;
+    }
+  }
+  return {};
 }
 
 std::string text_hash(std::string_view text) {

@@ -66,6 +66,8 @@ struct CwuScenario {
 
 /// Names of the CWU scenarios embedded in the binary (scenarios/cwu/*.yaml).
 [[nodiscard]] std::vector<std::string> builtin_cwu_scenario_names();
+/// The YAML text of a built-in CWU scenario, or empty if there is none of that name.
+[[nodiscard]] std::string_view builtin_cwu_scenario_text(std::string_view name);
 
 /// Runs the scenario (simulate_cwu), with the form overridden if given.
 [[nodiscard]] CwuDynamicsResult run_cwu_scenario(const CwuScenario& scenario,

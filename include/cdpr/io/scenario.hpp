@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cdpr/dynamics/drive_train.hpp"
@@ -19,8 +20,9 @@ inline constexpr int kScenarioSchemaVersion = 1;
 struct Scenario {
   std::string name;
   std::string description;
-  std::string file;  ///< where it was read from ("builtin:NAME" for embedded ones)
-  std::string text;  ///< the file's text, hashed into run summaries
+  std::string file;        ///< where it was read from ("builtin:NAME" for embedded ones)
+  std::string text;        ///< the file's text, hashed into run summaries
+  std::string model_text;  ///< the model file's text as loaded (built-in or file): model.yaml
   std::optional<RobotModel> model;
   DriveTrains drives{};
   /// One line per winch saying where its drive data come from (catalogue `source` labels).
@@ -40,6 +42,8 @@ struct Scenario {
 
 /// Names of the scenarios embedded in the binary.
 [[nodiscard]] std::vector<std::string> builtin_scenario_names();
+/// The YAML text of a built-in scenario, or empty if there is none of that name.
+[[nodiscard]] std::string_view builtin_scenario_text(std::string_view name);
 
 /// 64-bit FNV-1a of a text, as 16 hex digits (model and scenario hashes in summaries).
 [[nodiscard]] std::string text_hash(std::string_view text);

@@ -1,0 +1,144 @@
+// The `demo` subcommand: the main cases, their reports and an index page.
+#include "demo_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "cdpr/io/report.hpp"
+#include "cwu_command.hpp"
+#include "exit_codes.hpp"
+#include "progress.hpp"
+#include "report_command.hpp"
+#include "simulate_command.hpp"
+
+namespace cdpr::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+struct IndexEntry {
+  std::string href;  ///< relative to the index
+  std::string title;
+  std::string sentence;
+};
+
+std::string html_text(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '&') {
+      out += "&amp;";
+    } else if (c == '<') {
+      out += "&lt;";
+    } else if (c == '>') {
+      out += "&gt;";
+    } else if (c == '"') {
+      out += "&quot;";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string index_html(const std::vector<IndexEntry>& entries) {
+  std::string items;
+  for (const auto& e : entries) {
+    items += fmt::format("<li><a href=\"{}\">{}</a><p>{}</p></li>\n", html_text(e.href),
+                         html_text(e.title), html_text(e.sentence));
+  }
+  return fmt::format(
+      "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+      "<title>cdprsim demo</title>\n<style>\n"
+      "body {{ font-family: sans-serif; max-width: 48em; margin: 2em auto; padding: 0 1em; "
+      "line-height: 1.4; color: #222; }}\n"
+      "li {{ margin-bottom: 1em; }} li p {{ margin: 0.2em 0 0; color: #444; }}\n"
+      "a {{ font-weight: bold; }}\n</style>\n</head><body>\n<h1>cdprsim demo</h1>\n"
+      "<p>Reports of the main cases, written by <code>cdprsim demo</code>. Each opens offline; "
+      "the result folders next to them hold the CSV and JSON files.</p>\n<ul>\n{}</ul>\n"
+      "</body></html>\n",
+      items);
+}
+
+double number_or_nan(const Json& row, const char* key) {
+  const auto it = row.find(key);
+  return it != row.end() && it->is_number() ? it->get<double>() : std::nan("");
+}
+
+int run_demo(const std::string& out) {
+  const std::string compare_dir = (fs::path(out) / "compare").string();
+  const std::string cwu_dir = (fs::path(out) / "cwu-seed-two-cylinder").string();
+  const std::string single_dir = (fs::path(compare_dir) / "cpr-a").string();
+
+  RunOptions compare;
+  compare.out = compare_dir;
+  compare.quiet = true;
+  Json comparison;
+  int worst = run_compare(compare, &comparison);
+
+  CwuOptions cwu;
+  cwu.scenario = "seed-two-cylinder";
+  cwu.out = cwu_dir;
+  cwu.quiet = true;
+  worst = std::max(worst, run_cwu(cwu));
+
+  std::vector<IndexEntry> entries;
+  {
+    Progress progress(3);
+    progress.step(1, "report compare");
+    ReportOptions report;
+    report.dir = compare_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(), "CPR-A..D comparison",
+         "The seed's sec. 2.3 case (p_start to p_end with a 110 N sinusoidal wind) on the four "
+         "configurations, in the exact and the seed's adapted moment map: the six panels of "
+         "Figs. 14-17 per run, the motor angles overlaid, and the comparison table."});
+    progress.step(2, "report cwu seed-two-cylinder");
+    report.dir = cwu_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(),
+         "CWU seed case (two-cylinder winch)",
+         "The seed's CWUSOFT case (sec. 3.6): a 0.064 kg load lifted 0.48 m by a two-cylinder "
+         "winch; Figs. 24-29 quantities, the winding phases and the animated winch."});
+    progress.step(3, "report cpr-a");
+    report.dir = single_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(), "CPR-A, one run",
+         "The CPR-A run of the comparison on its own (exact map): carrier position, motor "
+         "angles, rope forces, deviations and control signals, and the 3-D carrier view."});
+  }
+  const std::string index = (fs::path(out) / "index.html").string();
+  io::write_text_file(index, index_html(entries));
+
+  fmt::print("{:<8} {:<13} {:>18} {:>15} {:>15}\n", "config", "mapping", "max carrier [mm]",
+             "max |u| [V]", "min T [N]");
+  for (const auto& row : comparison.value("rows", Json::array())) {
+    fmt::print("{:<8} {:<13} {:>18.3f} {:>15.2f} {:>15.2f}\n",
+               row.value("configuration", std::string("?")),
+               row.value("moment_mapping", std::string("?")),
+               1e3 * number_or_nan(row, "carrier_error_max"), number_or_nan(row, "voltage_max"),
+               number_or_nan(row, "tension_min"));
+  }
+  for (const auto& e : entries) fmt::print("report: {}\n", (fs::path(out) / e.href).string());
+  fmt::print("open: {}\n", fs::absolute(index).lexically_normal().string());
+  return worst;
+}
+
+}  // namespace
+
+DemoCommand register_demo_command(CLI::App& app) {
+  auto out = std::make_shared<std::string>("cdprsim-demo");
+  CLI::App* demo = app.add_subcommand(
+      "demo", "Run the CPR-A..D comparison and the CWU seed case; write their HTML reports");
+  demo->add_option("--out", *out, "Output folder (default cdprsim-demo)");
+  return DemoCommand{demo, [out]() { return run_demo(*out); }};
+}
+
+}  // namespace cdpr::cli

@@ -1,0 +1,48 @@
+// The `report` subcommand: a result folder to one HTML file (and PNGs).
+#include "report_command.hpp"
+
+#include <filesystem>
+#include <memory>
+
+#include <fmt/core.h>
+
+#include "cdpr/io/report_png.hpp"
+#include "exit_codes.hpp"
+
+namespace cdpr::cli {
+
+std::string write_report(const ReportOptions& options) {
+  const nlohmann::ordered_json data = io::report_data(options.dir, {options.max_samples});
+  const std::string out = options.out.empty()
+                              ? (std::filesystem::path(options.dir) / "report.html").string()
+                              : options.out;
+  io::write_text_file(out, io::report_html(data));
+  if (!options.png.empty()) {
+    for (const auto& file : io::write_report_pngs(data, options.png)) {
+      fmt::print("{}\n", file);
+    }
+  }
+  return out;
+}
+
+ReportCommand register_report_command(CLI::App& app) {
+  auto options = std::make_shared<ReportOptions>();
+  CLI::App* report = app.add_subcommand(
+      "report", "Write a self-contained HTML report of a simulate, compare or cwu result folder");
+  report->add_option("DIR", options->dir, "Result folder (simulate, compare or cwu --out)")
+      ->required();
+  report->add_option("-o,--out", options->out, "HTML file to write (default DIR/report.html)");
+  report
+      ->add_option("--max-samples", options->max_samples,
+                   "Keep at most about N samples per run (every n-th row, and the last)")
+      ->check(CLI::Range(2, 10000000));
+  report->add_option("--png", options->png,
+                     "Also draw the panels as PNG files into this folder (needs gnuplot)");
+  return ReportCommand{report, [options]() {
+                         const std::string out = write_report(*options);
+                         fmt::print("{}\n", out);
+                         return kExitOk;
+                       }};
+}
+
+}  // namespace cdpr::cli

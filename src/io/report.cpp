@@ -1,0 +1,479 @@
+// A result folder read back into the report's DATA JSON, and the self-contained HTML file.
+#include "cdpr/io/report.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "cdpr/io/csv_table.hpp"
+#include "cdpr/io/cwu_scenario.hpp"
+#include "cdpr/io/model_io.hpp"
+#include "cdpr/io/scenario.hpp"
+#include "cdpr/version.hpp"
+
+namespace cdpr::internal {
+extern const std::pair<std::string_view, std::string_view> kWebAssets[];
+extern const int kWebAssetsCount;
+}  // namespace cdpr::internal
+
+namespace cdpr::io {
+namespace {
+
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+std::string_view web_asset(std::string_view name) {
+  for (int i = 0; i < internal::kWebAssetsCount; ++i) {
+    if (internal::kWebAssets[i].first == name) return internal::kWebAssets[i].second;
+  }
+  return {};
+}
+
+std::string path_in(const std::string& dir, const char* file) {
+  return (fs::path(dir) / file).string();
+}
+
+// Line and column (1-based) of a byte offset, for JSON parse errors.
+std::pair<int, int> line_column(std::string_view text, std::size_t offset) {
+  int line = 1, column = 1;
+  for (std::size_t k = 0; k < std::min(offset, text.size()); ++k) {
+    if (text[k] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+Json read_json_object(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw FileError({{path, 1, 1, "(root)", "missing file"}});
+  const std::string text = read_text_file(path);
+  Json value;
+  try {
+    value = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    const auto [line, column] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
+    throw FileError({{path, line, column, "(root)", "malformed JSON: " + std::string(e.what())}});
+  }
+  if (!value.is_object()) throw FileError({{path, 1, 1, "(root)", "expected a JSON object"}});
+  return value;
+}
+
+std::string string_or(const Json& object, const char* key, std::string fallback = "") {
+  const auto it = object.find(key);
+  return it != object.end() && it->is_string() ? it->get<std::string>() : fallback;
+}
+
+// 7 significant digits (the contract); JSON has no NaN, so non-finite values become null.
+Json number7(double x) {
+  if (!std::isfinite(x)) return Json(nullptr);
+  char buffer[32];
+  const auto [end, ec] =
+      std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, 7);
+  double rounded = x;
+  if (ec == std::errc()) std::from_chars(buffer, end, rounded);
+  return Json(rounded);
+}
+
+// The six simulate event columns, and for other CSVs any unit-less 0/1 column.
+bool is_event_column(const CsvColumn& column) {
+  static const std::set<std::string> kKnown = {"slack_rope",         "voltage_saturation",
+                                               "current_saturation", "left_workspace",
+                                               "singular_jacobian",  "blow_up"};
+  if (column.text) return false;
+  if (kKnown.count(column.name) > 0) return true;
+  if (column.name.find('[') != std::string::npos || column.values.empty()) return false;
+  return std::all_of(column.values.begin(), column.values.end(),
+                     [](double v) { return v == 0.0 || v == 1.0; });
+}
+
+// Consecutive flagged rows of each event column as intervals, in time order (full series).
+Json event_intervals(const CsvTable& table, const std::vector<double>& t) {
+  struct Interval {
+    std::string kind;
+    double t_start, t_end;
+    int samples;
+    std::size_t order;
+  };
+  std::vector<Interval> intervals;
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    const CsvColumn& column = table.columns[c];
+    if (!is_event_column(column)) continue;
+    std::size_t k = 0;
+    while (k < column.values.size()) {
+      if (column.values[k] == 0.0) {
+        ++k;
+        continue;
+      }
+      const std::size_t first = k;
+      while (k < column.values.size() && column.values[k] != 0.0) ++k;
+      intervals.push_back({column.name, t[first], t[k - 1], static_cast<int>(k - first), c});
+    }
+  }
+  std::stable_sort(intervals.begin(), intervals.end(), [](const Interval& a, const Interval& b) {
+    return a.t_start != b.t_start ? a.t_start < b.t_start : a.order < b.order;
+  });
+  Json out = Json::array();
+  for (const auto& i : intervals) {
+    out.push_back({{"kind", i.kind},
+                   {"t_start", number7(i.t_start)},
+                   {"t_end", number7(i.t_end)},
+                   {"samples", i.samples}});
+  }
+  return out;
+}
+
+// A YAML node as JSON: plain scalars that read as numbers or booleans become those.
+Json yaml_to_json(const YAML::Node& node) {
+  if (node.IsMap()) {
+    Json out = Json::object();
+    for (const auto& kv : node) out[kv.first.Scalar()] = yaml_to_json(kv.second);
+    return out;
+  }
+  if (node.IsSequence()) {
+    Json out = Json::array();
+    for (const auto& item : node) out.push_back(yaml_to_json(item));
+    return out;
+  }
+  if (!node.IsScalar()) return Json(nullptr);
+  const std::string& s = node.Scalar();
+  if (node.Tag() == "!") return Json(s);  // quoted: a string even if it looks like a number
+  if (s == "true") return Json(true);
+  if (s == "false") return Json(false);
+  if (s == "null" || s == "~") return Json(nullptr);
+  long long integer = 0;
+  if (auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), integer);
+      ec == std::errc() && end == s.data() + s.size()) {
+    return Json(integer);
+  }
+  double number = 0.0;
+  if (auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), number);
+      ec == std::errc() && end == s.data() + s.size()) {
+    return Json(number);
+  }
+  return Json(s);
+}
+
+YAML::Node load_yaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw FileError(
+        {{file, e.mark.line + 1, e.mark.column + 1, "(root)", "malformed YAML: " + e.msg}});
+  }
+}
+
+// A source text kept next to summary.json, else the built-in named there.
+struct SourceText {
+  std::string text;
+  std::string file;  ///< where it came from, for diagnostics
+};
+
+SourceText source_text(const std::string& dir, const char* file_name, std::string_view builtin_name,
+                       std::string_view builtin_text, const char* what) {
+  const std::string path = path_in(dir, file_name);
+  std::error_code ec;
+  if (fs::exists(path, ec)) return {read_text_file(path), path};
+  if (!builtin_text.empty())
+    return {std::string(builtin_text), "builtin:" + std::string(builtin_name)};
+  throw FileError({{path, 1, 1, "(root)",
+                    fmt::format("missing, and summary.json names no built-in {} ('{}') to fall "
+                                "back to; re-run the case with this cdprsim to write it",
+                                what, builtin_name)}});
+}
+
+std::string strip_builtin(const std::string& file) {
+  return file.rfind("builtin:", 0) == 0 ? file.substr(8) : "";
+}
+
+Json geometry_json(const RobotModel& model) {
+  const auto& spec = model.spec();
+  Json anchors = Json::array();
+  for (const auto& a : model.anchors()) {
+    anchors.push_back({{"name", a.name}, {"p", {a.p_W.x(), a.p_W.y(), a.p_W.z()}}});
+  }
+  Json segments = Json::array();
+  for (const auto& run : spec.runs) {
+    std::set<int> seen;  // a doubled rope lists a segment twice: draw it once per run
+    for (const int j : run.segments) {
+      if (!seen.insert(j).second) continue;
+      const Segment& s = spec.segments[static_cast<std::size_t>(j)];
+      segments.push_back({{"name", s.name},
+                          {"anchor", s.anchor},
+                          {"attachment", {s.p_AC.x(), s.p_AC.y(), s.p_AC.z()}},
+                          {"run", run.name},
+                          {"tension_column", "T_" + run.name + "[N]"}});
+    }
+  }
+  return {{"box", {{"d", model.box().d}, {"s", model.box().s}, {"v", model.box().v}}},
+          {"anchors", anchors},
+          {"segments", segments},
+          {"carrier_columns", {"x[m]", "y[m]", "z[m]"}},
+          {"reference_columns", {"x_ref[m]", "y_ref[m]", "z_ref[m]"}},
+          {"min_tension", spec.min_tension}};
+}
+
+Json winch_json(const std::string& scenario_text, const std::string& file) {
+  const YAML::Node root = load_yaml(scenario_text, file);
+  const YAML::Node winch = root.IsMap() ? root["winch"] : YAML::Node();
+  if (!winch || !winch.IsMap() || !winch["type"] || !winch["type"].IsScalar()) {
+    throw FileError({{file, 1, 1, "winch", "the CWU scenario has no winch block with a type"}});
+  }
+  const YAML::Node load = root["load"];
+  Json mass = nullptr;
+  if (load && load.IsMap() && load["mass"]) mass = yaml_to_json(load["mass"]);
+  return {
+      {"type", winch["type"].Scalar()}, {"parameters", yaml_to_json(winch)}, {"load_mass", mass}};
+}
+
+// One result folder: summary, decimated columns, events, sources, geometry or winch.
+Json run_json(const std::string& dir, ReportKind kind, const ReportOptions& options) {
+  const std::string summary_path = path_in(dir, "summary.json");
+  Json summary = read_json_object(summary_path);
+  const bool cwu = kind == ReportKind::kCwu;
+  const CsvTable table =
+      read_csv_table(path_in(dir, "timeseries.csv"),
+                     cwu ? std::set<std::string>{"phase"} : std::set<std::string>{});
+  const CsvColumn* time = table.find("t[s]");
+  if (time == nullptr || time->text) {
+    throw FileError({{table.file, 1, 1, "(header)", "missing column 't[s]'"}});
+  }
+
+  const std::size_t n = table.rows;
+  const auto max_samples = static_cast<std::size_t>(std::max(2, options.max_samples));
+  std::size_t stride = 1;
+  if (n > max_samples) stride = (n - 1 + max_samples - 2) / (max_samples - 1);
+  std::vector<std::size_t> rows;
+  for (std::size_t k = 0; k < n; k += stride) rows.push_back(k);
+  if (n > 0 && rows.back() != n - 1) rows.push_back(n - 1);
+
+  Json columns = Json::array();
+  Json data = Json::array();
+  Json text_columns = Json::object();
+  for (const CsvColumn& column : table.columns) {
+    if (column.text) {
+      Json cells = Json::array();
+      for (const std::size_t k : rows) cells.push_back(column.texts[k]);
+      text_columns[column.name] = std::move(cells);
+      continue;
+    }
+    if (is_event_column(column)) continue;
+    columns.push_back(column.name);
+    Json values = Json::array();
+    for (const std::size_t k : rows) values.push_back(number7(column.values[k]));
+    data.push_back(std::move(values));
+  }
+
+  Json run;
+  run["name"] = fs::path(dir).lexically_normal().filename().string();
+  if (run["name"].get<std::string>().empty()) {
+    run["name"] = fs::path(dir).lexically_normal().parent_path().filename().string();
+  }
+  run["summary"] = summary;
+  run["columns"] = std::move(columns);
+  run["data"] = std::move(data);
+  run["text_columns"] = std::move(text_columns);
+  run["stride"] = stride;
+  run["events"] = event_intervals(table, time->values);
+  if (cwu) {
+    const std::string name = strip_builtin(string_or(summary, "file"));
+    const SourceText scenario =
+        source_text(dir, "scenario.yaml", name, builtin_cwu_scenario_text(name), "CWU scenario");
+    run["model_yaml"] = "";
+    run["scenario_yaml"] = scenario.text;
+    run["geometry"] = nullptr;
+    run["winch"] = winch_json(scenario.text, scenario.file);
+  } else {
+    const std::string scenario_name = strip_builtin(string_or(summary, "scenario_file"));
+    const std::string model_name = string_or(summary, "model");
+    const SourceText scenario = source_text(dir, "scenario.yaml", scenario_name,
+                                            builtin_scenario_text(scenario_name), "scenario");
+    const SourceText model =
+        source_text(dir, "model.yaml", model_name, builtin_model_text(model_name), "model");
+    run["model_yaml"] = model.text;
+    run["scenario_yaml"] = scenario.text;
+    run["geometry"] = geometry_json(parse_model(model.text, model.file));
+    run["winch"] = nullptr;
+  }
+  return run;
+}
+
+std::string html_escape(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// Inside a <script> block: no "</" may end it early.
+std::string escape_script_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    out += text[k];
+    if (text[k] == '<' && k + 1 < text.size() && text[k + 1] == '/') out += '\\';
+  }
+  return out;
+}
+
+// uPlot's banner comment holds the project's web address; the report must hold none, and its
+// name, version and licence are in the Licences block.
+std::string_view without_banner(std::string_view js) {
+  if (js.rfind("/*!", 0) == 0) {
+    const std::size_t end = js.find("*/");
+    if (end != std::string_view::npos) js.remove_prefix(end + 2);
+    while (!js.empty() && (js.front() == '\n' || js.front() == '\r')) js.remove_prefix(1);
+  }
+  return js;
+}
+
+std::string title_of(ReportKind kind, const Json& runs) {
+  if (kind == ReportKind::kCompare) {
+    return fmt::format("cdprsim compare: {} runs", runs.size());
+  }
+  const Json& s = runs.at(0).at("summary");
+  if (kind == ReportKind::kCwu) {
+    return fmt::format("cdprsim cwu: {} ({} winch)", string_or(s, "scenario", "?"),
+                       string_or(s, "winch_type", "?"));
+  }
+  return fmt::format("cdprsim simulate: {} ({}, {})", string_or(s, "scenario", "?"),
+                     string_or(s, "model", "?"), string_or(s, "moment_mapping", "?"));
+}
+
+}  // namespace
+
+std::string_view to_string(ReportKind kind) noexcept {
+  switch (kind) {
+    case ReportKind::kSimulate:
+      return "simulate";
+    case ReportKind::kCompare:
+      return "compare";
+    case ReportKind::kCwu:
+      return "cwu";
+  }
+  return "simulate";
+}
+
+ReportKind detect_report_kind(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) throw FileError({{dir, 1, 1, "(root)", "no such result folder"}});
+  if (!fs::is_directory(dir, ec)) {
+    throw FileError({{dir, 1, 1, "(root)", "not a folder (give the folder a run wrote)"}});
+  }
+  if (fs::exists(path_in(dir, "comparison.json"), ec)) return ReportKind::kCompare;
+  const std::string summary = path_in(dir, "summary.json");
+  if (!fs::exists(summary, ec)) {
+    throw FileError({{summary, 1, 1, "(root)",
+                      "missing file: not a result folder of simulate, compare or cwu (it holds "
+                      "neither summary.json nor comparison.json)"}});
+  }
+  return read_json_object(summary).contains("winch_type") ? ReportKind::kCwu
+                                                          : ReportKind::kSimulate;
+}
+
+Json report_data(const std::string& dir, const ReportOptions& options) {
+  const ReportKind kind = detect_report_kind(dir);
+  Json comparison = nullptr;
+  Json runs = Json::array();
+  if (kind == ReportKind::kCompare) {
+    const std::string path = path_in(dir, "comparison.json");
+    comparison = read_json_object(path);
+    if (!comparison.contains("rows") || !comparison["rows"].is_array()) {
+      throw FileError({{path, 1, 1, "rows", "expected an array of runs"}});
+    }
+    for (std::size_t k = 0; k < comparison["rows"].size(); ++k) {
+      const Json& row = comparison["rows"][k];
+      const std::string folder = row.is_object() ? string_or(row, "folder") : "";
+      if (folder.empty()) {
+        throw FileError({{path, 1, 1, fmt::format("rows[{}].folder", k), "missing run folder"}});
+      }
+      // the folder as written may be relative to where compare ran: its name is under DIR
+      runs.push_back(run_json(path_in(dir, fs::path(folder).filename().string().c_str()),
+                              ReportKind::kSimulate, options));
+    }
+  } else {
+    runs.push_back(run_json(dir, kind, options));
+  }
+  Json out;
+  out["format"] = kReportFormat;
+  out["kind"] = to_string(kind);
+  out["title"] = title_of(kind, runs);
+  out["generator"] = std::string("cdprsim ") + kVersion;
+  out["source_folder"] = dir;
+  out["max_samples"] = options.max_samples;
+  out["comparison"] = std::move(comparison);
+  out["runs"] = std::move(runs);
+  return out;
+}
+
+std::string report_licences() {
+  const Json package = Json::parse(web_asset("uplot-package.json"), nullptr, false);
+  const std::string name = package.is_object() ? string_or(package, "name", "uplot") : "uplot";
+  const std::string version = package.is_object() ? string_or(package, "version", "?") : "?";
+  return fmt::format("{} {}\n\n{}", name, version, web_asset("uplot-LICENSE"));
+}
+
+std::string report_html(const Json& data) {
+  const std::string title = string_or(data, "title", "cdprsim report");
+  // invalid UTF-8 (e.g. in a YAML comment) is replaced, not thrown
+  const std::string json = data.dump(-1, ' ', false, Json::error_handler_t::replace);
+  std::string html;
+  html.reserve(json.size() + 200000);
+  html += "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>";
+  html += html_escape(title);
+  html += "</title>\n<style>";
+  html += web_asset("uPlot.min.css");
+  html += "\n";
+  html += web_asset("report.css");
+  html += "</style>\n</head><body>\n<div id=\"cdpr-app\"></div>\n";
+  html += "<script type=\"application/json\" id=\"cdpr-data\">";
+  html += escape_script_text(json);
+  html += "</script>\n<script type=\"text/plain\" id=\"cdpr-licenses\">";
+  html += escape_script_text(report_licences());
+  html += "</script>\n<script>";
+  html += without_banner(web_asset("uPlot.iife.min.js"));
+  html += "</script>\n<script>";
+  html += web_asset("report.js");
+  html += "</script>\n</body></html>\n";
+  return html;
+}
+
+void write_text_file(const std::string& path, std::string_view text) {
+  std::error_code ec;
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  std::ofstream out(path, std::ios::binary);
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  if (!out) throw FileError({{path, 1, 1, "(root)", "cannot write the file"}});
+}
+
+}  // namespace cdpr::io
