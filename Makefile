@@ -20,14 +20,10 @@ build: configure
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# The main job on the built-in defaults: CPR-A statics at the paper's start point, then the
-# paper's CPR-A..D comparison (sec. 2.3) in both moment maps.
+# The main job on the built-in defaults: the paper's CPR-A..D comparison (sec. 2.3) in both moment
+# maps and the CWU seed case, with their HTML reports and cdprsim-demo/index.html linking them.
 demo: build
-	@mkdir -p cdprsim-demo
-	./$(BUILD)/cdprsim ik cpr-a --position 1.6 1.3 -0.5
-	@./$(BUILD)/cdprsim ik cpr-a --position 1.6 1.3 -0.5 --json > cdprsim-demo/ik-cpr-a.json
-	./$(BUILD)/cdprsim compare --out cdprsim-demo/compare
-	@echo "results: $(CURDIR)/cdprsim-demo/ (ik-cpr-a.json; compare/comparison.csv and one folder per run)"
+	./$(BUILD)/cdprsim demo --out cdprsim-demo
 
 bench: deps
 	cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DCDPR_BUILD_BENCHMARKS=ON

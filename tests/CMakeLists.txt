@@ -21,4 +21,8 @@ gtest_discover_tests(cdpr_tests DISCOVERY_TIMEOUT 120)
 add_subdirectory(alloc)
 
 # End-to-end CLI tests: exit codes and messages of the real binary.
+set(CDPR_REPORT_RESULTS ${PROJECT_BINARY_DIR}/report-results)
 add_subdirectory(cli)
+
+# Browser tests of the HTML reports (node + chromium).
+include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)

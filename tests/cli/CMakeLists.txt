@@ -101,3 +101,89 @@ check_run(compare_full --out ${OUT}/compare_full
 # CWU: the seed's CWUSOFT case by built-in name, and a missing file.
 cli_case(cwu_seed_json 0 "\"theta_total\"" cwu seed-two-cylinder --json --out ${CMAKE_CURRENT_BINARY_DIR}/out/cwu_seed)
 cli_case(cwu_missing_file 2 "cannot open the file" cwu ${DATA}/does-not-exist.yaml)
+
+# Reports (docs/report-format.md). The result folders are fixtures shared with the browser tests
+# (tests/report.cmake): REPORTS/simulate, simulate-seed (slack events), compare, cwu.
+set(CHECK_REPORT ${CMAKE_CURRENT_SOURCE_DIR}/check_report.sh)
+set(CHECK_PNG ${CMAKE_CURRENT_SOURCE_DIR}/check_png.sh)
+set(REPORTS ${CDPR_REPORT_RESULTS})
+set(RDATA ${DATA}/report)
+function(report_results name)
+  add_test(NAME cli.report_results_${name} COMMAND $<TARGET_FILE:cdprsim> ${ARGN})
+  set_tests_properties(cli.report_results_${name} PROPERTIES FIXTURES_SETUP report_results_${name})
+endfunction()
+report_results(simulate simulate cpr-a --out ${REPORTS}/simulate)
+report_results(simulate-seed simulate cpr-a --mapping seed_adapted --out ${REPORTS}/simulate-seed)
+report_results(compare compare --out ${REPORTS}/compare)
+report_results(cwu cwu seed-two-cylinder --out ${REPORTS}/cwu)
+# report_case(name results KIND [EVENT]): writes REPORTS/<results>/report.html and checks it
+function(report_case name results kind)
+  add_test(NAME cli.report_${name}
+    COMMAND bash ${CHECK_RUN} --match "report\\.html$" --
+            bash -c "\"$0\" report \"$1\" && bash \"$2\" \"$1/report.html\" $3 $4"
+            $<TARGET_FILE:cdprsim> ${REPORTS}/${results} ${CHECK_REPORT} ${kind} "${ARGN}")
+  set_tests_properties(cli.report_${name} PROPERTIES FIXTURES_REQUIRED report_results_${results}
+                       FIXTURES_SETUP report_html_${results})
+endfunction()
+report_case(simulate simulate simulate)
+report_case(simulate_seed simulate-seed simulate slack_rope)
+report_case(compare compare compare slack_rope)
+report_case(cwu cwu cwu)
+check_run(report_files --out ${OUT}/report_files
+  --exists model.yaml --exists scenario.yaml --contains scenario.yaml "name: paper-cpr-a"
+  --contains model.yaml "name: cpr-a"
+  -- $<TARGET_FILE:cdprsim> simulate cpr-a --out ${OUT}/report_files)
+check_run(report_cwu_files --out ${OUT}/report_cwu_files
+  --contains scenario.yaml "name: seed-two-cylinder"
+  -- $<TARGET_FILE:cdprsim> cwu seed-two-cylinder --out ${OUT}/report_cwu_files)
+# a folder from before model.yaml/scenario.yaml: the built-ins named in summary.json
+add_test(NAME cli.report_old_folder
+  COMMAND bash -c "\"$0\" report \"$1\" -o \"$2\" && bash \"$3\" \"$2\" simulate"
+          $<TARGET_FILE:cdprsim> ${RDATA}/old_folder ${OUT}/report_old_folder.html ${CHECK_REPORT})
+cli_case(report_max_samples 64 "max-samples" report ${RDATA}/old_folder --max-samples 1)
+cli_case(report_missing_folder 2 "nosuch:1:1: \\(root\\): no such result folder" report ${OUT}/nosuch)
+cli_case(report_not_a_result 2 "summary\\.json:1:1: \\(root\\): missing file: not a result folder" report ${DATA})
+cli_case(report_ragged 2 "ragged/timeseries\\.csv:4:1: \\(row\\): ragged row: 3 cells, the header has 49 columns"
+  report ${RDATA}/ragged -o ${OUT}/report_ragged.html)
+cli_case(report_non_numeric 2 "non_numeric/timeseries\\.csv:4:4: z\\[m\\]: expected a number, got 'x1\\.5"
+  report ${RDATA}/non_numeric -o ${OUT}/report_non_numeric.html)
+cli_case(report_bad_json 2 "bad_json/summary\\.json:2:[0-9]+: \\(root\\): malformed JSON"
+  report ${RDATA}/bad_json -o ${OUT}/report_bad_json.html)
+cli_case(report_no_csv 2 "no_csv/timeseries\\.csv:1:1: \\(root\\): cannot open the file"
+  report ${RDATA}/no_csv -o ${OUT}/report_no_csv.html)
+cli_case(report_unknown_model 2 "unknown_model/scenario\\.yaml:1:1: \\(root\\): missing, and summary\\.json names no built-in scenario"
+  report ${RDATA}/unknown_model -o ${OUT}/report_unknown_model.html)
+# --png: the panels through gnuplot; without gnuplot on PATH a distinct exit code (6)
+add_test(NAME cli.report_png_compare
+  COMMAND bash -c "rm -rf \"$2\" && \"$0\" report \"$1\" -o \"$2/report.html\" --png \"$2\" && bash \"$3\" \"$2\" 51 cpr-a-a_position.png cpr-a-seed_adapted-f_control.png overlay-q1.png overlay-q3.png"
+          $<TARGET_FILE:cdprsim> ${REPORTS}/compare ${OUT}/report_png_compare ${CHECK_PNG})
+set_tests_properties(cli.report_png_compare PROPERTIES FIXTURES_REQUIRED report_results_compare)
+add_test(NAME cli.report_png_cwu
+  COMMAND bash -c "rm -rf \"$2\" && \"$0\" report \"$1\" -o \"$2/report.html\" --png \"$2\" && bash \"$3\" \"$2\" 12 fig24a_load_position.png fig29b_load_torque.png"
+          $<TARGET_FILE:cdprsim> ${REPORTS}/cwu ${OUT}/report_png_cwu ${CHECK_PNG})
+set_tests_properties(cli.report_png_cwu PROPERTIES FIXTURES_REQUIRED report_results_cwu)
+add_test(NAME cli.report_png_no_gnuplot
+  COMMAND bash ${EXPECT} 6 "gnuplot is not on PATH" env PATH=/nonexistent
+          $<TARGET_FILE:cdprsim> report ${RDATA}/old_folder -o ${OUT}/report_png_no_gnuplot.html
+          --png ${OUT}/report_png_no_gnuplot)
+
+# demo: the comparison, the CWU seed case, their reports and an index linking them
+check_run(demo --out ${OUT}/demo
+  --match "^cpr-a +exact +[0-9.]+ +[0-9.]+ +[0-9.-]+$"
+  --match "^open: /.*/demo/index\\.html$"
+  --exists compare/report.html --exists cwu-seed-two-cylinder/report.html
+  --exists compare/cpr-a/report.html
+  --contains index.html "href=\"compare/report.html\""
+  --contains index.html "href=\"cwu-seed-two-cylinder/report.html\""
+  --contains index.html "href=\"compare/cpr-a/report.html\""
+  -- $<TARGET_FILE:cdprsim> demo --out ${OUT}/demo)
+# progress goes to a terminal only: piped stderr holds none; under script(1) it shows
+check_run(progress_piped --out ${OUT}/progress_piped --no-match "\\[[0-9]+/[0-9]+\\]"
+  -- $<TARGET_FILE:cdprsim> compare --mapping exact --out ${OUT}/progress_piped)
+find_program(SCRIPT_PROGRAM script)
+if(SCRIPT_PROGRAM)
+  add_test(NAME cli.progress_tty
+    COMMAND bash ${EXPECT} 0 "\\[4/4\\] cpr-d \\(exact\\)" ${SCRIPT_PROGRAM} -qec
+            "$<TARGET_FILE:cdprsim> compare --mapping exact --out ${OUT}/progress_tty >/dev/null"
+            /dev/null)
+endif()

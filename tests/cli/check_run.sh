@@ -8,6 +8,8 @@
 #   --out DIR                 the folder CMD writes; removed before the run (must contain /out/)
 #   --code N                  expected exit code (default 0)
 #   --match REGEX             the output matches the extended REGEX
+#   --no-match REGEX          the output does not match the extended REGEX
+#   --contains FILE TEXT      FILE holds TEXT (literally)
 #   --exists FILE             FILE exists and is not empty
 #   --header FILE PREFIX      the first line of FILE starts with PREFIX (literally)
 #   --lines FILE N            FILE has exactly N lines
@@ -24,8 +26,8 @@ while [ $# -gt 0 ] && [ "$1" != "--" ]; do
   case $1 in
     --out) out=$2; shift 2 ;;
     --code) code=$2; shift 2 ;;
-    --match | --exists) checks+=("$1" "$2" "" ""); shift 2 ;;
-    --header | --lines | --json-keys) checks+=("$1" "$2" "$3" ""); shift 3 ;;
+    --match | --no-match | --exists) checks+=("$1" "$2" "" ""); shift 2 ;;
+    --header | --lines | --json-keys | --contains) checks+=("$1" "$2" "$3" ""); shift 3 ;;
     --json-eq | --json-gt | --csv-column) checks+=("$1" "$2" "$3" "$4"); shift 4 ;;
     *) echo "check_run.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
@@ -75,6 +77,9 @@ while [ $i -lt ${#checks[@]} ]; do
     --match)
       grep -Eq -- "$a" <<<"$output" || fail "output does not match /$a/"
       continue ;;
+    --no-match)
+      if grep -Eq -- "$a" <<<"$output"; then fail "output matches /$a/"; fi
+      continue ;;
   esac
   if [ ! -s "$file" ]; then
     fail "$file is missing or empty"
@@ -82,6 +87,8 @@ while [ $i -lt ${#checks[@]} ]; do
   fi
   case $kind in
     --exists) ;;
+    --contains)
+      grep -Fq -- "$b" "$file" || fail "$file does not hold '$b'" ;;
     --header)
       first=$(head -n 1 "$file")
       [ "${first#"$b"}" != "$first" ] || fail "$file: header '${first:0:80}...' does not start with '$b'" ;;
