@@ -1,0 +1,148 @@
+// Result CSVs read back and the report's DATA JSON (docs/report-format.md): decimation with the
+// last row kept, events merged on the full series, text columns, the built-in fallback for old
+// folders, the `</` escape, and bad input named with file and line.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <stdlib.h>  // mkdtemp
+
+#include "cdpr/io/csv_table.hpp"
+#include "cdpr/io/model_io.hpp"
+#include "cdpr/io/report.hpp"
+#include "cdpr/io/results.hpp"
+
+namespace cdpr {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+class ReportIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "cdpr-report-XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+  std::string message_of(const std::string& path, const std::set<std::string>& text = {}) const {
+    try {
+      (void)io::read_csv_table(path, text);
+    } catch (const io::FileError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  fs::path dir_;
+};
+
+TEST_F(ReportIo, CsvKeepsNumbersAndTextColumns) {
+  const auto path = write("a.csv", "t[s],phase,x[m]\r\n0,con 1,1.5\n\n0.1,smvar 3,nan\n");
+  const io::CsvTable table = io::read_csv_table(path, {"phase"});
+  ASSERT_EQ(table.rows, 2U);
+  ASSERT_EQ(table.columns.size(), 3U);
+  EXPECT_TRUE(table.columns[1].text);
+  EXPECT_EQ(table.columns[1].texts[1], "smvar 3");
+  EXPECT_DOUBLE_EQ(table.columns[2].values[0], 1.5);
+  EXPECT_TRUE(std::isnan(table.columns[2].values[1]));
+}
+
+TEST_F(ReportIo, CsvErrorsNameFileLineAndColumn) {
+  EXPECT_THAT(message_of(write("r.csv", "t[s],x[m]\n0,1\n0.1\n")),
+              HasSubstr("r.csv:3:1: (row): ragged row: 1 cells, the header has 2 columns"));
+  EXPECT_THAT(message_of(write("n.csv", "t[s],x[m]\n0,1\n0.1,1.5abc\n")),
+              HasSubstr("n.csv:3:2: x[m]: expected a number, got '1.5abc'"));
+  EXPECT_THAT(message_of(write("d.csv", "t[s],t[s]\n")),
+              HasSubstr("d.csv:1:2: (header): duplicate column name 't[s]'"));
+  EXPECT_THAT(message_of(write("e.csv", "\n\n")), HasSubstr("e.csv:1:1: (root): empty CSV file"));
+  EXPECT_THAT(message_of((dir_ / "none.csv").string()), HasSubstr("none.csv:1:1: (root)"));
+}
+
+// A simulate folder of 10 rows, as written before model.yaml/scenario.yaml existed.
+TEST_F(ReportIo, SimulateDataDecimatesAndMergesEvents) {
+  const RobotModel model = io::load_model("cpr-a");
+  const std::string header = io::timeseries_header(model);
+  const int columns = static_cast<int>(std::count(header.begin(), header.end(), ',')) + 1;
+  // slack_rope is the sixth column from the end
+  const int slack = columns - 6;
+  const int flags[10] = {0, 1, 1, 0, 0, 0, 0, 0, 1, 1};
+  std::string csv = header + "\n";
+  for (int r = 0; r < 10; ++r) {
+    for (int c = 0; c < columns; ++c) {
+      if (c > 0) csv += ",";
+      if (c == 0) {
+        csv += std::to_string(0.001 * r);
+      } else if (c >= slack) {  // the six event columns: slack_rope flagged, the others not
+        csv += c == slack ? std::to_string(flags[r]) : "0";
+      } else {
+        csv += "1.23456789";
+      }
+    }
+    csv += "\n";
+  }
+  write("timeseries.csv", csv);
+  write("summary.json",
+        R"({"scenario": "paper-cpr-a", "scenario_file": "builtin:cpr-a", "model": "cpr-a",
+            "moment_mapping": "exact"})");
+  const auto data = io::report_data(dir_.string(), {4});
+  EXPECT_EQ(data["format"], "cdprsim-report/1");
+  EXPECT_EQ(data["kind"], "simulate");
+  const auto& run = data["runs"][0];
+  EXPECT_EQ(run["stride"], 3);
+  ASSERT_EQ(run["data"][0].size(), 4U);  // rows 0, 3, 6, 9: the last one kept
+  EXPECT_DOUBLE_EQ(run["data"][0][3].get<double>(), 0.009);
+  EXPECT_DOUBLE_EQ(run["data"][1][0].get<double>(), 1.234568);  // 7 significant digits
+  EXPECT_EQ(run["columns"].size(), static_cast<std::size_t>(columns - 6));
+  ASSERT_EQ(run["events"].size(), 2U);
+  EXPECT_EQ(run["events"][0]["kind"], "slack_rope");
+  EXPECT_DOUBLE_EQ(run["events"][0]["t_start"].get<double>(), 0.001);
+  EXPECT_DOUBLE_EQ(run["events"][0]["t_end"].get<double>(), 0.002);
+  EXPECT_EQ(run["events"][1]["samples"], 2);
+  EXPECT_EQ(run["model_yaml"], std::string(io::builtin_model_text("cpr-a")));
+  EXPECT_EQ(run["geometry"]["segments"].size(), 8U);
+  EXPECT_EQ(run["geometry"]["segments"][0]["tension_column"], "T_rope1_out[N]");
+}
+
+TEST_F(ReportIo, HtmlEscapesScriptEnds) {
+  write("timeseries.csv", "t[s],x[m]\n0,1\n");
+  write("summary.json", R"({"scenario": "s", "model": "cpr-a", "scenario_file": "x.yaml"})");
+  write("scenario.yaml", "name: s # </script><script>alert(1)</script>\n");
+  const std::string html = io::report_html(io::report_data(dir_.string()));
+  EXPECT_EQ(html.rfind("<!doctype html>", 0), 0U);
+  EXPECT_THAT(html, HasSubstr("<\\/script><script>alert(1)<\\/script>"));
+  // the data, licences, uPlot and report script blocks, nothing from the inlined texts
+  std::size_t ends = 0;
+  for (std::size_t k = html.find("</script"); k != std::string::npos;
+       k = html.find("</script", k + 1)) {
+    ++ends;
+  }
+  EXPECT_EQ(ends, 4U);
+  EXPECT_THAT(io::report_licences(), HasSubstr("MIT License"));
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+}
+
+TEST_F(ReportIo, FolderErrors) {
+  const auto message = [](const std::string& dir) -> std::string {
+    try {
+      (void)io::report_data(dir);
+    } catch (const io::FileError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_THAT(message((dir_ / "nosuch").string()), HasSubstr("no such result folder"));
+  EXPECT_THAT(message(dir_.string()), HasSubstr("summary.json:1:1: (root): missing file"));
+  write("summary.json", "{\"a\": 1,\n \"b\": }");
+  EXPECT_THAT(message(dir_.string()), HasSubstr("summary.json:2:7: (root): malformed JSON"));
+}
+
+}  // namespace
+}  // namespace cdpr
