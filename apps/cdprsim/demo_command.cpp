@@ -94,6 +94,7 @@ int run_demo(const std::string& out) {
     Progress progress(3);
     progress.step(1, "report compare");
     ReportOptions report;
+    report.progress = false;
     report.dir = compare_dir;
     entries.push_back(
         {fs::relative(write_report(report), out).generic_string(), "CPR-A..D comparison",

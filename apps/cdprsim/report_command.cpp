@@ -3,22 +3,30 @@
 
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include <fmt/core.h>
 
 #include "cdpr/io/report_png.hpp"
 #include "exit_codes.hpp"
+#include "progress.hpp"
 
 namespace cdpr::cli {
 
 std::string write_report(const ReportOptions& options) {
+  // a comparison takes about a second to read, its 51 PNG panels several
+  Progress progress(options.progress ? (options.png.empty() ? 1 : 2) : 0);
+  if (options.progress) progress.step(1, "reading " + options.dir);
   const nlohmann::ordered_json data = io::report_data(options.dir, {options.max_samples});
   const std::string out = options.out.empty()
                               ? (std::filesystem::path(options.dir) / "report.html").string()
                               : options.out;
   io::write_text_file(out, io::report_html(data));
   if (!options.png.empty()) {
-    for (const auto& file : io::write_report_pngs(data, options.png)) {
+    if (options.progress) progress.step(2, "drawing the PNG panels with gnuplot");
+    const std::vector<std::string> files = io::write_report_pngs(data, options.png);
+    progress.clear();
+    for (const auto& file : files) {
       fmt::print("{}\n", file);
     }
   }

@@ -19,6 +19,7 @@ struct ReportOptions {
   std::string out;  ///< default DIR/report.html
   std::string png;  ///< PNG folder; empty: no PNGs
   int max_samples{io::kDefaultReportSamples};
+  bool progress{true};  ///< show progress on a terminal (demo shows its own)
 };
 
 /// Writes the report (and PNGs); returns the HTML path written. Throws io::FileError for a bad
