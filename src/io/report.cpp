@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include "cdpr/io/csv_table.hpp"
@@ -358,7 +359,18 @@ std::string_view without_banner(std::string_view js) {
 
 std::string title_of(ReportKind kind, const Json& runs) {
   if (kind == ReportKind::kCompare) {
-    return fmt::format("cdprsim compare: {} runs", runs.size());
+    // the configurations and maps in run order, each once: "cpr-a, cpr-b (exact, seed_adapted)"
+    std::vector<std::string> models, mappings;
+    for (const auto& run : runs) {
+      const Json& s = run.at("summary");
+      for (auto [list, key] :
+           {std::pair{&models, "model"}, std::pair{&mappings, "moment_mapping"}}) {
+        const std::string value = string_or(s, key, "?");
+        if (std::find(list->begin(), list->end(), value) == list->end()) list->push_back(value);
+      }
+    }
+    return fmt::format("cdprsim compare: {} ({})", fmt::join(models, ", "),
+                       fmt::join(mappings, ", "));
   }
   const Json& s = runs.at(0).at("summary");
   if (kind == ReportKind::kCwu) {
