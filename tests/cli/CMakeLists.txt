@@ -187,3 +187,7 @@ if(SCRIPT_PROGRAM)
             "$<TARGET_FILE:cdprsim> compare --mapping exact --out ${OUT}/progress_tty >/dev/null"
             /dev/null)
 endif()
+add_test(NAME cli.report_png_gnuplot_fails
+  COMMAND bash ${EXPECT} 6 "gnuplot failed \\(status 3\\): gnuplot: cannot open the pngcairo terminal"
+          env PATH=${DATA}/failing-gnuplot $<TARGET_FILE:cdprsim> report ${RDATA}/old_folder
+          -o ${OUT}/report_png_gnuplot_fails.html --png ${OUT}/report_png_gnuplot_fails)
