@@ -11,7 +11,8 @@ add_executable(cdpr_tests
   dynamics_test.cpp
   scenario_io_test.cpp
   cwu_test.cpp
-  cwu_dynamics_test.cpp)
+  cwu_dynamics_test.cpp
+  report_io_test.cpp)
 target_include_directories(cdpr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cdpr_tests PRIVATE cdpr_io GTest::gtest GTest::gmock cdpr_warnings)
 target_compile_definitions(cdpr_tests PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -21,4 +22,8 @@ gtest_discover_tests(cdpr_tests DISCOVERY_TIMEOUT 120)
 add_subdirectory(alloc)
 
 # End-to-end CLI tests: exit codes and messages of the real binary.
+set(CDPR_REPORT_RESULTS ${PROJECT_BINARY_DIR}/report-results)
 add_subdirectory(cli)
+
+# Browser tests of the HTML reports (node + chromium).
+include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)
