@@ -48,14 +48,14 @@ include(cmake/embed.cmake)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_models.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinModels
   FILES models/rscpr.yaml models/rfcpr.yaml models/cpr-a.yaml models/cpr-b.yaml
-        models/cpr-c.yaml models/cpr-d.yaml)
+        models/cpr-c.yaml models/cpr-d.yaml models/cpr-a-two-cylinder.yaml)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_data.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinData
   FILES data/motors.yaml)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinScenarios
   FILES scenarios/rscpr.yaml scenarios/rfcpr.yaml scenarios/cpr-a.yaml scenarios/cpr-b.yaml
-        scenarios/cpr-c.yaml scenarios/cpr-d.yaml)
+        scenarios/cpr-c.yaml scenarios/cpr-d.yaml scenarios/cpr-a-two-cylinder.yaml)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_cwu_scenarios.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinCwuScenarios
   FILES scenarios/cwu/seed-two-cylinder.yaml scenarios/cwu/standard-drum.yaml

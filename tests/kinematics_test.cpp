@@ -89,7 +89,8 @@ TEST_P(BuiltinModel, JacobianDotTimesVelocityMatchesDifferences) {
   }
 }
 
-// Every rope run's length change equals what its winches pay out: sum_i S_ri R_i theta_i.
+// Every rope run's length change equals what its winches pay out: sum_i S_ri u_i(theta_i), with
+// u = R theta for a constant drum and u = -G(-theta), the drum's physical wound length, otherwise.
 TEST_P(BuiltinModel, RunLengthsMatchWinchPayOut) {
   const auto& spec = model().spec();
   const SegmentVector l_ref = segment_lengths(model(), model().reference_position());
@@ -103,7 +104,10 @@ TEST_P(BuiltinModel, RunLengthsMatchWinchPayOut) {
       for (std::size_t i = 0; i < spec.winches.size(); ++i) {
         for (const auto& drive : spec.winches[i].runs) {
           if (drive.run == static_cast<int>(r)) {
-            paid_out += drive.sign * spec.winches[i].radius * theta(static_cast<int>(i));
+            const int w = static_cast<int>(i);
+            const CwuKinematics* drum = model().winding(w);
+            paid_out += drive.sign *
+                        (drum ? -drum->load_rise(-theta(w)) : spec.winches[i].radius * theta(w));
           }
         }
       }

@@ -84,8 +84,8 @@ TEST(ModelIo, ValidFixtureLoads) {
 
 TEST(ModelIo, EveryBuiltinLoadsAndRoundTripsThroughYamlAndJson) {
   const auto names = io::builtin_model_names();
-  ASSERT_EQ(names,
-            (std::vector<std::string>{"rscpr", "rfcpr", "cpr-a", "cpr-b", "cpr-c", "cpr-d"}));
+  ASSERT_EQ(names, (std::vector<std::string>{"rscpr", "rfcpr", "cpr-a", "cpr-b", "cpr-c", "cpr-d",
+                                             "cpr-a-two-cylinder"}));
   for (const auto& name : names) {
     const RobotModel model = io::load_model(name);
     EXPECT_EQ(model.name(), name);

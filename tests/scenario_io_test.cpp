@@ -245,8 +245,8 @@ TEST(ScenarioIo, OptionalSettings) {
 
 TEST(ScenarioIo, EveryBuiltinLoads) {
   const auto names = io::builtin_scenario_names();
-  ASSERT_EQ(names,
-            (std::vector<std::string>{"rscpr", "rfcpr", "cpr-a", "cpr-b", "cpr-c", "cpr-d"}));
+  ASSERT_EQ(names, (std::vector<std::string>{"rscpr", "rfcpr", "cpr-a", "cpr-b", "cpr-c", "cpr-d",
+                                             "cpr-a-two-cylinder"}));
   for (const auto& name : names) {
     const io::Scenario s = io::load_scenario(name);
     EXPECT_EQ(s.file, "builtin:" + name);

@@ -87,16 +87,17 @@ TEST_P(StaticsOnBuiltin, PowerBalanceOfWinchesRopesAndCarrier) {
   }
 }
 
-// Tensions reproduce the torques: M_i = R_i sum_r S_ri T_r.
+// Tensions reproduce the torques: M_i = R_i sum_r S_ri T_r (R_eff,i(theta_i) for a drum).
 TEST_P(StaticsOnBuiltin, TensionsProduceTheTorques) {
   const auto& spec = model().spec();
   for (const Vec3& p : poses_) {
     for (const MomentMapping mode : {MomentMapping::kExact, MomentMapping::kSeedAdapted}) {
       const StaticsResult st = statics(model(), p, Vec3::Zero(), mode);
+      const Vec3 radius = effective_radii(model(), winch_angles(model(), p));
       for (std::size_t i = 0; i < spec.winches.size(); ++i) {
         double torque = 0.0;
         for (const auto& drive : spec.winches[i].runs) {
-          torque += spec.winches[i].radius * drive.sign * st.tensions(drive.run);
+          torque += radius(static_cast<int>(i)) * drive.sign * st.tensions(drive.run);
         }
         ASSERT_NEAR(torque, st.winch_torques(static_cast<int>(i)), 1e-9 * st.winch_torques.norm());
       }

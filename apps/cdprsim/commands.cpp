@@ -301,8 +301,9 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
   }
   std::sort(walls.begin(), walls.end());
   result.wall_time_s = walls[walls.size() / 2];
-  io::write_run(out_dir, scenario, result);
-  *summary = io::summary_json(scenario, result);
+  const Json comparison = io::constant_drum_comparison(scenario, result);  // null unless asked
+  io::write_run(out_dir, scenario, result, comparison);
+  *summary = io::summary_json(scenario, result, comparison);
   if (result.status == SimulationStatus::kBlowUp) {
     fmt::print(stderr,
                "cdprsim: {}: numerical blow-up at t = {:.6f} s; partial results and repro.yaml "

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cdpr/io/model_io.hpp"
+#include "winch_yaml.hpp"
 
 namespace cdpr::io {
 namespace {
@@ -133,7 +134,11 @@ Json model_to_json(const RobotModel& model) {
     Json w;
     w["name"] = winch.name;
     w["drive"] = to_string(winch.drive);
-    w["radius"] = winch.radius;
+    if (winch.drum) {
+      w["drum"] = internal::winch_geometry_json(*winch.drum);
+    } else {
+      w["radius"] = winch.radius;
+    }
     w["drum_inertia"] = winch.drum_inertia;
     Json drives = Json::object();
     for (const auto& drive : winch.runs) {

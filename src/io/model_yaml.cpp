@@ -7,6 +7,7 @@
 
 #include "cdpr/io/model_io.hpp"
 #include "strict_yaml.hpp"
+#include "winch_yaml.hpp"
 
 namespace cdpr::io {
 namespace {
@@ -141,8 +142,9 @@ void read_winches(ReadContext& context, const MapReader& root, ModelSpec& spec) 
   }
   for (std::size_t i = 0; i < winches.size(); ++i) {
     const std::string path = "winches[" + std::to_string(i) + "]";
-    const MapReader reader(context, winches[i], path,
-                           {"name", "drive", "radius", "runs", "drum_inertia", "motor", "gearbox"});
+    const MapReader reader(
+        context, winches[i], path,
+        {"name", "drive", "radius", "drum", "runs", "drum_inertia", "motor", "gearbox"});
     Winch winch;
     winch.name = reader.string("name", true).value_or("");
     if (const auto drive = reader.string("drive", true)) {
@@ -153,7 +155,17 @@ void read_winches(ReadContext& context, const MapReader& root, ModelSpec& spec) 
                       "unknown drive '" + *drive + "' (single, differential, double)");
       }
     }
-    winch.radius = reader.number("radius", true).value_or(0.0);
+    // either a constant drum (radius) or a drum geometry (docs/model-format.md sec. 5)
+    if (reader.has("drum")) {
+      if (reader.has("radius")) {
+        context.error(reader.get("radius", false), path + ".radius",
+                      "give either radius (a constant drum) or drum, not both");
+      }
+      winch.drum =
+          internal::read_winch_geometry(context, reader.get("drum", false), path + ".drum");
+    } else {
+      winch.radius = reader.number("radius", true).value_or(0.0);
+    }
     winch.drum_inertia = reader.number("drum_inertia", false).value_or(0.0);
     const YAML::Node runs = reader.get("runs", true);
     if (runs.IsDefined()) {

@@ -1,6 +1,7 @@
 // timeseries.csv, summary.json and repro.yaml of a simulation run.
 #include "cdpr/io/results.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -41,7 +42,57 @@ std::string timeseries_header(const RobotModel& model) {
   return h;
 }
 
-Json summary_json(const Scenario& scenario, const SimulationResult& result) {
+RobotModel constant_drum_model(const RobotModel& model) {
+  ModelSpec spec = model.spec();
+  for (std::size_t i = 0; i < spec.winches.size(); ++i) {
+    if (!spec.winches[i].drum) continue;
+    spec.winches[i].drum.reset();
+    spec.winches[i].radius = model.radii()(static_cast<int>(i));
+  }
+  return RobotModel(std::move(spec));
+}
+
+Json constant_drum_comparison(const Scenario& scenario, const SimulationResult& result) {
+  if (!scenario.compare_constant_drums || !scenario.model) return nullptr;
+  const RobotModel constant = constant_drum_model(*scenario.model);
+  const SimulationResult other = simulate(constant, scenario.drives, scenario.trajectory,
+                                          scenario.disturbance, scenario.settings);
+  struct Figures {
+    double error_max{0.0};
+    Vec3 torque_max{Vec3::Zero()};
+  };
+  const auto figures = [](const SimulationResult& r) {
+    Figures f;
+    for (const auto& s : r.samples) {
+      f.error_max = std::max(f.error_max, (s.position - s.position_ref).norm());
+      f.torque_max = f.torque_max.cwiseMax(s.torques.cwiseAbs());
+    }
+    return f;
+  };
+  const Figures drums = figures(result);
+  const Figures plain = figures(other);
+  // both runs sample the same times (same settings); compare up to the shorter one
+  Vec3 angle_diff = Vec3::Zero();
+  const std::size_t n = std::min(result.samples.size(), other.samples.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    angle_diff =
+        angle_diff.cwiseMax((result.samples[k].angles - other.samples[k].angles).cwiseAbs());
+  }
+  Json events = Json::object();
+  for (int e = 0; e < kNumEventKinds; ++e) {
+    events[event_name(e)] = other.event_counts[static_cast<std::size_t>(e)];
+  }
+  return {
+      {"reference_radii_m", vec(constant.radii())},
+      {"carrier_error_max_m", {{"drums", drums.error_max}, {"constant", plain.error_max}}},
+      {"motor_angle_difference_max_rad", vec(angle_diff)},
+      {"torque_max_Nm", {{"drums", vec(drums.torque_max)}, {"constant", vec(plain.torque_max)}}},
+      {"constant_status", other.status == SimulationStatus::kCompleted ? "completed" : "blow_up"},
+      {"constant_events", events}};
+}
+
+Json summary_json(const Scenario& scenario, const SimulationResult& result,
+                  const Json& comparison) {
   double e_max = 0.0, e_sq = 0.0, q_max = 0.0, u_max = 0.0, energy_max = 0.0;
   double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
   for (const auto& s : result.samples) {
@@ -90,6 +141,7 @@ Json summary_json(const Scenario& scenario, const SimulationResult& result) {
   Json sources = Json::array();
   for (const auto& s : scenario.actuator_sources) sources.push_back(s);
   out["actuators"] = sources;
+  if (!comparison.is_null()) out["constant_drum_comparison"] = comparison;
   if (result.blow_up_state) {
     out["blow_up"] = {{"t", result.blow_up_time},
                       {"position", vec(result.blow_up_state->position)},
@@ -99,7 +151,8 @@ Json summary_json(const Scenario& scenario, const SimulationResult& result) {
   return out;
 }
 
-void write_run(const std::string& dir, const Scenario& scenario, const SimulationResult& result) {
+void write_run(const std::string& dir, const Scenario& scenario, const SimulationResult& result,
+               const Json& comparison) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw FileError({{dir, 1, 1, "(root)", "cannot create the directory: " + ec.message()}});
@@ -136,7 +189,7 @@ void write_run(const std::string& dir, const Scenario& scenario, const Simulatio
     csv.push_back('\n');
   }
   write_file(dir + "/timeseries.csv", std::string_view(csv.data(), csv.size()));
-  write_file(dir + "/summary.json", summary_json(scenario, result).dump(2) + "\n");
+  write_file(dir + "/summary.json", summary_json(scenario, result, comparison).dump(2) + "\n");
   if (result.blow_up_state) {
     const auto& b = *result.blow_up_state;
     std::string repro = fmt::format(

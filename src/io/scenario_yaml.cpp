@@ -357,7 +357,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
   const MapReader root(context, *document, "",
                        {"schema_version", "name", "description", "model", "moment_mapping",
                         "actuators", "trajectory", "disturbance", "controller", "integrator",
-                        "duration", "output", "initial_position"});
+                        "duration", "output", "initial_position", "compare_constant_drums"});
   context.throw_if_errors();
   internal::check_schema_version(context, root, kScenarioSchemaVersion);
   Scenario scenario;
@@ -373,6 +373,17 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
   read_trajectory(context, root, base_dir, scenario);
   read_disturbance(context, root, base_dir, scenario);
   read_settings(context, root, scenario);
+  if (root.has("compare_constant_drums")) {
+    scenario.compare_constant_drums =
+        internal::read_bool(context, root.get("compare_constant_drums", false),
+                            "compare_constant_drums")
+            .value_or(false);
+    if (scenario.compare_constant_drums && scenario.model && !scenario.model->has_drums()) {
+      context.error(root.get("compare_constant_drums", false), "compare_constant_drums",
+                    "the model '" + scenario.model->name() +
+                        "' has only constant drums: there is nothing to compare");
+    }
+  }
   context.throw_if_errors();
 
   // Settings the simulator would refuse, reported against the file.

@@ -1,6 +1,9 @@
 // The winch-geometry block shared by CWU scenarios (`winch:`) and model files (`drum:`).
 #include "winch_yaml.hpp"
 
+#include <type_traits>
+#include <variant>
+
 #include <fmt/format.h>
 
 #include "cdpr/error.hpp"
@@ -154,6 +157,50 @@ std::optional<WinchGeometry> read_winch_geometry(ReadContext& context, const YAM
     context.error_at_path(path, e.what());
   }
   return std::nullopt;
+}
+
+nlohmann::ordered_json winch_geometry_json(const WinchGeometry& geometry) {
+  nlohmann::ordered_json out;
+  out["type"] = winch_block_type(geometry.type());
+  std::visit(
+      [&](const auto& s) {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, ConstantDrum>) {
+          out["radius"] = s.radius;
+        } else if constexpr (std::is_same_v<T, StandardDrum>) {
+          out["core_radius"] = s.core_radius;
+          out["rope_diameter"] = s.rope_diameter;
+          out["layers"] = s.layers;
+          out["initial_layer"] = s.initial_layer;
+          out["jump_angle"] = s.jump_angle;
+        } else if constexpr (std::is_same_v<T, TwoCylinderWinch>) {
+          out["small_radius"] = s.small_radius;
+          out["large_radius"] = s.large_radius;
+          out["rope_diameter"] = s.rope_diameter;
+          out["layers"] = s.layers;
+          out["initial_layer"] = s.initial_layer;
+          out["initial_phase"] = s.initial_phase;
+        } else if constexpr (std::is_same_v<T, SpiralWinch>) {
+          out["core_radius"] = s.core_radius;
+          out["rope_diameter"] = s.rope_diameter;
+          out["turns"] = s.turns;
+          out["initial_angle"] = s.initial_angle;
+        } else {
+          out["core_radius"] = s.core_radius;
+          out["rope_diameter"] = s.rope_diameter;
+          out["drum_width"] = s.drum_width;
+          out["flange_height"] = s.flange_height;
+          out["layers"] = s.layers;
+          out["initial_angle"] = s.initial_angle;
+          out["section_cc_angle"] = s.section_cc_angle;
+          out["riser_angle"] = s.riser_angle;
+        }
+      },
+      geometry.spec());
+  const PulleyPosition& p = geometry.pulley();
+  out["pulley"] = {
+      {"a", p.a}, {"b", p.b}, {"branch", p.branch == TangentBranch::kPlus ? "plus" : "minus"}};
+  return out;
 }
 
 }  // namespace cdpr::io::internal

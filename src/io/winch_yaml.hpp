@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "cdpr/cwu/winch_geometry.hpp"
@@ -23,5 +24,8 @@ namespace cdpr::io::internal {
 
 /// The block's type name for a geometry ("constant", "standard", "two_cylinder", ...).
 [[nodiscard]] const char* winch_block_type(WinchType type) noexcept;
+
+/// The block for a geometry, every field explicit (read back by read_winch_geometry).
+[[nodiscard]] nlohmann::ordered_json winch_geometry_json(const WinchGeometry& geometry);
 
 }  // namespace cdpr::io::internal

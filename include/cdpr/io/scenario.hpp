@@ -28,6 +28,9 @@ struct Scenario {
   Trajectory trajectory;
   Disturbance disturbance;
   SimulationSettings settings;
+  /// `compare_constant_drums: true`: the summary also holds the run with every drum replaced by a
+  /// constant drum of its reference radius (results.hpp, constant_drum_comparison()).
+  bool compare_constant_drums{false};
 };
 
 /// Parses scenario text. Paths inside (model file, CSV files) are relative to base_dir.
