@@ -9,7 +9,7 @@
 #     trajectory needs less than a turn. The pulley (rope exit towards the anchor) sits 0.5 m
 #     across and 0.3 m above the drum axis (D = 0.583 m > R_max = 0.115 m).
 # [A] a differential drive winds the same drum on one side and off the other: both of its runs
-#     change by the drum's pay-out u(theta) (docs/dynamics.md sec. 9).
+#     change by the drum's pay-out u(theta) (docs/dynamics.md sec. 11).
 schema_version: 1
 name: cpr-a-two-cylinder
 description: "CPR-A with two-cylinder winches (r1 = 77.5 mm, r2 = 79 mm, d = 3 mm; R = 100 mm at p_start)"

@@ -1,4 +1,4 @@
-// Winches with a CWU drum geometry inside the 3-D CPR (docs/dynamics.md sec. 9): J and J'p'
+// Winches with a CWU drum geometry inside the 3-D CPR (docs/dynamics.md sec. 11): J and J'p'
 // against finite differences, FK(IK(p)) = p, a constant-type drum block equals no block, the rope
 // paid out equals the integral of R_eff dtheta along a path out and back, the energy balance, the
 // cpr-a-two-cylinder scenario and its constant-drum comparison, and bad drum blocks.

@@ -11,7 +11,7 @@
 namespace cdpr {
 namespace {
 
-// Winches with a drum (docs/dynamics.md sec. 9). The tables give theta_lin,i = u_i / R_ref,i with
+// Winches with a drum (docs/dynamics.md sec. 11). The tables give theta_lin,i = u_i / R_ref,i with
 // u_i the rope paid out since p_ref (C times the segment-length changes, as for a constant drum).
 // The drum's physical relation (models.md sec. 6 note 2, seed eqs. 23-27 integrated with the wound
 // length) gives the rope taken up for a winding angle q as G(q) = L_w(q) + l_w(q) - l_w(0); the

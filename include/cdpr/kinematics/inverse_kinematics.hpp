@@ -20,7 +20,7 @@ struct InverseKinematicsResult {
 [[nodiscard]] SegmentVector segment_lengths(const RobotModel& model, const Vec3& p_WA);
 
 /// Winch angles theta(p) = A (l(p) - l(p_ref)) [rad] (models.md sec. 1); a winch with a drum maps
-/// its pay-out through the drum's wound length (docs/dynamics.md sec. 9).
+/// its pay-out through the drum's wound length (docs/dynamics.md sec. 11).
 [[nodiscard]] Vec3 winch_angles(const RobotModel& model, const Vec3& p_WA);
 
 /// Winch angles and the analytic Jacobian J (eq. 2) in one pass; allocation-free. A winch with a

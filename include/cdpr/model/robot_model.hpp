@@ -90,7 +90,7 @@ struct Winch {
   std::string name;
   DriveType drive{DriveType::kSingle};
   /// Constant drum winding radius R_i [m]. With a `drum` it is not read: RobotModel sets it to the
-  /// drum's reference radius R_eff(0) (docs/model-format.md sec. 5).
+  /// drum's reference radius R_eff(0) (docs/model-format.md, `winches[i].drum`).
   double radius{0.0};
   /// Variable-radius winding (seed sec. 3, models.md sec. 6): the rope paid out is the physical
   /// wound length, theta = 0 at the reference pose is the geometry's initial state. Empty: a
@@ -159,7 +159,7 @@ class RobotModel {
   /// R_i for constant drums; the reference radius R_eff,i(0) for winches with a drum [m].
   [[nodiscard]] Vec3 radii() const noexcept { return radii_; }
   /// True if some winch has a drum geometry (then the tables are linearised at p_ref and the
-  /// kinematics map each pay-out through the drum's wound length, docs/dynamics.md sec. 9).
+  /// kinematics map each pay-out through the drum's wound length, docs/dynamics.md sec. 11).
   [[nodiscard]] bool has_drums() const noexcept { return has_drums_; }
   /// The physical CWU kinematics of winch i's drum (winding-positive angle, load rise = rope taken
   /// up), or nullptr for a constant drum.
