@@ -52,6 +52,14 @@ check_run(simulate_seed_mapping --out ${OUT}/simulate_seed_mapping
   --json-eq summary.json moment_mapping seed_adapted
   --json-eq summary.json scenario_file builtin:cpr-a
   -- $<TARGET_FILE:cdprsim> simulate cpr-a --mapping seed_adapted --out ${OUT}/simulate_seed_mapping)
+check_run(simulate_two_cylinder --out ${OUT}/simulate_two_cylinder
+  --json-keys summary.json "carrier_error_max,constant_drum_comparison"
+  --json-eq summary.json status completed
+  --json-eq summary.json constant_drum_comparison.constant_status completed
+  --json-eq summary.json events.slack_rope 0
+  --json-gt summary.json constant_drum_comparison.carrier_error_max_m.constant 0
+  -- $<TARGET_FILE:cdprsim> simulate cpr-a-two-cylinder --out ${OUT}/simulate_two_cylinder)
+cli_case(validate_bad_drum 2 "bad_drum.yaml:20:18: winches\\[0\\].drum.type: unknown winch type 'oval'" validate ${DATA}/bad_drum.yaml)
 cli_case(simulate_json 0 "\"carrier_error_max\": [0-9]" simulate cpr-a --json --out ${OUT}/simulate_json)
 cli_case(simulate_unknown_scenario 2 "cannot open the file" simulate cpr-z --out ${OUT}/simulate_unknown_scenario)
 cli_case(simulate_leaves_box 3 "scenario_leaves_box\\.yaml: trajectory refused before simulating: at t = 2\\.6690 s, p = \\(1\\.3000, 1\\.0000, -1\\.500[0-9]\\) m, the reference leaves the workspace box"
