@@ -9,12 +9,26 @@ endif()
 option(CDPR_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(CDPR_BUILD_BENCHMARKS "Build the Google Benchmark suite" OFF)
 option(CDPR_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(CDPR_BUILD_FUZZERS "Build the libFuzzer harnesses of the YAML loaders (clang only)" OFF)
 
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
 
 if(CDPR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(CDPR_BUILD_FUZZERS)
+  # libFuzzer ships with clang only; g++ has no -fsanitize=fuzzer.
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CDPR_BUILD_FUZZERS=ON needs clang (found ${CMAKE_CXX_COMPILER_ID}). "
+                        "Configure a separate build dir, e.g. CC=clang-14 CXX=clang++-14 cmake -S . "
+                        "-B build-fuzz -DCDPR_BUILD_FUZZERS=ON, or run tools/fuzz.sh.")
+  endif()
+  # Every project source gets coverage and sanitizers; only the harnesses link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -94,4 +108,7 @@ if(CDPR_BUILD_TESTS)
 endif()
 if(CDPR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(CDPR_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

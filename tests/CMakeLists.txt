@@ -11,7 +11,8 @@ add_executable(cdpr_tests
   dynamics_test.cpp
   scenario_io_test.cpp
   cwu_test.cpp
-  cwu_dynamics_test.cpp)
+  cwu_dynamics_test.cpp
+  fuzz_regression_test.cpp)
 target_include_directories(cdpr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cdpr_tests PRIVATE cdpr_io GTest::gtest GTest::gmock cdpr_warnings)
 target_compile_definitions(cdpr_tests PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,7 +1,6 @@
 // Model files: YAML -> ModelSpec -> RobotModel, with every error located in the file.
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -273,9 +272,18 @@ std::string read_text_file(const std::string& path) {
                                     "' is a built-in model: see cdprsim show " + path + ")"
                               : "cannot open the file"}});
   }
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  return buffer.str();
+  // Read in chunks and stop past the cap: a device (/dev/zero) or a growing file has no usable
+  // size to check beforehand and would otherwise be read until memory runs out.
+  std::string text;
+  char chunk[1 << 14];
+  while (text.size() <= kMaxFileSize && file.read(chunk, sizeof chunk).gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(file.gcount()));
+  }
+  if (text.size() > kMaxFileSize) {
+    throw FileError(
+        {{path, 1, 1, "(root)", fmt::format("file is too large (over {} bytes)", kMaxFileSize)}});
+  }
+  return text;
 }
 
 RobotModel load_model(const std::string& name_or_path) {
