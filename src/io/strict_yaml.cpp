@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 
 namespace cdpr::io::internal {
 namespace {
@@ -273,6 +275,28 @@ void check_schema_version(ReadContext& context, const MapReader& root, int expec
   }
 }
 
+namespace {
+
+// Records where each document of a stream starts, building no nodes.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
 std::optional<YAML::Node> parse_document(ReadContext& context, std::string_view text) {
   if (text.size() > kMaxFileSize) {
     context.error(YAML::Mark(), "",
@@ -280,18 +304,41 @@ std::optional<YAML::Node> parse_document(ReadContext& context, std::string_view 
     return std::nullopt;
   }
   try {
-    std::vector<YAML::Node> documents = YAML::LoadAll(std::string(text));
-    if (documents.empty() || !documents.front().IsDefined() || documents.front().IsNull()) {
+    const std::string owned(text);
+    // Count the documents (at most three) instead of calling YAML::LoadAll: on a token that no
+    // rule consumes (a lone ',') yaml-cpp 0.7 returns an empty document without advancing, and
+    // LoadAll then loops forever, allocating (jbeder/yaml-cpp#1040, fixed after 0.7 by #1319).
+    // Such a stall shows as two documents starting at the same place.
+    std::istringstream stream(owned);
+    YAML::Parser parser(stream);
+    DocumentStarts starts;
+    while (starts.marks.size() < 3 && parser.HandleNextDocument(starts)) {
+    }
+    for (std::size_t i = 1; i < starts.marks.size(); ++i) {
+      const YAML::Mark& at = starts.marks[i];
+      if (at.pos == starts.marks[i - 1].pos) {
+        const auto pos = static_cast<std::size_t>(at.pos);
+        context.error(at, "",
+                      pos < owned.size()
+                          ? fmt::format("malformed YAML: unexpected '{}'", owned[pos])
+                          : std::string("malformed YAML"));
+        return std::nullopt;
+      }
+    }
+    if (starts.marks.size() > 1) {
+      const std::size_t n = starts.marks.size();
+      context.error(starts.marks[1], "",
+                    fmt::format("the file holds {}{} YAML documents; a model or scenario file "
+                                "holds exactly one",
+                                n, n >= 3 ? " or more" : ""));
+      return std::nullopt;
+    }
+    const YAML::Node document = YAML::Load(owned);  // one document: no loop to stall in
+    if (!document.IsDefined() || document.IsNull()) {
       context.error(YAML::Mark(), "", "the file is empty; expected a mapping");
       return std::nullopt;
     }
-    if (documents.size() > 1) {
-      context.error(documents[1].Mark(), "",
-                    "the file holds " + std::to_string(documents.size()) +
-                        " YAML documents; a model or scenario file holds exactly one");
-      return std::nullopt;
-    }
-    return documents.front();
+    return document;
   } catch (const YAML::Exception& e) {
     context.error(e.mark, "", "malformed YAML: " + e.msg);
     return std::nullopt;

@@ -1,0 +1,4 @@
+schema_ver).
+# [Ar
+, n+m), (h+m, k+h), (h+m, n+m).
+# [Ar
