@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 
 namespace cdpr::io::internal {
@@ -277,22 +278,41 @@ void check_schema_version(ReadContext& context, const MapReader& root, int expec
 
 namespace {
 
-// Records where each document of a stream starts, building no nodes.
+// Records where each document of a stream starts (its first token, and its first node, which is
+// where an extra document is reported), building no nodes.
 class DocumentStarts : public YAML::EventHandler {
  public:
-  std::vector<YAML::Mark> marks;
-  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  std::vector<YAML::Mark> starts;
+  std::vector<YAML::Mark> first_nodes;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    first_nodes.push_back(mark);
+    fresh_ = true;
+  }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
   void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (fresh_) first_nodes.back() = mark;
+    fresh_ = false;
+  }
+  bool fresh_{false};
 };
 
 }  // namespace
@@ -312,11 +332,11 @@ std::optional<YAML::Node> parse_document(ReadContext& context, std::string_view 
     std::istringstream stream(owned);
     YAML::Parser parser(stream);
     DocumentStarts starts;
-    while (starts.marks.size() < 3 && parser.HandleNextDocument(starts)) {
+    while (starts.starts.size() < 3 && parser.HandleNextDocument(starts)) {
     }
-    for (std::size_t i = 1; i < starts.marks.size(); ++i) {
-      const YAML::Mark& at = starts.marks[i];
-      if (at.pos == starts.marks[i - 1].pos) {
+    for (std::size_t i = 1; i < starts.starts.size(); ++i) {
+      const YAML::Mark& at = starts.starts[i];
+      if (at.pos == starts.starts[i - 1].pos) {
         const auto pos = static_cast<std::size_t>(at.pos);
         context.error(at, "",
                       pos < owned.size()
@@ -325,9 +345,9 @@ std::optional<YAML::Node> parse_document(ReadContext& context, std::string_view 
         return std::nullopt;
       }
     }
-    if (starts.marks.size() > 1) {
-      const std::size_t n = starts.marks.size();
-      context.error(starts.marks[1], "",
+    if (starts.starts.size() > 1) {
+      const std::size_t n = starts.starts.size();
+      context.error(starts.first_nodes[1], "",
                     fmt::format("the file holds {}{} YAML documents; a model or scenario file "
                                 "holds exactly one",
                                 n, n >= 3 ? " or more" : ""));
@@ -339,6 +359,10 @@ std::optional<YAML::Node> parse_document(ReadContext& context, std::string_view 
       return std::nullopt;
     }
     return document;
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for its depth guard is only "bad file"
+    context.error(e.mark, "", "malformed YAML: nested too deeply");
+    return std::nullopt;
   } catch (const YAML::Exception& e) {
     context.error(e.mark, "", "malformed YAML: " + e.msg);
     return std::nullopt;
