@@ -40,6 +40,9 @@ void require_finite(const std::string& name, double x, const char* unit) {
   if (!std::isfinite(x)) fail(name + " must be finite [" + unit + "], got " + num(x));
 }
 
+// Turns of rope in one multi-row layer (drum_width / rope_diameter) beyond any real drum.
+constexpr double kMaxTurnsPerLayer = 1e6;
+
 void require_layers(const std::string& type, int layers, int initial_layer) {
   if (layers < 1) fail(type + ".layers must be >= 1, got " + std::to_string(layers));
   if (initial_layer < 0 || initial_layer >= layers) {
@@ -418,6 +421,11 @@ struct WinchGeometryImpl {
       fail("multi_row.drum_width = " + num(p.drum_width) +
            " m holds no turn of the rope: it must be >= rope_diameter = " + num(p.rope_diameter) +
            " m");
+    }
+    // turns_per_layer is an int: a wider ratio would overflow the conversion (undefined)
+    if (turns > kMaxTurnsPerLayer) {
+      fail("multi_row.drum_width / rope_diameter = " + num(p.drum_width / p.rope_diameter) +
+           " turns per layer, more than the " + num(kMaxTurnsPerLayer) + " supported");
     }
     if (p.layers * p.rope_diameter > p.flange_height * (1.0 + 1e-12)) {
       fail("multi_row.layers = " + std::to_string(p.layers) +

@@ -1,0 +1,37 @@
+# Multi-row radial + axial winch (seed Figs. 21-23): helical layers, axial travel
+# c_theta = d theta / 2 pi, per-layer radius with its cos 30 deg variation. Seed-case load and drive.
+schema_version: 1
+name: multi-row
+description: Multi-row winch (helical layers, axial travel) lifting 0.064 kg by 0.48 m in 8.2 s.
+winch:
+  type: multi_row
+  core_radius: 0.0136
+  rope_diameter: 0.0008
+  drum_width: 1e300
+  flange_height: 0.008
+  layers: 6
+  initial_angle: 6.283185307179586
+  section_cc_angle: 0.0
+  riser_angle: 1.5707963267948966
+  pulley: {a: 0.147, b: 0.045}
+load: {mass: 0.064}
+trajectory: {type: trapezoid_line, start_y: -0.815, end_y: -0.335, v_max: 0.063, duration: 8.2}
+form: physical
+actuator:
+  motor:
+    name: "12 V 20 W geared DC motor (PLACEHOLDER figures)"
+    armature_resistance: 2.0
+    armature_inductance: 0.5e-3
+    torque_constant: 0.02
+    back_emf_constant: 0.02
+    rotor_inertia: 1.5e-6
+    viscous_friction: 1.0e-6
+    voltage_max: 12.0
+    current_max: 1.7
+    source: PLACEHOLDER for tests only (as scenarios/cwu/seed-two-cylinder.yaml), not datasheet data.
+  gearbox: {name: "30:1 (PLACEHOLDER)", ratio: 30, efficiency: 0.8, source: PLACEHOLDER}
+  drum_inertia: 1.0e-5
+controller: {kp: 100.0, kv: 0.8, feedforward: false, period: 0.001}
+integrator: {step: 1.0e-4}
+duration: 8.5
+output: {period: 0.01}
