@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 namespace cdpr::io::internal {
 namespace {
@@ -273,6 +276,47 @@ void check_schema_version(ReadContext& context, const MapReader& root, int expec
   }
 }
 
+namespace {
+
+// Records where each document of a stream starts (its first token, and its first node, which is
+// where an extra document is reported), building no nodes.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  std::vector<YAML::Mark> first_nodes;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    first_nodes.push_back(mark);
+    fresh_ = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (fresh_) first_nodes.back() = mark;
+    fresh_ = false;
+  }
+  bool fresh_{false};
+};
+
+}  // namespace
+
 std::optional<YAML::Node> parse_document(ReadContext& context, std::string_view text) {
   if (text.size() > kMaxFileSize) {
     context.error(YAML::Mark(), "",
@@ -280,18 +324,45 @@ std::optional<YAML::Node> parse_document(ReadContext& context, std::string_view 
     return std::nullopt;
   }
   try {
-    std::vector<YAML::Node> documents = YAML::LoadAll(std::string(text));
-    if (documents.empty() || !documents.front().IsDefined() || documents.front().IsNull()) {
+    const std::string owned(text);
+    // Count the documents (at most three) instead of calling YAML::LoadAll: on a token that no
+    // rule consumes (a lone ',') yaml-cpp 0.7 returns an empty document without advancing, and
+    // LoadAll then loops forever, allocating (jbeder/yaml-cpp#1040, fixed after 0.7 by #1319).
+    // Such a stall shows as two documents starting at the same place.
+    std::istringstream stream(owned);
+    YAML::Parser parser(stream);
+    DocumentStarts starts;
+    while (starts.starts.size() < 3 && parser.HandleNextDocument(starts)) {
+    }
+    for (std::size_t i = 1; i < starts.starts.size(); ++i) {
+      const YAML::Mark& at = starts.starts[i];
+      if (at.pos == starts.starts[i - 1].pos) {
+        const auto pos = static_cast<std::size_t>(at.pos);
+        context.error(at, "",
+                      pos < owned.size()
+                          ? fmt::format("malformed YAML: unexpected '{}'", owned[pos])
+                          : std::string("malformed YAML"));
+        return std::nullopt;
+      }
+    }
+    if (starts.starts.size() > 1) {
+      const std::size_t n = starts.starts.size();
+      context.error(starts.first_nodes[1], "",
+                    fmt::format("the file holds {}{} YAML documents; a model or scenario file "
+                                "holds exactly one",
+                                n, n >= 3 ? " or more" : ""));
+      return std::nullopt;
+    }
+    const YAML::Node document = YAML::Load(owned);  // one document: no loop to stall in
+    if (!document.IsDefined() || document.IsNull()) {
       context.error(YAML::Mark(), "", "the file is empty; expected a mapping");
       return std::nullopt;
     }
-    if (documents.size() > 1) {
-      context.error(documents[1].Mark(), "",
-                    "the file holds " + std::to_string(documents.size()) +
-                        " YAML documents; a model or scenario file holds exactly one");
-      return std::nullopt;
-    }
-    return documents.front();
+    return document;
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for its depth guard is only "bad file"
+    context.error(e.mark, "", "malformed YAML: nested too deeply");
+    return std::nullopt;
   } catch (const YAML::Exception& e) {
     context.error(e.mark, "", "malformed YAML: " + e.msg);
     return std::nullopt;
