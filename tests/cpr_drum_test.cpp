@@ -321,5 +321,28 @@ TEST(CprDrums, BeyondTheDrumRangeIsAnErrorNotNaN) {
   EXPECT_EQ(fk.status, FkStatus::kUnreachable);
 }
 
+// A run whose motion needs more rope than a drum holds stops with kOutOfRope and keeps the run
+// up to there (never an exception out of simulate, never NaN samples).
+TEST(CprDrums, RunningOutOfRopeStopsTheRun) {
+  // the paper trajectory pays winch 1 out by about 1 m: a 3-turn spiral of ~0.1 m holds less
+  const RobotModel model = io::parse_model(
+      cpr_a_with_drum("{type: spiral, core_radius: 0.09, rope_diameter: 0.004, turns: 3, "
+                      "initial_angle: 9.0, pulley: {a: 0.5, b: 0.3}}"),
+      "short.yaml");
+  const SimulationResult r =
+      simulate(model, test::placeholder_drives(0.7, 0.0), test::paper_trajectory(),
+               test::paper_disturbance(), test::paper_settings());
+  ASSERT_EQ(r.status, SimulationStatus::kOutOfRope);
+  EXPECT_THAT(r.stop_reason, HasSubstr("beyond what the spiral holds"));
+  EXPECT_GT(r.stop_time, 0.0);
+  EXPECT_LT(r.stop_time, 3.5);
+  ASSERT_GT(r.samples.size(), 2U);
+  EXPECT_LE(r.samples.back().t, r.stop_time + 1e-12);
+  for (const auto& sample : r.samples) {
+    ASSERT_TRUE(sample.position.allFinite() && sample.angles.allFinite()) << sample.t;
+  }
+  EXPECT_STREQ(to_string(r.status), "out_of_rope");
+}
+
 }  // namespace
 }  // namespace cdpr

@@ -78,6 +78,11 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
                scenario.file, result.blow_up_time, out_dir);
     return kExitNumerical;
   }
+  if (result.status == SimulationStatus::kOutOfRope) {
+    fmt::print(stderr, "cdprsim: {}: run stopped at t = {:.6f} s: {}; partial results in {}\n",
+               scenario.file, result.stop_time, result.stop_reason, out_dir);
+    return kExitInfeasible;
+  }
   return kExitOk;
 }
 

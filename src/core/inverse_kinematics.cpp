@@ -51,7 +51,7 @@ double drum_r_eff_slope(const CwuKinematics& winding, const DrumPoint& point) {
   const double q = -point.theta;
   const auto same_phase = [&](double x, WinchState& s) {
     if (!(x >= g.theta_min() && x <= g.theta_max())) return false;
-    s = g.evaluate(x);
+    s = g.evaluate(x, &point.state);  // 1e-6 rad away: the psi solve starts next to its root
     return s.phase == point.state.phase;
   };
   WinchState hi;

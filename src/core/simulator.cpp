@@ -7,11 +7,24 @@
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>
 
+#include "cdpr/error.hpp"
 #include "cdpr/kinematics/inverse_kinematics.hpp"
 #include "cdpr/kinematics/workspace.hpp"
 #include "cdpr/statics/statics.hpp"
 
 namespace cdpr {
+
+const char* to_string(SimulationStatus status) {
+  switch (status) {
+    case SimulationStatus::kCompleted:
+      return "completed";
+    case SimulationStatus::kBlowUp:
+      return "blow_up";
+    case SimulationStatus::kOutOfRope:
+      return "out_of_rope";
+  }
+  return "unknown";
+}
 namespace {
 
 // Integrated state: p (0-2), p' (3-5), i (6-8), input energy (9), dissipated energy (10).
@@ -329,38 +342,49 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
   for (long k = 0; k < ticks; ++k) {
     const double ta = t0 + static_cast<double>(k) * tick;
     const double tb = t0 + std::min(static_cast<double>(k + 1) * tick, settings.duration);
-    if (!continuous) {
-      loop.held_voltage = loop.control(ta, unpack(x), &pending_flags);
-    }
     const State before = x;
     last_good = x;
-    if (settings.integrator.kind == IntegratorKind::kRk4) {
-      const long sub =
-          std::max(1L, static_cast<long>(std::ceil((tb - ta) / settings.integrator.step - 1e-9)));
-      const double h = (tb - ta) / static_cast<double>(sub);
-      for (long j = 0; j < sub; ++j) rk4_step(loop, x, ta + static_cast<double>(j) * h, h);
-      result.integrator_steps += sub;
-    } else {
-      result.integrator_steps += static_cast<long>(
-          odeint::integrate_adaptive(dopri, system, x, ta, tb, std::min(dopri_dt, tb - ta)));
-    }
-    if (!finite_and_bounded(x, settings.blow_up_limit)) {
-      result.status = SimulationStatus::kBlowUp;
-      result.blow_up_state = unpack(before);
-      result.blow_up_time = ta;
-      result.samples.emplace_back();
-      SimulationSample& last = result.samples.back();
-      loop.record(ta, before, loop.held_voltage, pending_flags | bit(Event::kBlowUp), energy0,
-                  last);
-      last.events |= bit(Event::kBlowUp);
+    try {
+      if (!continuous) {
+        loop.held_voltage = loop.control(ta, unpack(x), &pending_flags);
+      }
+      if (settings.integrator.kind == IntegratorKind::kRk4) {
+        const long sub =
+            std::max(1L, static_cast<long>(std::ceil((tb - ta) / settings.integrator.step - 1e-9)));
+        const double h = (tb - ta) / static_cast<double>(sub);
+        for (long j = 0; j < sub; ++j) rk4_step(loop, x, ta + static_cast<double>(j) * h, h);
+        result.integrator_steps += sub;
+      } else {
+        result.integrator_steps += static_cast<long>(
+            odeint::integrate_adaptive(dopri, system, x, ta, tb, std::min(dopri_dt, tb - ta)));
+      }
+      if (!finite_and_bounded(x, settings.blow_up_limit)) {
+        result.status = SimulationStatus::kBlowUp;
+        result.blow_up_state = unpack(before);
+        result.blow_up_time = ta;
+        result.samples.emplace_back();
+        SimulationSample& last = result.samples.back();
+        loop.record(ta, before, loop.held_voltage, pending_flags | bit(Event::kBlowUp), energy0,
+                    last);
+        last.events |= bit(Event::kBlowUp);
+        break;
+      }
+      if ((k + 1) % stride == 0 || k + 1 == ticks) {
+        if (continuous) u = loop.control(tb, unpack(x), &pending_flags);
+        SimulationSample sample;
+        loop.record(tb, x, continuous ? u : loop.held_voltage, pending_flags, energy0, sample);
+        result.samples.push_back(sample);
+        pending_flags = 0;
+      }
+    } catch (const InvalidArgument& e) {
+      // Only a drum's finite rope makes the kinematics refuse a finite state inside the loop
+      // (inverse_kinematics: "beyond what the ... holds"): stop, keeping the run so far.
+      if (!model.has_drums()) throw;
+      result.status = SimulationStatus::kOutOfRope;
+      result.stop_time = ta;
+      result.stop_reason = e.what();
+      x = before;
       break;
-    }
-    if ((k + 1) % stride == 0 || k + 1 == ticks) {
-      if (continuous) u = loop.control(tb, unpack(x), &pending_flags);
-      result.samples.emplace_back();
-      loop.record(tb, x, continuous ? u : loop.held_voltage, pending_flags, energy0,
-                  result.samples.back());
-      pending_flags = 0;
     }
   }
 
@@ -371,7 +395,7 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
   }
   result.rhs_evaluations = loop.rhs_evaluations;
   // after a blow-up x is not finite: report the totals of the last finite state
-  const State& last_finite = result.status == SimulationStatus::kBlowUp ? last_good : x;
+  const State& last_finite = result.status == SimulationStatus::kCompleted ? x : last_good;
   result.energy_input = last_finite[9];
   result.energy_dissipated = last_finite[10];
   result.wall_time_s =

@@ -87,7 +87,7 @@ Json constant_drum_comparison(const Scenario& scenario, const SimulationResult& 
       {"carrier_error_max_m", {{"drums", drums.error_max}, {"constant", plain.error_max}}},
       {"motor_angle_difference_max_rad", vec(angle_diff)},
       {"torque_max_Nm", {{"drums", vec(drums.torque_max)}, {"constant", vec(plain.torque_max)}}},
-      {"constant_status", other.status == SimulationStatus::kCompleted ? "completed" : "blow_up"},
+      {"constant_status", to_string(other.status)},
       {"constant_events", events}};
 }
 
@@ -117,7 +117,7 @@ Json summary_json(const Scenario& scenario, const SimulationResult& result,
   out["model"] = model.name();
   out["model_hash"] = text_hash(model_to_yaml(model));
   out["moment_mapping"] = to_string(scenario.settings.mapping);
-  out["status"] = result.status == SimulationStatus::kCompleted ? "completed" : "blow_up";
+  out["status"] = to_string(result.status);
   out["carrier_error_max"] = e_max;
   out["carrier_error_rms"] = std::sqrt(e_sq / n);
   out["motor_error_max"] = q_max;
@@ -142,6 +142,9 @@ Json summary_json(const Scenario& scenario, const SimulationResult& result,
   for (const auto& s : scenario.actuator_sources) sources.push_back(s);
   out["actuators"] = sources;
   if (!comparison.is_null()) out["constant_drum_comparison"] = comparison;
+  if (result.status == SimulationStatus::kOutOfRope) {
+    out["stop"] = {{"t", result.stop_time}, {"reason", result.stop_reason}};
+  }
   if (result.blow_up_state) {
     out["blow_up"] = {{"t", result.blow_up_time},
                       {"position", vec(result.blow_up_state->position)},

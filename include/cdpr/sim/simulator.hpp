@@ -78,7 +78,10 @@ struct SimulationSample {
 enum class SimulationStatus {
   kCompleted,  ///< ran to the requested duration
   kBlowUp,     ///< stopped by a numerical blow-up; samples hold the run up to it
+  kOutOfRope,  ///< stopped: a winch drum would run empty or overfull (models with drums)
 };
+/// "completed", "blow_up", "out_of_rope".
+[[nodiscard]] const char* to_string(SimulationStatus status);
 
 struct SimulationResult {
   SimulationStatus status{SimulationStatus::kCompleted};
@@ -91,6 +94,8 @@ struct SimulationResult {
   double energy_dissipated{0.0};               ///< integral of R i^2 + b q'^2 + gear loss [J]
   std::optional<DynamicsState> blow_up_state;  ///< the last finite state before a blow-up
   double blow_up_time{0.0};
+  double stop_time{0.0};    ///< kOutOfRope: start of the control tick that could not be taken
+  std::string stop_reason;  ///< kOutOfRope: which winch, how much rope, its range
 };
 
 /// A reference that cannot be tracked, found before simulating.
