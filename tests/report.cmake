@@ -16,24 +16,27 @@ if(NOT CDPR_CHROMIUM)
 endif()
 
 set(CDPR_REPORT_TEST ${PROJECT_SOURCE_DIR}/tests/report/report_test.mjs)
-# The script comes with the report front end; until it is in the tree nothing is registered.
-if(EXISTS ${CDPR_REPORT_TEST})
-  # report_browser_case(name results KIND [EVENT])
-  function(report_browser_case name results kind)
-    set(events "")
-    if(ARGN)
-      set(events --expect-events ${ARGN})
-    endif()
-    add_test(NAME report.browser_${name}
-      COMMAND ${CDPR_NODE} ${CDPR_REPORT_TEST} --chromium ${CDPR_CHROMIUM}
-              --screenshots ${PROJECT_BINARY_DIR}/report-screens --expect-kind ${kind} ${events}
-              ${CDPR_REPORT_RESULTS}/${results}/report.html
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(report.browser_${name} PROPERTIES
-      FIXTURES_REQUIRED report_html_${results} TIMEOUT 180)
-  endfunction()
-  report_browser_case(simulate simulate simulate)
-  report_browser_case(simulate_seed simulate-seed simulate slack_rope)
-  report_browser_case(compare compare compare slack_rope)
-  report_browser_case(cwu cwu cwu)
+if(NOT EXISTS ${CDPR_REPORT_TEST})
+  message(FATAL_ERROR "${CDPR_REPORT_TEST} is missing: the report browser tests cannot run")
 endif()
+
+# report_browser_case(name results KIND [EVENT])
+function(report_browser_case name results kind)
+  set(events "")
+  if(ARGN)
+    set(events --expect-events ${ARGN})
+  endif()
+  add_test(NAME report.browser_${name}
+    COMMAND ${CDPR_NODE} ${CDPR_REPORT_TEST} --chromium ${CDPR_CHROMIUM}
+            --screenshots ${PROJECT_BINARY_DIR}/report-screens --expect-kind ${kind} ${events}
+            ${CDPR_REPORT_RESULTS}/${results}/report.html
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(report.browser_${name} PROPERTIES
+    FIXTURES_REQUIRED report_html_${results} TIMEOUT 180)
+endfunction()
+report_browser_case(simulate simulate simulate)
+report_browser_case(simulate_seed simulate-seed simulate slack_rope)
+report_browser_case(compare compare compare slack_rope)
+report_browser_case(cwu cwu cwu)
+report_browser_case(drums drums simulate)
+

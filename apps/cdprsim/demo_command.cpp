@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "cdpr/io/model_io.hpp"
 #include "cdpr/io/report.hpp"
 #include "cwu_command.hpp"
 #include "exit_codes.hpp"
@@ -76,6 +77,7 @@ int run_demo(const std::string& out) {
   const std::string compare_dir = (fs::path(out) / "compare").string();
   const std::string cwu_dir = (fs::path(out) / "cwu-seed-two-cylinder").string();
   const std::string single_dir = (fs::path(compare_dir) / "cpr-a").string();
+  const std::string drum_dir = (fs::path(out) / "cpr-a-two-cylinder").string();
 
   RunOptions compare;
   compare.out = compare_dir;
@@ -89,9 +91,16 @@ int run_demo(const std::string& out) {
   cwu.quiet = true;
   worst = std::max(worst, run_cwu(cwu));
 
+  // Issue 4's coupling: CPR-A on two-cylinder drums, compared with constant drums in its summary.
+  RunOptions drums;
+  drums.scenario = "cpr-a-two-cylinder";
+  drums.out = drum_dir;
+  drums.quiet = true;
+  worst = std::max(worst, run_simulate(drums));
+
   std::vector<IndexEntry> entries;
   {
-    Progress progress(3);
+    Progress progress(4);
     progress.step(1, "report compare");
     ReportOptions report;
     report.progress = false;
@@ -114,6 +123,13 @@ int run_demo(const std::string& out) {
         {fs::relative(write_report(report), out).generic_string(), "CPR-A, one run",
          "The CPR-A run of the comparison on its own (exact map): carrier position, motor "
          "angles, rope forces, deviations and control signals, and the 3-D carrier view."});
+    progress.step(4, "report cpr-a-two-cylinder");
+    report.dir = drum_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(), "CPR-A on two-cylinder winches",
+         "The same case with the seed's two-cylinder CWU winches as drums: the winding radius "
+         "changes as the rope winds, so the motor angles and torques differ from the constant "
+         "drums; the summary holds the comparison with constant 0.1 m drums."});
   }
   const std::string index = (fs::path(out) / "index.html").string();
   io::write_text_file(index, index_html(entries));
@@ -127,6 +143,19 @@ int run_demo(const std::string& out) {
                1e3 * number_or_nan(row, "carrier_error_max"), number_or_nan(row, "voltage_max"),
                number_or_nan(row, "tension_min"));
   }
+  // the drum run against constant drums (its summary's constant_drum_comparison)
+  const Json drum_summary = Json::parse(
+      io::read_text_file((fs::path(drum_dir) / "summary.json").string()), nullptr, false);
+  if (drum_summary.is_object() && drum_summary.contains("constant_drum_comparison")) {
+    const Json& c = drum_summary["constant_drum_comparison"];
+    const Json& angles = c["motor_angle_difference_max_rad"];
+    fmt::print(
+        "cpr-a on two-cylinder drums: max carrier {:.3f} mm (constant drums {:.3f} mm), motor "
+        "angles differ by up to {:.3f} / {:.3f} / {:.3f} rad\n",
+        1e3 * c["carrier_error_max_m"]["drums"].get<double>(),
+        1e3 * c["carrier_error_max_m"]["constant"].get<double>(), angles[0].get<double>(),
+        angles[1].get<double>(), angles[2].get<double>());
+  }
   for (const auto& e : entries) fmt::print("report: {}\n", (fs::path(out) / e.href).string());
   fmt::print("open: {}\n", fs::absolute(index).lexically_normal().string());
   return worst;
@@ -136,8 +165,9 @@ int run_demo(const std::string& out) {
 
 DemoCommand register_demo_command(CLI::App& app) {
   auto out = std::make_shared<std::string>("cdprsim-demo");
-  CLI::App* demo = app.add_subcommand(
-      "demo", "Run the CPR-A..D comparison and the CWU seed case; write their HTML reports");
+  CLI::App* demo = app.add_subcommand("demo",
+                                      "Run the CPR-A..D comparison, the CWU seed case and CPR-A on "
+                                      "two-cylinder drums; write their HTML reports");
   demo->add_option("--out", *out, "Output folder (default cdprsim-demo)");
   return DemoCommand{demo, [out]() { return run_demo(*out); }};
 }

@@ -101,7 +101,7 @@ int run_simulate(const RunOptions& options) {
   if (summary.is_null()) return code;
   if (options.json) {
     fmt::print("{}\n", summary.dump(2));
-  } else {
+  } else if (!options.quiet) {
     fmt::print(
         "{} ({}, {}): carrier error max {:.3e} m, rms {:.3e} m; motor error max {:.3e} rad; "
         "|u| max {:.2f} V; tension {:.2f}..{:.2f} N\n",

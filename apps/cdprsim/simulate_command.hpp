@@ -16,7 +16,7 @@ struct RunOptions {
   std::string mapping;
   bool strict{false};
   bool json{false};
-  bool quiet{false};  ///< compare: no table on stdout (demo prints its own)
+  bool quiet{false};  ///< no table or summary lines on stdout (demo prints its own)
   int repeat{1};
 };
 

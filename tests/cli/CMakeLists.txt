@@ -158,6 +158,7 @@ report_results(simulate simulate cpr-a --out ${REPORTS}/simulate)
 report_results(simulate-seed simulate cpr-a --mapping seed_adapted --out ${REPORTS}/simulate-seed)
 report_results(compare compare --out ${REPORTS}/compare)
 report_results(cwu cwu seed-two-cylinder --out ${REPORTS}/cwu)
+report_results(drums simulate cpr-a-two-cylinder --out ${REPORTS}/drums)
 # report_case(name results KIND [EVENT]): writes REPORTS/<results>/report.html and checks it
 function(report_case name results kind)
   add_test(NAME cli.report_${name}
@@ -171,6 +172,7 @@ report_case(simulate simulate simulate)
 report_case(simulate_seed simulate-seed simulate slack_rope)
 report_case(compare compare compare slack_rope)
 report_case(cwu cwu cwu)
+report_case(drums drums simulate)
 check_run(report_files --out ${OUT}/report_files
   --exists model.yaml --exists scenario.yaml --contains scenario.yaml "name: paper-cpr-a"
   --contains model.yaml "name: cpr-a"
@@ -218,6 +220,9 @@ check_run(demo --out ${OUT}/demo
   --contains index.html "href=\"compare/report.html\""
   --contains index.html "href=\"cwu-seed-two-cylinder/report.html\""
   --contains index.html "href=\"compare/cpr-a/report.html\""
+  --match "^cpr-a on two-cylinder drums: max carrier [0-9.]+ mm \\(constant drums [0-9.]+ mm\\)"
+  --exists cpr-a-two-cylinder/report.html
+  --contains index.html "href=\"cpr-a-two-cylinder/report.html\""
   -- $<TARGET_FILE:cdprsim> demo --out ${OUT}/demo)
 # progress goes to a terminal only: piped stderr holds none; under script(1) it shows
 check_run(progress_piped --out ${OUT}/progress_piped --no-match "\\[[0-9]+/[0-9]+\\]"
