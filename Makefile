@@ -2,9 +2,10 @@
 # missing through scripts/install-deps.sh, which uses apt-get).
 BUILD ?= build
 JOBS ?= 2
+FUZZ_SECONDS ?= 60
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test demo bench asan format format-check clean
+.PHONY: all deps configure build test demo bench asan fuzz format format-check clean
 
 all: build
 
@@ -36,6 +37,10 @@ asan: deps
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build-asan --output-on-failure -j $(JOBS)
 
+# libFuzzer on the four YAML loaders (clang 14), FUZZ_SECONDS per target (docs/validation.md).
+fuzz: deps
+	bash tools/fuzz.sh $(FUZZ_SECONDS)
+
 format:
 	clang-format-14 -i $$(git ls-files '*.cpp' '*.hpp')
 
@@ -43,4 +48,4 @@ format-check:
 	bash tools/check-format.sh
 
 clean:
-	rm -rf build build-asan build-bench build-dbg cdprsim-demo
+	rm -rf build build-asan build-bench build-dbg build-fuzz cdprsim-demo
