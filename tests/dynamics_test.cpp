@@ -123,6 +123,37 @@ TEST(Simulation, EnergyBalanceClosesWithSmallRk4Steps) {
   }
 }
 
+// An L = 0 amplifier's current limit acts at every instant, not only at the control instants:
+// with the limit at 60 % of the free run's peak every sample keeps |i| <= i_max, the cuts are
+// flagged, and the energy balance still closes (the power in is that of the voltage applied).
+TEST(Simulation, CurrentLimitHoldsBetweenControlInstants) {
+  const RobotModel model = io::load_model("cpr-a");
+  SimulationSettings s = test::paper_settings();
+  s.integrator.step = 1e-4;
+  DriveTrains drives = test::placeholder_drives(0.7, 0.0);
+  const SimulationResult free_run =
+      simulate(model, drives, test::paper_trajectory(), test::paper_disturbance(), s);
+  double peak = 0.0;
+  for (const auto& sample : free_run.samples)
+    peak = std::max(peak, sample.current.cwiseAbs().maxCoeff());
+  ASSERT_GT(peak, 0.0);
+  EXPECT_EQ(free_run.event_counts[2], 0);  // kCurrentSaturation is bit 2
+
+  for (auto& d : drives) d.current_max = 0.6 * peak;
+  const SimulationResult r =
+      simulate(model, drives, test::paper_trajectory(), test::paper_disturbance(), s);
+  ASSERT_EQ(r.status, SimulationStatus::kCompleted);
+  EXPECT_GT(r.event_counts[2], 0);
+  double worst_current = 0.0;
+  double worst_residual = 0.0;
+  for (const auto& sample : r.samples) {
+    worst_current = std::max(worst_current, sample.current.cwiseAbs().maxCoeff());
+    worst_residual = std::max(worst_residual, std::abs(sample.energy_residual));
+  }
+  EXPECT_LE(worst_current, 0.6 * peak * (1 + 1e-9));
+  EXPECT_LT(worst_residual / (r.energy_input + r.energy_dissipated), 1e-6);
+}
+
 // The seed's adapted map is not a power balance: its energy residual is large.
 TEST(Simulation, SeedAdaptedModeDoesNotConserveEnergy) {
   const RobotModel model = io::load_model("cpr-b");

@@ -1,5 +1,6 @@
 #include "cdpr/sim/simulator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -65,7 +66,10 @@ class ClosedLoop {
         trajectory_(trajectory),
         disturbance_(disturbance),
         settings_(settings) {
-    for (const auto& d : drives_) any_inductance_ = any_inductance_ || d.inductance > 0.0;
+    for (const auto& d : drives_) {
+      any_inductance_ = any_inductance_ || d.inductance > 0.0;
+      any_current_limit_ = any_current_limit_ || (d.inductance == 0.0 && d.current_max > 0.0);
+    }
   }
 
   // Voltage of the PD law (+ feedforward) at time t, saturated; sets Event bits in *flags.
@@ -120,11 +124,38 @@ class ClosedLoop {
                             ref.acceleration, Vec3::Zero(), current_rate);
   }
 
+  // Forward dynamics into scratch_ with the voltage the motors see. An L = 0 amplifier with a
+  // current limit holds |i| <= i_max at every instant (its current loop is far faster than the
+  // control period), not only at the control instants: where u would drive more current, u is
+  // cut to the band k_e q' -+ R i_max (k_e q' = u - R i from this evaluation), inside the supply.
+  // Returns the applied voltage; *limited is set when a cut was made.
+  Vec3 dynamics(const DynamicsState& s, const Vec3& u, const Vec3& force, bool* limited) {
+    forward_dynamics(model_, drives_, settings_.mapping, s, u, force, scratch_);
+    if (!any_current_limit_) return u;
+    Vec3 applied = u;
+    bool cut = false;
+    for (int i = 0; i < kNumWinches; ++i) {
+      const DriveTrain& d = drives_[static_cast<std::size_t>(i)];
+      if (d.inductance != 0.0 || !(d.current_max > 0.0)) continue;
+      if (std::abs(scratch_.current(i)) <= d.current_max) continue;
+      const double emf = u(i) - d.resistance * scratch_.current(i);
+      const double band = d.resistance * d.current_max;
+      applied(i) =
+          std::clamp(std::clamp(u(i), emf - band, emf + band), -d.voltage_max, d.voltage_max);
+      cut = true;
+    }
+    if (cut) {
+      forward_dynamics(model_, drives_, settings_.mapping, s, applied, force, scratch_);
+      if (limited) *limited = true;
+    }
+    return applied;
+  }
+
   void rhs(const State& x, State& dxdt, double t) {
     ++rhs_evaluations;
     const DynamicsState s = unpack(x);
     const Vec3 u = continuous_ ? control(t, s, nullptr) : held_voltage;
-    forward_dynamics(model_, drives_, settings_.mapping, s, u, disturbance_.force(t), scratch_);
+    (void)dynamics(s, u, disturbance_.force(t), nullptr);
     for (int k = 0; k < 3; ++k) {
       const auto uk = static_cast<std::size_t>(k);
       dxdt[uk] = x[uk + 3];
@@ -140,7 +171,9 @@ class ClosedLoop {
               SimulationSample& out) {
     const DynamicsState s = unpack(x);
     const Vec3 force = disturbance_.force(t);
-    forward_dynamics(model_, drives_, settings_.mapping, s, u, force, scratch_);
+    bool limited = false;
+    const Vec3 applied = dynamics(s, u, force, &limited);
+    if (limited) flags |= bit(Event::kCurrentSaturation);
     const TrajectorySample ref = trajectory_.sample(t);
     const InverseDynamicsResult ideal = inverse_dynamics(
         model_, drives_, settings_.mapping, ref.position, ref.velocity, ref.acceleration, force);
@@ -150,7 +183,7 @@ class ClosedLoop {
     out.velocity = s.velocity;
     out.angles = scratch_.winch_angles;
     out.angles_ref = ideal.winch_angles;
-    out.voltage = u;
+    out.voltage = applied;
     out.voltage_ref = ideal.voltage;
     out.current = scratch_.current;
     out.torques = scratch_.torques;
@@ -188,6 +221,7 @@ class ClosedLoop {
   const Disturbance& disturbance_;
   const SimulationSettings& settings_;
   bool any_inductance_{false};
+  bool any_current_limit_{false};  ///< some drive has L = 0 and a current limit
   DynamicsOutput scratch_;
 };
 
