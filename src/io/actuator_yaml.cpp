@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "cdpr/io/catalogue.hpp"
+#include "embedded_table.hpp"
 #include "strict_yaml.hpp"
 
 namespace cdpr::internal {
@@ -155,12 +156,10 @@ Catalogue parse_catalogue(std::string_view text, const std::string& file_name) {
 
 const Catalogue& builtin_catalogue() {
   static const Catalogue catalogue = [] {
-    for (int i = 0; i < cdpr::internal::kBuiltinDataCount; ++i) {
-      if (cdpr::internal::kBuiltinData[i].first == "motors") {
-        return parse_catalogue(cdpr::internal::kBuiltinData[i].second, "builtin:data/motors.yaml");
-      }
-    }
-    return Catalogue{};
+    const std::string_view text = internal::embedded_text(
+        {cdpr::internal::kBuiltinData, static_cast<std::size_t>(cdpr::internal::kBuiltinDataCount)},
+        "motors");
+    return text.empty() ? Catalogue{} : parse_catalogue(text, "builtin:data/motors.yaml");
   }();
   return catalogue;
 }

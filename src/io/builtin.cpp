@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "cdpr/io/model_io.hpp"
+#include "embedded_table.hpp"
 
 namespace cdpr::internal {
 extern const std::pair<std::string_view, std::string_view> kBuiltinModels[];
@@ -10,20 +11,15 @@ extern const int kBuiltinModelsCount;
 }  // namespace cdpr::internal
 
 namespace cdpr::io {
+namespace {
+const std::span<const internal::EmbeddedFile> kModels(
+    cdpr::internal::kBuiltinModels, static_cast<std::size_t>(cdpr::internal::kBuiltinModelsCount));
+}  // namespace
 
-std::vector<std::string> builtin_model_names() {
-  std::vector<std::string> names;
-  for (int i = 0; i < internal::kBuiltinModelsCount; ++i) {
-    names.emplace_back(internal::kBuiltinModels[i].first);
-  }
-  return names;
-}
+std::vector<std::string> builtin_model_names() { return internal::embedded_names(kModels); }
 
 std::string_view builtin_model_text(std::string_view name) {
-  for (int i = 0; i < internal::kBuiltinModelsCount; ++i) {
-    if (internal::kBuiltinModels[i].first == name) return internal::kBuiltinModels[i].second;
-  }
-  return {};
+  return internal::embedded_text(kModels, name);
 }
 
 }  // namespace cdpr::io

@@ -12,6 +12,7 @@
 
 #include "cdpr/error.hpp"
 #include "cdpr/io/catalogue.hpp"
+#include "embedded_table.hpp"
 #include "strict_yaml.hpp"
 #include "winch_yaml.hpp"
 
@@ -22,6 +23,10 @@ extern const int kBuiltinCwuScenariosCount;
 
 namespace cdpr::io {
 namespace {
+
+const std::span<const internal::EmbeddedFile> kCwuScenarios(
+    cdpr::internal::kBuiltinCwuScenarios,
+    static_cast<std::size_t>(cdpr::internal::kBuiltinCwuScenariosCount));
 
 using internal::MapReader;
 using internal::positive;
@@ -199,30 +204,18 @@ CwuScenario parse_cwu_scenario(std::string_view text, const std::string& file_na
 }
 
 CwuScenario load_cwu_scenario(const std::string& name_or_path) {
-  for (int i = 0; i < cdpr::internal::kBuiltinCwuScenariosCount; ++i) {
-    if (cdpr::internal::kBuiltinCwuScenarios[i].first == name_or_path) {
-      return parse_cwu_scenario(cdpr::internal::kBuiltinCwuScenarios[i].second,
-                                "builtin:" + name_or_path);
-    }
+  if (const std::string_view text = builtin_cwu_scenario_text(name_or_path); !text.empty()) {
+    return parse_cwu_scenario(text, "builtin:" + name_or_path);
   }
   return parse_cwu_scenario(read_text_file(name_or_path), name_or_path);
 }
 
 std::vector<std::string> builtin_cwu_scenario_names() {
-  std::vector<std::string> names;
-  for (int i = 0; i < cdpr::internal::kBuiltinCwuScenariosCount; ++i) {
-    names.emplace_back(cdpr::internal::kBuiltinCwuScenarios[i].first);
-  }
-  return names;
+  return internal::embedded_names(kCwuScenarios);
 }
 
 std::string_view builtin_cwu_scenario_text(std::string_view name) {
-  for (int i = 0; i < cdpr::internal::kBuiltinCwuScenariosCount; ++i) {
-    if (cdpr::internal::kBuiltinCwuScenarios[i].first == name) {
-      return cdpr::internal::kBuiltinCwuScenarios[i].second;
-    }
-  }
-  return {};
+  return internal::embedded_text(kCwuScenarios, name);
 }
 
 CwuDynamicsResult run_cwu_scenario(const CwuScenario& scenario, std::optional<CwuForm> form) {

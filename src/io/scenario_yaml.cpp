@@ -11,6 +11,7 @@
 #include "cdpr/io/catalogue.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/scenario.hpp"
+#include "embedded_table.hpp"
 #include "strict_yaml.hpp"
 
 namespace cdpr::internal {
@@ -20,6 +21,10 @@ extern const int kBuiltinScenariosCount;
 
 namespace cdpr::io {
 namespace {
+
+const std::span<const internal::EmbeddedFile> kScenarios(
+    cdpr::internal::kBuiltinScenarios,
+    static_cast<std::size_t>(cdpr::internal::kBuiltinScenariosCount));
 
 using internal::MapReader;
 using internal::ReadContext;
@@ -442,32 +447,18 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
 }
 
 Scenario load_scenario(const std::string& name_or_path) {
-  for (int i = 0; i < cdpr::internal::kBuiltinScenariosCount; ++i) {
-    if (cdpr::internal::kBuiltinScenarios[i].first == name_or_path) {
-      return parse_scenario(cdpr::internal::kBuiltinScenarios[i].second, "builtin:" + name_or_path,
-                            "");
-    }
+  if (const std::string_view text = builtin_scenario_text(name_or_path); !text.empty()) {
+    return parse_scenario(text, "builtin:" + name_or_path, "");
   }
   const std::string text = read_text_file(name_or_path);
   return parse_scenario(text, name_or_path,
                         std::filesystem::path(name_or_path).parent_path().string());
 }
 
-std::vector<std::string> builtin_scenario_names() {
-  std::vector<std::string> names;
-  for (int i = 0; i < cdpr::internal::kBuiltinScenariosCount; ++i) {
-    names.emplace_back(cdpr::internal::kBuiltinScenarios[i].first);
-  }
-  return names;
-}
+std::vector<std::string> builtin_scenario_names() { return internal::embedded_names(kScenarios); }
 
 std::string_view builtin_scenario_text(std::string_view name) {
-  for (int i = 0; i < cdpr::internal::kBuiltinScenariosCount; ++i) {
-    if (cdpr::internal::kBuiltinScenarios[i].first == name) {
-      return cdpr::internal::kBuiltinScenarios[i].second;
-    }
-  }
-  return {};
+  return internal::embedded_text(kScenarios, name);
 }
 
 std::string text_hash(std::string_view text) {
