@@ -100,6 +100,7 @@ add_library(cdpr_io
   src/io/scenario_yaml.cpp
   src/io/cwu_scenario.cpp
   src/io/winch_yaml.cpp
+  src/io/gear_yaml.cpp
   src/io/results.cpp
   src/io/csv_table.cpp
   src/io/report.cpp

@@ -71,18 +71,25 @@ TEST_P(DynamicsOnBuiltin, InverseAndForwardDynamicsAgree) {
   }
 }
 
-// Constant voltages from statics hold the carrier at rest.
+// Constant voltages from statics hold the carrier at rest: u = S_v M for the constant-eta mesh,
+// u = R M / k_t for a passive one (no power flows at rest, so the mesh passes M without loss).
 TEST_P(DynamicsOnBuiltin, StaticVoltagesHoldTheCarrier) {
   const RobotModel model = io::load_model(GetParam());
-  const DriveTrains drives = test::placeholder_drives();
-  for (const Vec3& p : test::workspace_poses(model, 100, test::test_seed() + 9)) {
-    const Vec3 M = statics(model, p, Vec3::Zero(), MomentMapping::kExact).winch_torques;
-    Vec3 u;
-    for (int i = 0; i < 3; ++i) u(i) = drives[static_cast<std::size_t>(i)].sv() * M(i);
-    DynamicsOutput out;
-    forward_dynamics(model, drives, MomentMapping::kExact, DynamicsState{p, Vec3::Zero(), {}}, u,
-                     Vec3::Zero(), out);
-    ASSERT_LE(out.acceleration.norm(), 1e-10) << "p = " << p.transpose();
+  for (const auto gear : {GearEfficiencyModel::kPassive, GearEfficiencyModel::kConstant}) {
+    const DriveTrains drives = test::placeholder_drives(0.7, 0.0, gear);
+    for (const Vec3& p : test::workspace_poses(model, 100, test::test_seed() + 9)) {
+      const Vec3 M = statics(model, p, Vec3::Zero(), MomentMapping::kExact).winch_torques;
+      Vec3 u;
+      for (int i = 0; i < 3; ++i) {
+        const DriveTrain& d = drives[static_cast<std::size_t>(i)];
+        u(i) = gear == GearEfficiencyModel::kConstant ? d.sv() * M(i)
+                                                      : d.resistance * M(i) / d.torque_constant;
+      }
+      DynamicsOutput out;
+      forward_dynamics(model, drives, MomentMapping::kExact, DynamicsState{p, Vec3::Zero(), {}}, u,
+                       Vec3::Zero(), out);
+      ASSERT_LE(out.acceleration.norm(), 1e-10) << to_string(gear) << ", p = " << p.transpose();
+    }
   }
 }
 

@@ -148,8 +148,11 @@ void expect_same_drive(const DriveTrain& a, const DriveTrain& b) {
   EXPECT_DOUBLE_EQ(a.inductance, b.inductance);
   EXPECT_DOUBLE_EQ(a.torque_constant, b.torque_constant);
   EXPECT_DOUBLE_EQ(a.back_emf, b.back_emf);
-  EXPECT_DOUBLE_EQ(a.inertia, b.inertia);
-  EXPECT_DOUBLE_EQ(a.damping, b.damping);
+  EXPECT_DOUBLE_EQ(a.motor_inertia, b.motor_inertia);
+  EXPECT_DOUBLE_EQ(a.drum_inertia, b.drum_inertia);
+  EXPECT_DOUBLE_EQ(a.motor_damping, b.motor_damping);
+  EXPECT_EQ(a.gear_model, b.gear_model);
+  EXPECT_DOUBLE_EQ(a.mesh_power_band, b.mesh_power_band);
   EXPECT_DOUBLE_EQ(a.voltage_max, b.voltage_max);
   EXPECT_DOUBLE_EQ(a.current_max, b.current_max);
   EXPECT_DOUBLE_EQ(a.efficiency, b.efficiency);
@@ -625,7 +628,7 @@ TEST(ScenarioIo, WithoutDrumInertiaTheModelsOwnIsKept) {
   motor.armature_inductance = 0.0;
   const DriveTrain expected =
       make_drive_train(motor, io::builtin_catalogue().gearboxes.at("hfuc-14-50"), 0.0);
-  EXPECT_DOUBLE_EQ(s.drives[0].inertia, expected.inertia);
+  EXPECT_DOUBLE_EQ(s.drives[0].total_inertia(), expected.total_inertia());
 }
 
 TEST(ScenarioIo, BadInlineMotorAndCoefficients) {

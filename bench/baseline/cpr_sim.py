@@ -41,6 +41,7 @@ BUILTIN_CASE = {
               "rotor_inertia": 1e-4, "viscous_friction": 1e-5,
               "voltage_max": 24.0, "current_max": 0.0},
     "gearbox": {"ratio": 50.0, "inertia": 0.033e-4, "efficiency": 0.7},
+    "gear_efficiency": {"model": "passive", "power_band": 1.0},
     "drum_inertia": 2e-3,
     "controller": {"kp": 400.0, "kv": 2.0, "period": 1e-3, "feedforward": False},
     "integrator": {"method": "RK45", "rtol": 1e-10, "atol": 1e-12, "rk4_step": 5.0e-4},
@@ -121,22 +122,39 @@ class Robot:
 
 
 # --------------------------------------------------------------------------------------------
-# Drive train referred to the drum: I q'' = k_t i - b q' - M,  u = R i + L di/dt + k_e q'
+# Drive train referred to the drum. Motor side (rotor + gear input): Im q'' = kt0 i - bm q' - N tau_in;
+# drum side: Id q'' = tau_out - M; mesh tau_out = e N tau_in. The factor e follows the power the
+# mesh delivers to the drum, P = tau_out q': eta**tanh(P / P0) for a passive mesh, eta for the
+# seed's constant reflection, 1 for an ideal mesh. u = R i + L di/dt + k_e q'.
 # --------------------------------------------------------------------------------------------
 
 class Drives:
-    def __init__(self, motor, gearbox, drum_inertia):
-        n, eta = float(gearbox["ratio"]), float(gearbox["efficiency"])
+    def __init__(self, motor, gearbox, drum_inertia, gear):
+        n = float(gearbox["ratio"])
+        self.eta = float(gearbox["efficiency"])
+        self.model = gear.get("model", "passive")
+        self.band = float(gear.get("power_band", 1.0))
+        if self.model not in ("passive", "constant", "ideal"):
+            raise SystemExit("unknown gear_efficiency model %r" % self.model)
         ones = np.ones(3)
         self.R = motor["armature_resistance"] * ones
         self.L = motor.get("armature_inductance", 0.0) * ones
-        self.kt = n * eta * motor["torque_constant"] * ones
+        self.kt0 = n * motor["torque_constant"] * ones
         self.ke = n * motor["back_emf_constant"] * ones
-        self.I = (n * n * eta * (motor["rotor_inertia"] + gearbox.get("inertia", 0.0))
-                  + drum_inertia) * ones
-        self.b = n * n * eta * motor.get("viscous_friction", 0.0) * ones
+        self.Im = n * n * (motor["rotor_inertia"] + gearbox.get("inertia", 0.0)) * ones
+        self.Id = drum_inertia * ones
+        self.bm = n * n * motor.get("viscous_friction", 0.0) * ones
         self.u_max = motor["voltage_max"] * ones
         self.i_max = motor.get("current_max", 0.0) * ones
+
+    def factor(self, P):
+        if self.model == "passive":
+            return self.eta ** np.tanh(P / self.band)
+        return np.full(3, self.eta if self.model == "constant" else 1.0)
+
+    def lumped(self, e):
+        """(k_t, I, b) of (e Im + Id) q'' = e kt0 i - e bm q' - M."""
+        return e * self.kt0, e * self.Im + self.Id, e * self.bm
 
 
 # --------------------------------------------------------------------------------------------
@@ -230,9 +248,19 @@ class ClosedLoop:
             ind = self.inductive
             current[ind] = x[6:9][ind]
             di[ind] = (u[ind] - d.R[ind] * current[ind] + d.ke[ind] * theta_rate[ind]) / d.L[ind]
-        net = d.kt * current + d.I * jdot_v + d.b * theta_rate
-        mass = r.mass * self.eye + J.T @ (d.I[:, None] * J)
-        acc = np.linalg.solve(mass, self.gravity_force + self.dist.force(t) - J.T @ net)
+        load = self.gravity_force + self.dist.force(t)
+        e = d.factor(np.zeros(3))
+        for _ in range(60):  # the mesh factors that agree with the mesh powers they give
+            kt, I, b = d.lumped(e)
+            net = kt * current + I * jdot_v + b * theta_rate
+            mass = r.mass * self.eye + J.T @ (I[:, None] * J)
+            acc = np.linalg.solve(mass, load - J.T @ net)
+            theta_acc = J @ acc + jdot_v
+            M = net + I * (J @ acc)
+            e_next = d.factor(-(M - d.Id * theta_acc) * theta_rate)
+            if np.max(np.abs(e_next - e)) < 1e-14:
+                break
+            e = e_next
         return np.concatenate((v, acc, di))
 
     def inverse_dynamics_current(self, p, v, a):
@@ -247,7 +275,8 @@ class ClosedLoop:
         M = np.linalg.solve(J.T, W)
         theta_rate = J @ v
         theta_acc = J @ a + jdot_v
-        return (M - d.I * theta_acc - d.b * theta_rate) / d.kt, theta_rate
+        kt, I, b = d.lumped(d.factor(-(M - d.Id * theta_acc) * theta_rate))
+        return (M - I * theta_acc - b * theta_rate) / kt, theta_rate
 
     def feedforward_voltage(self, t, p, v, a):
         d = self.d
@@ -287,7 +316,8 @@ class ClosedLoop:
         if self.any_inductive:
             _, J = r.kinematics(p0)
             hold = np.linalg.solve(J.T, self.gravity_force + self.dist.force(t0))
-            x[6:9] = np.where(self.inductive, hold / d.kt, 0.0)
+            kt, _, _ = d.lumped(d.factor(np.zeros(3)))
+            x[6:9] = np.where(self.inductive, hold / kt, 0.0)
         return x
 
 
@@ -384,7 +414,8 @@ def main(argv=None):
                                          capture_output=True, text=True).stdout)
 
     robot = Robot(spec)
-    drives = Drives(case["motor"], case["gearbox"], float(case["drum_inertia"]))
+    drives = Drives(case["motor"], case["gearbox"], float(case["drum_inertia"]),
+                    case.get("gear_efficiency", {}))
     tr = case["trajectory"]
     trajectory = TrapezoidLine(tr["start"], tr["end"], float(tr["v_max"]),
                                float(tr["accel_time"]))

@@ -12,7 +12,29 @@ void require(bool ok, const std::string& what, double value) {
 
 }  // namespace
 
-DriveTrain make_drive_train(const Motor& motor, const Gearbox& gearbox, double drum_inertia) {
+const char* to_string(GearEfficiencyModel model) noexcept {
+  switch (model) {
+    case GearEfficiencyModel::kPassive:
+      return "passive";
+    case GearEfficiencyModel::kConstant:
+      return "constant";
+    case GearEfficiencyModel::kIdeal:
+      return "ideal";
+  }
+  return "unknown";
+}
+
+std::optional<GearEfficiencyModel> gear_efficiency_model_from_string(
+    std::string_view text) noexcept {
+  for (auto m : {GearEfficiencyModel::kPassive, GearEfficiencyModel::kConstant,
+                 GearEfficiencyModel::kIdeal}) {
+    if (text == to_string(m)) return m;
+  }
+  return std::nullopt;
+}
+
+DriveTrain make_drive_train(const Motor& motor, const Gearbox& gearbox, double drum_inertia,
+                            const GearOptions& gear) {
   require(std::isfinite(motor.armature_resistance) && motor.armature_resistance > 0,
           "motor armature_resistance", motor.armature_resistance);
   require(std::isfinite(motor.torque_constant) && motor.torque_constant > 0,
@@ -21,19 +43,23 @@ DriveTrain make_drive_train(const Motor& motor, const Gearbox& gearbox, double d
   require(gearbox.efficiency > 0 && gearbox.efficiency <= 1, "gearbox efficiency",
           gearbox.efficiency);
   require(std::isfinite(drum_inertia) && drum_inertia >= 0, "drum_inertia", drum_inertia);
+  require(std::isfinite(gear.power_band) && gear.power_band > 0, "gear mesh power band",
+          gear.power_band);
   const double n = gearbox.ratio;
-  const double eta = gearbox.efficiency;
   DriveTrain drive;
   drive.resistance = motor.armature_resistance;
   drive.inductance = motor.armature_inductance;
-  drive.torque_constant = n * eta * motor.torque_constant;
+  drive.torque_constant = n * motor.torque_constant;
   drive.back_emf = n * motor.back_emf_constant;
-  // the drum sits after the gearbox: its inertia is not reflected through eta
-  drive.inertia = n * n * eta * (motor.rotor_inertia + gearbox.inertia) + drum_inertia;
-  drive.damping = n * n * eta * motor.viscous_friction;
+  // rotor and gear input turn N times faster than the drum; the drum sits after the mesh
+  drive.motor_inertia = n * n * (motor.rotor_inertia + gearbox.inertia);
+  drive.drum_inertia = drum_inertia;
+  drive.motor_damping = n * n * motor.viscous_friction;
   drive.voltage_max = motor.voltage_max;
   drive.current_max = motor.current_max;
-  drive.efficiency = eta;
+  drive.efficiency = gearbox.efficiency;
+  drive.gear_model = gear.model;
+  drive.mesh_power_band = gear.power_band;
   return drive;
 }
 
@@ -45,13 +71,14 @@ DriveTrain drive_train_from_coefficients(double gv, double lv, double sv, double
   DriveTrain drive;
   drive.resistance = 1.0;
   drive.torque_constant = 1.0 / sv;
-  drive.inertia = gv / sv;
+  drive.drum_inertia = gv / sv;
   drive.back_emf = lv;
   drive.voltage_max = voltage_max;
+  drive.gear_model = GearEfficiencyModel::kIdeal;  // the coefficients already hold any loss
   return drive;
 }
 
-DriveTrains model_drive_trains(const RobotModel& model) {
+DriveTrains model_drive_trains(const RobotModel& model, const GearOptions& gear) {
   DriveTrains drives;
   for (int i = 0; i < kNumWinches; ++i) {
     const Winch& winch = model.spec().winches[static_cast<std::size_t>(i)];
@@ -60,7 +87,7 @@ DriveTrains model_drive_trains(const RobotModel& model) {
                             ") declares no motor: the dynamics need one per winch");
     }
     drives[static_cast<std::size_t>(i)] =
-        make_drive_train(*winch.motor, winch.gearbox.value_or(Gearbox{}), winch.drum_inertia);
+        make_drive_train(*winch.motor, winch.gearbox.value_or(Gearbox{}), winch.drum_inertia, gear);
   }
   return drives;
 }

@@ -8,23 +8,36 @@
 namespace cdpr {
 namespace {
 
+// Lumped drum-referred coefficients of the three drives at mesh factors e.
 struct DriveVectors {
-  Vec3 resistance, inductance, torque_constant, back_emf, inertia, damping, efficiency;
+  Vec3 torque_constant, inertia, damping;
 };
 
-DriveVectors drive_vectors(const DriveTrains& drives) {
+DriveVectors lumped_vectors(const DriveTrains& drives, const std::array<double, 3>& e) {
   DriveVectors v;
   for (int i = 0; i < kNumWinches; ++i) {
-    const DriveTrain& d = drives[static_cast<std::size_t>(i)];
-    v.resistance(i) = d.resistance;
-    v.inductance(i) = d.inductance;
-    v.torque_constant(i) = d.torque_constant;
-    v.back_emf(i) = d.back_emf;
-    v.inertia(i) = d.inertia;
-    v.damping(i) = d.damping;
-    v.efficiency(i) = d.efficiency;
+    const auto k = static_cast<std::size_t>(i);
+    const LumpedDrive l = drives[k].lumped(e[k]);
+    v.torque_constant(i) = l.torque_constant;
+    v.inertia(i) = l.inertia;
+    v.damping(i) = l.damping;
   }
   return v;
+}
+
+std::array<const DriveTrain*, 3> drive_pointers(const DriveTrains& drives) {
+  return {&drives[0], &drives[1], &drives[2]};
+}
+
+// P = tau_out q' = (M + I_d q'') q' of each drum, pay-out quantities theta = -q.
+Vec3 mesh_powers(const DriveTrains& drives, const Vec3& torques, const Vec3& theta_rate,
+                 const Vec3& theta_acc) {
+  Vec3 p;
+  for (int i = 0; i < kNumWinches; ++i) {
+    const double drum = drives[static_cast<std::size_t>(i)].drum_inertia;
+    p(i) = -(torques(i) - drum * theta_acc(i)) * theta_rate(i);
+  }
+  return p;
 }
 
 Vec3 gravity_force(const RobotModel& model) {
@@ -36,7 +49,6 @@ Vec3 gravity_force(const RobotModel& model) {
 void forward_dynamics(const RobotModel& model, const DriveTrains& drives, MomentMapping mapping,
                       const DynamicsState& state, const Vec3& voltage, const Vec3& external_force,
                       DynamicsOutput& out) {
-  const DriveVectors d = drive_vectors(drives);
   const InverseKinematicsWithRates ik =
       inverse_kinematics_with_rates(model, state.position, state.velocity);
   const Mat3& J = ik.jacobian;
@@ -46,45 +58,61 @@ void forward_dynamics(const RobotModel& model, const DriveTrains& drives, Moment
 
   // currents: states where there is inductance, algebraic (u - k_e q') / R elsewhere
   for (int i = 0; i < kNumWinches; ++i) {
-    if (d.inductance(i) > 0.0) {
+    const DriveTrain& d = drives[static_cast<std::size_t>(i)];
+    if (d.inductance > 0.0) {
       out.current(i) = state.current(i);
       out.current_rate(i) =
-          (voltage(i) - d.resistance(i) * state.current(i) - d.back_emf(i) * q_rate(i)) /
-          d.inductance(i);
+          (voltage(i) - d.resistance * state.current(i) - d.back_emf * q_rate(i)) / d.inductance;
     } else {
-      out.current(i) = (voltage(i) - d.back_emf(i) * q_rate(i)) / d.resistance(i);
+      out.current(i) = (voltage(i) - d.back_emf * q_rate(i)) / d.resistance;
       out.current_rate(i) = 0.0;
     }
   }
 
-  const Vec3 drive_torque = d.torque_constant.cwiseProduct(out.current);  // k_t i
-  // M = k_t i + b theta' + I theta'' with theta'' = J p'' + J'p': the part without p''
-  const Vec3 net =
-      drive_torque + d.inertia.cwiseProduct(jdot_v) + d.damping.cwiseProduct(theta_rate);
   const Vec3 load = gravity_force(model) + external_force;  // m a_c + F_ext
-  Vec3 acceleration;
-  if (mapping == MomentMapping::kExact) {
-    const Mat3 mass = model.mass() * Mat3::Identity() + J.transpose() * d.inertia.asDiagonal() * J;
-    // closed-form 3x3 inverse: the mass matrix is SPD and well conditioned (m 1 + ...)
-    acceleration = mass.inverse() * (load - J.transpose() * net);
-  } else {
-    const Mat3 O = seed_adapted_jacobian(model, state.position).transpose().inverse();
-    const Mat3 A = d.inertia.asDiagonal() * J + model.mass() * O;
-    acceleration = A.partialPivLu().solve(O * load - net);
+  Mat3 O = Mat3::Zero();
+  if (mapping != MomentMapping::kExact) {
+    O = seed_adapted_jacobian(model, state.position).transpose().inverse();
   }
-  out.acceleration = acceleration;
+  // The plant at mesh factors e: p'', M and the mesh powers they imply.
+  auto solve = [&](const std::array<double, 3>& e, std::array<double, 3>& power) {
+    const DriveVectors d = lumped_vectors(drives, e);
+    // M = k_t i + b theta' + I theta'' with theta'' = J p'' + J'p': the part without p''
+    const Vec3 net = d.torque_constant.cwiseProduct(out.current) + d.inertia.cwiseProduct(jdot_v) +
+                     d.damping.cwiseProduct(theta_rate);
+    if (mapping == MomentMapping::kExact) {
+      const Mat3 mass =
+          model.mass() * Mat3::Identity() + J.transpose() * d.inertia.asDiagonal() * J;
+      // closed-form 3x3 inverse: the mass matrix is SPD and well conditioned (m 1 + ...)
+      out.acceleration = mass.inverse() * (load - J.transpose() * net);
+    } else {
+      const Mat3 A = d.inertia.asDiagonal() * J + model.mass() * O;
+      out.acceleration = A.partialPivLu().solve(O * load - net);
+    }
+    const Vec3 theta_acc = J * out.acceleration + jdot_v;
+    out.torques = net + d.inertia.cwiseProduct(J * out.acceleration);
+    const Vec3 p = mesh_powers(drives, out.torques, theta_rate, theta_acc);
+    for (std::size_t k = 0; k < 3; ++k) power[k] = p(static_cast<int>(k));
+  };
+  std::array<double, 3> e{}, power{};
+  (void)solve_mesh_factors(drive_pointers(drives), e, power, solve);
+
   out.winch_angles = ik.winch_angles;
   out.winch_rates = theta_rate;
   out.jacobian = J;
-  out.torques = net + d.inertia.cwiseProduct(J * acceleration);
   out.tensions = run_tensions(model, out.torques, ik.winch_angles);
   out.electrical_power = voltage.dot(out.current);
-  // gear loss: the motor's C_M N i q' minus the k_t i q' that reaches the drum
-  const Vec3 gear_loss = (d.efficiency.cwiseInverse().array() - 1.0)
-                             .matrix()
-                             .cwiseProduct(drive_torque.cwiseProduct(q_rate));
-  out.dissipated_power = (d.resistance.cwiseProduct(out.current.cwiseAbs2())).sum() +
-                         (d.damping.cwiseProduct(theta_rate.cwiseAbs2())).sum() + gear_loss.sum();
+  double resistive = 0.0, friction = 0.0;
+  for (int i = 0; i < kNumWinches; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const DriveTrain& d = drives[k];
+    out.mesh_power(i) = power[k];
+    out.mesh_factor(i) = e[k];
+    out.gear_loss_power(i) = DriveTrain::gear_loss(power[k], e[k]);
+    resistive += d.resistance * out.current(i) * out.current(i);
+    friction += d.motor_damping * theta_rate(i) * theta_rate(i);
+  }
+  out.dissipated_power = resistive + friction + out.gear_loss_power.sum();
   out.external_power = external_force.dot(state.velocity);
 }
 
@@ -92,7 +120,6 @@ InverseDynamicsResult inverse_dynamics(const RobotModel& model, const DriveTrain
                                        MomentMapping mapping, const Vec3& position,
                                        const Vec3& velocity, const Vec3& acceleration,
                                        const Vec3& external_force, const Vec3& current_rate) {
-  const DriveVectors d = drive_vectors(drives);
   const InverseKinematicsWithRates ik = inverse_kinematics_with_rates(model, position, velocity);
   const Mat3& J = ik.jacobian;
   const Mat3 J_map = mapping == MomentMapping::kExact ? J : seed_adapted_jacobian(model, position);
@@ -102,12 +129,20 @@ InverseDynamicsResult inverse_dynamics(const RobotModel& model, const DriveTrain
   result.torques = J_map.transpose().partialPivLu().solve(W);  // M = O W
   const Vec3 theta_rate = J * velocity;
   const Vec3 theta_acc = J * acceleration + ik.jdot_v;
+  // the motion fixes the mesh power, hence the mesh factor, without iteration
+  const Vec3 power = mesh_powers(drives, result.torques, theta_rate, theta_acc);
+  std::array<double, 3> e{};
+  for (std::size_t k = 0; k < 3; ++k) e[k] = drives[k].mesh_factor(power(static_cast<int>(k)));
+  const DriveVectors d = lumped_vectors(drives, e);
   // k_t i = M + I q'' + b q' = M - I theta'' - b theta'
   const Vec3 drive_torque =
       result.torques - d.inertia.cwiseProduct(theta_acc) - d.damping.cwiseProduct(theta_rate);
   result.current = drive_torque.cwiseQuotient(d.torque_constant);
-  result.voltage = d.resistance.cwiseProduct(result.current) +
-                   d.inductance.cwiseProduct(current_rate) - d.back_emf.cwiseProduct(theta_rate);
+  for (int i = 0; i < kNumWinches; ++i) {
+    const DriveTrain& dr = drives[static_cast<std::size_t>(i)];
+    result.voltage(i) = dr.resistance * result.current(i) + dr.inductance * current_rate(i) -
+                        dr.back_emf * theta_rate(i);
+  }
   result.tensions = run_tensions(model, result.torques, ik.winch_angles);
   return result;
 }
@@ -119,11 +154,14 @@ double stored_energy(const RobotModel& model, const DriveTrains& drives,
 
 double stored_energy(const RobotModel& model, const DriveTrains& drives, const DynamicsState& state,
                      const Vec3& theta_rate) {
-  const DriveVectors d = drive_vectors(drives);
+  double drives_energy = 0.0;
+  for (int i = 0; i < kNumWinches; ++i) {
+    const DriveTrain& d = drives[static_cast<std::size_t>(i)];
+    drives_energy += 0.5 * d.total_inertia() * theta_rate(i) * theta_rate(i) +
+                     0.5 * d.inductance * state.current(i) * state.current(i);
+  }
   return 0.5 * model.mass() * state.velocity.squaredNorm() +
-         model.mass() * model.gravity() * state.position.z() +
-         0.5 * d.inertia.dot(theta_rate.cwiseAbs2()) +
-         0.5 * d.inductance.dot(state.current.cwiseAbs2());
+         model.mass() * model.gravity() * state.position.z() + drives_energy;
 }
 
 }  // namespace cdpr

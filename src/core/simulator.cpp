@@ -28,8 +28,10 @@ const char* to_string(SimulationStatus status) {
 }
 namespace {
 
-// Integrated state: p (0-2), p' (3-5), i (6-8), input energy (9), dissipated energy (10).
-constexpr std::size_t kStateSize = 11;
+// Integrated state: p (0-2), p' (3-5), i (6-8), input energy (9), dissipated energy (10), the
+// gear loss energy of each mesh (11-13, a part of 10) and the energy meshes created (14: the
+// integral of their negative losses, 0 for passive meshes).
+constexpr std::size_t kStateSize = 15;
 using State = std::array<double, kStateSize>;
 
 DynamicsState unpack(const State& x) {
@@ -164,6 +166,9 @@ class ClosedLoop {
     }
     dxdt[9] = scratch_.electrical_power + scratch_.external_power;
     dxdt[10] = scratch_.dissipated_power;
+    for (int k = 0; k < 3; ++k)
+      dxdt[11 + static_cast<std::size_t>(k)] = scratch_.gear_loss_power(k);
+    dxdt[14] = -scratch_.gear_loss_power.cwiseMin(0.0).sum();
   }
 
   // A recorded sample at state x, with the voltage applied there.
@@ -275,8 +280,10 @@ void validate_simulation_settings(const RobotModel& model, const DriveTrains& dr
   }
   for (int i = 0; i < kNumWinches; ++i) {
     const DriveTrain& d = drives[static_cast<std::size_t>(i)];
-    require(d.resistance > 0 && d.torque_constant > 0 && d.voltage_max > 0 && d.inertia >= 0 &&
-                d.inductance >= 0 && d.damping >= 0 && d.back_emf >= 0,
+    require(d.resistance > 0 && d.torque_constant > 0 && d.voltage_max > 0 &&
+                d.motor_inertia >= 0 && d.drum_inertia >= 0 && d.inductance >= 0 &&
+                d.motor_damping >= 0 && d.back_emf >= 0 && d.efficiency > 0 && d.efficiency <= 1 &&
+                d.mesh_power_band > 0,
             [&] {
               return "drive train of winch " + std::to_string(i + 1) + " has invalid parameters";
             });
@@ -348,7 +355,9 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
   const Vec3 hold = statics(model, p0, disturbance.force(t0), settings.mapping).winch_torques;
   for (int i = 0; i < kNumWinches; ++i) {
     const DriveTrain& d = drives[static_cast<std::size_t>(i)];
-    if (d.inductance > 0.0) x[static_cast<std::size_t>(6 + i)] = hold(i) / d.torque_constant;
+    if (d.inductance > 0.0) {
+      x[static_cast<std::size_t>(6 + i)] = hold(i) / d.at_rest().torque_constant;
+    }
   }
   const double energy0 = stored_energy(model, drives, unpack(x));
 
@@ -366,6 +375,7 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
   double dopri_dt = settings.integrator.step;
 
   State last_good = x;
+  double gear_loss_min = 0.0;  // the lowest gear loss energy of a mesh since t0, every step
   unsigned pending_flags = 0;
   Vec3 u = continuous ? loop.control(t0, unpack(x), &pending_flags) : Vec3::Zero();
   if (!continuous) loop.held_voltage = u = loop.control(t0, unpack(x), &pending_flags);
@@ -386,11 +396,17 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
         const long sub =
             std::max(1L, static_cast<long>(std::ceil((tb - ta) / settings.integrator.step - 1e-9)));
         const double h = (tb - ta) / static_cast<double>(sub);
-        for (long j = 0; j < sub; ++j) rk4_step(loop, x, ta + static_cast<double>(j) * h, h);
+        for (long j = 0; j < sub; ++j) {
+          rk4_step(loop, x, ta + static_cast<double>(j) * h, h);
+          gear_loss_min = std::min({gear_loss_min, x[11], x[12], x[13]});
+        }
         result.integrator_steps += sub;
       } else {
-        result.integrator_steps += static_cast<long>(
-            odeint::integrate_adaptive(dopri, system, x, ta, tb, std::min(dopri_dt, tb - ta)));
+        result.integrator_steps += static_cast<long>(odeint::integrate_adaptive(
+            dopri, system, x, ta, tb, std::min(dopri_dt, tb - ta),
+            [&gear_loss_min](const State& xs, double) {
+              gear_loss_min = std::min({gear_loss_min, xs[11], xs[12], xs[13]});
+            }));
       }
       if (!finite_and_bounded(x, settings.blow_up_limit)) {
         result.status = SimulationStatus::kBlowUp;
@@ -432,6 +448,9 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
   const State& last_finite = result.status == SimulationStatus::kCompleted ? x : last_good;
   result.energy_input = last_finite[9];
   result.energy_dissipated = last_finite[10];
+  result.energy_gear_loss = last_finite[11] + last_finite[12] + last_finite[13];
+  result.gear_energy_created = last_finite[14];
+  result.gear_loss_min = gear_loss_min;
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

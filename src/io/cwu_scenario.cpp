@@ -64,7 +64,8 @@ void read_trajectory(ReadContext& context, const MapReader& root, CwuScenario& s
 
 void read_actuator(ReadContext& context, const MapReader& root, CwuScenario& scenario) {
   const MapReader block(context, root.get("actuator", true), "actuator",
-                        {"motor", "gearbox", "gear_ratio", "drum_inertia", "neglect_inductance"});
+                        {"motor", "gearbox", "gear_ratio", "drum_inertia", "neglect_inductance",
+                         "gear_efficiency", "gear_power_band"});
   if (!block.valid()) return;
   std::string motor_label;
   std::optional<Motor> motor = internal::read_motor_reference(context, block.get("motor", true),
@@ -82,18 +83,19 @@ void read_actuator(ReadContext& context, const MapReader& root, CwuScenario& sce
                        internal::read_bool(context, block.get("neglect_inductance", false),
                                            "actuator.neglect_inductance")
                            .value_or(false);
+  const GearOptions gear = internal::read_gear_options(context, block);
   if (!motor || !context.ok()) return;
   if (neglect) motor->armature_inductance = 0.0;
   try {
-    scenario.drive = make_drive_train(*motor, gearbox, drum_inertia);
+    scenario.drive = make_drive_train(*motor, gearbox, drum_inertia, gear);
     if (!(scenario.drive.voltage_max > 0.0)) {
       context.error_at_path("actuator.motor", "motor voltage_max must be > 0 V");
     }
-    if (!(scenario.drive.inertia > 0.0)) {
+    if (!(scenario.drive.total_inertia() > 0.0)) {
       context.error_at_path("actuator",
-                            fmt::format("the drum-referred inertia N^2 eta (J_rotor + J_gear) + "
+                            fmt::format("the drum-referred inertia N^2 (J_rotor + J_gear) + "
                                         "drum_inertia must be > 0 kg m^2, got {}",
-                                        scenario.drive.inertia));
+                                        scenario.drive.total_inertia()));
     }
     scenario.actuator_source = motor_label + "; " + gearbox_label;
   } catch (const InvalidArgument& e) {
@@ -256,10 +258,9 @@ nlohmann::ordered_json cwu_summary_json(const CwuScenario& scenario,
                    {"slack_rope", r.slack_steps},
                    {"out_of_range", r.out_of_range},
                    {"jumps", r.jumps}};
-  out["energy"] = {{"input_J", r.energy_input},
-                   {"dissipated_J", r.energy_dissipated},
-                   {"jump_J", r.jump_energy},
-                   {"residual_max_J", r.energy_residual_max}};
+  out["energy"] = {{"input_J", r.energy_input},        {"dissipated_J", r.energy_dissipated},
+                   {"jump_J", r.jump_energy},          {"gear_loss_J", r.energy_gear_loss},
+                   {"gear_loss_min", r.gear_loss_min}, {"residual_max_J", r.energy_residual_max}};
   out["steps"] = r.steps;
   out["wall_time_s"] = r.wall_time_s;
   out["reference"] = {{"source", "reference kinematics (CWUSOFT subroutine 1)"},
@@ -284,10 +285,12 @@ nlohmann::ordered_json cwu_summary_json(const CwuScenario& scenario,
                      {"back_emf", scenario.drive.back_emf},
                      {"resistance", scenario.drive.resistance},
                      {"inductance", scenario.drive.inductance},
-                     {"inertia", scenario.drive.inertia},
-                     {"damping", scenario.drive.damping},
+                     {"motor_inertia", scenario.drive.motor_inertia},
+                     {"drum_inertia", scenario.drive.drum_inertia},
+                     {"motor_damping", scenario.drive.motor_damping},
                      {"voltage_max", scenario.drive.voltage_max},
-                     {"efficiency", scenario.drive.efficiency}};
+                     {"efficiency", scenario.drive.efficiency},
+                     {"gear_efficiency", to_string(scenario.drive.gear_model)}};
   if (scenario.name == "seed-two-cylinder" && scenario.geometry &&
       scenario.geometry->type() == WinchType::kTwoCylinder) {
     using Seed = CwusoftSeedFigures;

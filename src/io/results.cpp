@@ -137,7 +137,11 @@ Json summary_json(const Scenario& scenario, const SimulationResult& result,
   out["realtime_factor"] = result.wall_time_s > 0 ? simulated / result.wall_time_s : 0.0;
   out["energy"] = {{"input_J", result.energy_input},
                    {"dissipated_J", result.energy_dissipated},
+                   {"gear_loss_J", result.energy_gear_loss},
+                   {"gear_loss_min", result.gear_loss_min},
+                   {"gear_energy_created_J", result.gear_energy_created},
                    {"residual_max_J", energy_max}};
+  out["gear_efficiency"] = to_string(scenario.drives[0].gear_model);
   Json sources = Json::array();
   for (const auto& s : scenario.actuator_sources) sources.push_back(s);
   out["actuators"] = sources;

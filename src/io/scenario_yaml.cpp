@@ -93,13 +93,13 @@ void read_actuators(ReadContext& context, const MapReader& root, Scenario& scena
     }
     return;
   }
-  const MapReader block(
-      context, root.get("actuators", false), "actuators",
-      {"motor", "gearbox", "gear_ratio", "drum_inertia", "neglect_inductance", "coefficients"});
+  const MapReader block(context, root.get("actuators", false), "actuators",
+                        {"motor", "gearbox", "gear_ratio", "drum_inertia", "neglect_inductance",
+                         "coefficients", "gear_efficiency", "gear_power_band"});
   if (!block.valid()) return;
   if (block.has("coefficients")) {
-    for (const char* key :
-         {"motor", "gearbox", "gear_ratio", "neglect_inductance", "drum_inertia"}) {
+    for (const char* key : {"motor", "gearbox", "gear_ratio", "neglect_inductance", "drum_inertia",
+                            "gear_efficiency", "gear_power_band"}) {
       if (block.has(key)) {
         context.error(block.get(key, false), block.child_path(key),
                       "not allowed with coefficients (G_v, L_v, S_v given directly)");
@@ -137,12 +137,13 @@ void read_actuators(ReadContext& context, const MapReader& root, Scenario& scena
                        internal::read_bool(context, block.get("neglect_inductance", false),
                                            "actuators.neglect_inductance")
                            .value_or(false);
+  const GearOptions gear = internal::read_gear_options(context, block);
   if (!motor) return;
   if (neglect) motor->armature_inductance = 0.0;
   try {
     for (std::size_t i = 0; i < scenario.drives.size(); ++i) {
       const double inertia = drum_inertia.value_or(scenario.model->spec().winches[i].drum_inertia);
-      scenario.drives[i] = make_drive_train(*motor, gearbox, inertia);
+      scenario.drives[i] = make_drive_train(*motor, gearbox, inertia, gear);
     }
     scenario.actuator_sources.assign(3, motor_label + "; " + gearbox_label);
   } catch (const InvalidArgument& e) {

@@ -12,6 +12,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "cdpr/dynamics/drive_train.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/model/robot_model.hpp"
 #include "cdpr/types.hpp"
@@ -110,6 +111,10 @@ bool check_named_map(ReadContext& context, const YAML::Node& node, const std::st
                                                             const YAML::Node& node,
                                                             const std::string& path,
                                                             std::string& label);
+
+/// The gear mesh options of an actuator block: `gear_efficiency` (passive | constant | ideal,
+/// default passive) and `gear_power_band` [W] (> 0, passive only). Errors at their keys.
+[[nodiscard]] GearOptions read_gear_options(ReadContext& context, const MapReader& block);
 
 /// Reads the required root key schema_version and records an error unless it equals expected.
 void check_schema_version(ReadContext& context, const MapReader& root, int expected);

@@ -29,10 +29,12 @@ inline Gearbox placeholder_gearbox(double efficiency = 0.7) {
   return g;
 }
 
-inline DriveTrains placeholder_drives(double efficiency = 0.7, double inductance = 0.0) {
+inline DriveTrains placeholder_drives(double efficiency = 0.7, double inductance = 0.0,
+                                      GearEfficiencyModel gear = GearEfficiencyModel::kPassive) {
   Motor motor = placeholder_motor();
   motor.armature_inductance = inductance;
-  const DriveTrain d = make_drive_train(motor, placeholder_gearbox(efficiency), 2e-3);
+  const DriveTrain d =
+      make_drive_train(motor, placeholder_gearbox(efficiency), 2e-3, GearOptions{gear});
   return {d, d, d};
 }
 

@@ -139,6 +139,8 @@ struct CwuDynamicsSummary {
   int jumps{0};                     ///< jumps of R crossed
   double energy_input{0.0};         ///< E_in [J]
   double energy_dissipated{0.0};    ///< E_diss [J]
+  double energy_gear_loss{0.0};     ///< the gear loss part of E_diss [J]
+  double gear_loss_min{0.0};        ///< lowest gear loss energy since t0 over every step [J]
   double jump_energy{0.0};          ///< sum of the kinetic-energy steps at jumps [J]
   double energy_residual_max{0.0};  ///< max |residual| [J]
   long steps{0};                    ///< RK4 steps

@@ -1,58 +1,168 @@
 /// @file
-/// Motor + gearbox + drum of one winch, referred to the drum, and the seed's G_v, L_v, S_v
-/// (eq. 5; derivation in docs/dynamics.md).
+/// Motor + gearbox + drum of one winch, referred to the drum, the gear mesh's efficiency model,
+/// and the seed's G_v, L_v, S_v (eq. 5; derivation in docs/dynamics.md).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <optional>
+#include <string_view>
 
 #include "cdpr/model/robot_model.hpp"
 #include "cdpr/types.hpp"
 
 namespace cdpr {
 
+/// How the gearbox efficiency eta enters the drive train (docs/dynamics.md sec. 6).
+enum class GearEfficiencyModel {
+  /// Passive mesh (default): power flowing from the motor to the drum loses (1 - eta), power
+  /// flowing back from a load that drives the motor loses the same fraction, so the mesh never
+  /// produces energy. The switch is a smooth blend over the mesh-power band (mesh_factor()).
+  kPassive,
+  /// The seed-literal reading: the load is reflected as M / (N eta) in both directions of power
+  /// flow. It creates energy whenever the load back-drives the motor.
+  kConstant,
+  /// eta taken as 1: a lossless mesh.
+  kIdeal,
+};
+/// "passive", "constant", "ideal".
+[[nodiscard]] const char* to_string(GearEfficiencyModel model) noexcept;
+[[nodiscard]] std::optional<GearEfficiencyModel> gear_efficiency_model_from_string(
+    std::string_view text) noexcept;
+
+/// Default half-width of the passive mesh's blend [W]: well below the tens of watts the seed's
+/// drives transmit, wide enough that a 0.5 ms RK4 step resolves a reversal of power flow.
+inline constexpr double kDefaultMeshPowerBand = 1.0;
+
+/// Drum-referred coefficients of a drive train for one mesh factor e (see DriveTrain).
+struct LumpedDrive {
+  double torque_constant{0.0};  ///< e k_t [N m/A]
+  double inertia{0.0};          ///< e I_m + I_d [kg m^2]
+  double damping{0.0};          ///< e b_m [N m s/rad]
+};
+
 /// One drive train referred to the drum angle q (winding-positive, q = -theta).
 ///
-/// Electrical: u = R i + L di/dt + k_e q'.
-/// Mechanical: I q'' = k_t i - b q' - M, with M the rope load torque (pay-out sense).
-/// For a DC motor with gear ratio N and efficiency eta (models.md sec. 4):
-/// k_t = N eta C_M, k_e = N C_E, I = N^2 eta (J_rotor + J_gear) + J_drum, b = N^2 eta B.
-/// (The load is reflected to the motor as M / (N eta) in every direction of power flow.)
+/// Motor side (rotor and gear input, referred to the drum): I_m q'' = k_t i - b_m q' - N tau_in;
+/// drum side: I_d q'' = tau_out - M, with M the rope load torque (pay-out sense); the mesh passes
+/// tau_out = e N tau_in with the mesh factor e (eta or 1/eta by the direction of power flow, or a
+/// blend). Eliminating tau_in gives, for a given e, the lumped form
+///   (e I_m + I_d) q'' = e k_t i - e b_m q' - M,
+/// and the electrical side u = R i + L di/dt + k_e q'. For a DC motor with gear ratio N
+/// (models.md sec. 4): k_t = N C_M, k_e = N C_E, I_m = N^2 (J_rotor + J_gear), b_m = N^2 B.
 struct DriveTrain {
   double resistance{0.0};       ///< R_a [ohm]
   double inductance{0.0};       ///< L_a [H]; 0: the current follows the voltage algebraically
-  double torque_constant{0.0};  ///< k_t, drum torque per ampere [N m/A]
+  double torque_constant{0.0};  ///< k_t = N C_M, drum torque per ampere of a lossless mesh [N m/A]
   double back_emf{0.0};         ///< k_e, volts per drum rad/s [V s/rad]
-  double inertia{0.0};          ///< I, drum-referred [kg m^2]
-  double damping{0.0};          ///< b, drum-referred viscous friction [N m s/rad]
+  double motor_inertia{0.0};    ///< I_m, rotor + gear input referred to the drum [kg m^2]
+  double drum_inertia{0.0};     ///< I_d, drum and what turns with it after the mesh [kg m^2]
+  double motor_damping{0.0};    ///< b_m, motor viscous friction referred to the drum [N m s/rad]
   double voltage_max{0.0};      ///< supply limit [V], > 0
   double current_max{0.0};      ///< [A]; 0 = no limit
-  /// Gearbox efficiency eta, kept to account the gear loss (1/eta - 1) k_t i q' in the energy
-  /// balance. The constant-eta reflection makes that loss negative when the load back-drives.
-  double efficiency{1.0};
+  double efficiency{1.0};       ///< gearbox efficiency eta, (0, 1]
+  GearEfficiencyModel gear_model{GearEfficiencyModel::kPassive};
+  double mesh_power_band{kDefaultMeshPowerBand};  ///< P_0 of the passive blend [W], > 0
 
-  /// The seed's coefficients with L_a = 0 (eq. 5): u = G_v q'' + L_v q' + S_v M.
-  [[nodiscard]] double gv() const noexcept { return resistance * inertia / torque_constant; }
-  [[nodiscard]] double lv() const noexcept {
-    return back_emf + resistance * damping / torque_constant;
+  /// The mesh factor e at mesh power P = tau_out q' (power the gear delivers to the drum) [W]:
+  /// passive eta^tanh(P / P_0) (eta while the motor drives, 1/eta while the load drives, 1 at
+  /// P = 0), constant eta, ideal 1. The gear loss P (1/e - 1) is >= 0 for the passive mesh.
+  [[nodiscard]] double mesh_factor(double mesh_power) const noexcept {
+    switch (gear_model) {
+      case GearEfficiencyModel::kPassive:
+        return std::pow(efficiency, std::tanh(mesh_power / mesh_power_band));
+      case GearEfficiencyModel::kConstant:
+        return efficiency;
+      case GearEfficiencyModel::kIdeal:
+        return 1.0;
+    }
+    return efficiency;
   }
-  [[nodiscard]] double sv() const noexcept { return resistance / torque_constant; }
+  /// Coefficients of the lumped equation at mesh factor e.
+  [[nodiscard]] LumpedDrive lumped(double e) const noexcept {
+    return {e * torque_constant, e * motor_inertia + drum_inertia, e * motor_damping};
+  }
+  /// The lumped coefficients while the carrier is held still (P = 0).
+  [[nodiscard]] LumpedDrive at_rest() const noexcept { return lumped(mesh_factor(0.0)); }
+  /// True kinetic inertia about the drum, I_m + I_d [kg m^2].
+  [[nodiscard]] double total_inertia() const noexcept { return motor_inertia + drum_inertia; }
+  /// Gear loss power at mesh power P and factor e: P (1/e - 1) [W].
+  [[nodiscard]] static double gear_loss(double mesh_power, double e) noexcept {
+    return mesh_power * (1.0 / e - 1.0);
+  }
+
+  /// The seed's coefficients with L_a = 0 (eq. 5) while the motor drives (e = eta, or 1 for an
+  /// ideal mesh): u = G_v q'' + L_v q' + S_v M.
+  [[nodiscard]] double gv() const noexcept {
+    const LumpedDrive l = lumped(motoring_factor());
+    return resistance * l.inertia / l.torque_constant;
+  }
+  [[nodiscard]] double lv() const noexcept {
+    const LumpedDrive l = lumped(motoring_factor());
+    return back_emf + resistance * l.damping / l.torque_constant;
+  }
+  [[nodiscard]] double sv() const noexcept {
+    return resistance / lumped(motoring_factor()).torque_constant;
+  }
+
+ private:
+  [[nodiscard]] double motoring_factor() const noexcept {
+    return gear_model == GearEfficiencyModel::kIdeal ? 1.0 : efficiency;
+  }
 };
 
 /// The three drive trains of a robot, in winch order.
 using DriveTrains = std::array<DriveTrain, kNumWinches>;
 
+/// How a drive train's gear mesh is modelled (the scenario's `gear_efficiency` options).
+struct GearOptions {
+  GearEfficiencyModel model{GearEfficiencyModel::kPassive};
+  double power_band{kDefaultMeshPowerBand};  ///< [W]
+};
+
 /// Drive train from motor, gearbox and drum data. Throws InvalidArgument on bad data.
 /// @param[in] drum_inertia [kg m^2]
 [[nodiscard]] DriveTrain make_drive_train(const Motor& motor, const Gearbox& gearbox,
-                                          double drum_inertia);
+                                          double drum_inertia, const GearOptions& gear = {});
 
-/// Drive train with the seed's lumped coefficients given directly (L_a = 0). The current is then
-/// in normalised units (R = 1 ohm), so no current limit applies.
+/// Drive train with the seed's lumped coefficients given directly (L_a = 0, a lossless mesh).
+/// The current is then in normalised units (R = 1 ohm), so no current limit applies.
 [[nodiscard]] DriveTrain drive_train_from_coefficients(double gv, double lv, double sv,
                                                        double voltage_max);
 
 /// The drive trains a model declares (every winch must have a motor; gearbox optional, ratio 1).
 /// Throws InvalidArgument naming the winch that lacks one.
-[[nodiscard]] DriveTrains model_drive_trains(const RobotModel& model);
+[[nodiscard]] DriveTrains model_drive_trains(const RobotModel& model, const GearOptions& gear = {});
+
+/// Mesh factors e_k of n drives that agree with the mesh powers they produce: the fixed point
+/// e = mesh_factor(P(e)), with `power(e, P)` writing the mesh powers P_k of the plant solved at
+/// factors e. Starts from the mesh at rest. A pass contracts by about 0.45 |ln eta| at most (the
+/// power scales at most like e, tanh' x <= 0.45 / x), so a few passes converge; without a passive
+/// drive it evaluates `power` once. Allocation-free. Returns the passes made.
+template <std::size_t N, typename Power>
+int solve_mesh_factors(const std::array<const DriveTrain*, N>& drives, std::array<double, N>& e,
+                       std::array<double, N>& power_out, Power&& power) {
+  bool passive = false;
+  for (std::size_t k = 0; k < N; ++k) {
+    passive = passive || drives[k]->gear_model == GearEfficiencyModel::kPassive;
+    e[k] = drives[k]->mesh_factor(0.0);
+  }
+  power(e, power_out);
+  if (!passive) return 1;
+  constexpr int kMaxPasses = 60;
+  int pass = 1;
+  for (; pass < kMaxPasses; ++pass) {
+    double change = 0.0;
+    for (std::size_t k = 0; k < N; ++k) {
+      const double next = drives[k]->mesh_factor(power_out[k]);
+      change = std::max(change, std::abs(next - e[k]));
+      e[k] = next;
+    }
+    power(e, power_out);
+    if (change < 1e-14) break;
+  }
+  return pass;
+}
 
 }  // namespace cdpr

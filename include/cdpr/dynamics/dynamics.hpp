@@ -19,17 +19,20 @@ struct DynamicsState {
 
 /// Everything the right-hand side computes at one state, for integration and for output.
 struct DynamicsOutput {
-  Vec3 acceleration{Vec3::Zero()};  ///< p'' [m/s^2]
-  Vec3 current_rate{Vec3::Zero()};  ///< di/dt [A/s] (0 for drives without inductance)
-  Vec3 current{Vec3::Zero()};       ///< actual armature currents [A]
-  Vec3 winch_angles{Vec3::Zero()};  ///< theta, pay-out positive [rad]; q = -theta
-  Vec3 winch_rates{Vec3::Zero()};   ///< theta' [rad/s]
-  Mat3 jacobian{Mat3::Zero()};      ///< J at the state [rad/m]
-  Vec3 torques{Vec3::Zero()};       ///< rope load torque M on each drum, pay-out sense [N m]
-  RunVector tensions;               ///< rope-run tensions [N]
-  double electrical_power{0.0};     ///< sum u i delivered by the supplies [W]
-  double dissipated_power{0.0};     ///< sum R i^2 + b q'^2 + (1/eta - 1) k_t i q' [W]
-  double external_power{0.0};       ///< F_ext . p' [W]
+  Vec3 acceleration{Vec3::Zero()};     ///< p'' [m/s^2]
+  Vec3 current_rate{Vec3::Zero()};     ///< di/dt [A/s] (0 for drives without inductance)
+  Vec3 current{Vec3::Zero()};          ///< actual armature currents [A]
+  Vec3 winch_angles{Vec3::Zero()};     ///< theta, pay-out positive [rad]; q = -theta
+  Vec3 winch_rates{Vec3::Zero()};      ///< theta' [rad/s]
+  Mat3 jacobian{Mat3::Zero()};         ///< J at the state [rad/m]
+  Vec3 torques{Vec3::Zero()};          ///< rope load torque M on each drum, pay-out sense [N m]
+  RunVector tensions;                  ///< rope-run tensions [N]
+  Vec3 mesh_power{Vec3::Zero()};       ///< P = tau_out q', power each gear delivers to its drum [W]
+  Vec3 mesh_factor{Vec3::Ones()};      ///< e of each mesh at this state (DriveTrain::mesh_factor)
+  double electrical_power{0.0};        ///< sum u i delivered by the supplies [W]
+  Vec3 gear_loss_power{Vec3::Zero()};  ///< P (1/e - 1) of each mesh: >= 0 when passive [W]
+  double dissipated_power{0.0};        ///< sum R i^2 + b_m q'^2 + gear loss [W]
+  double external_power{0.0};          ///< F_ext . p' [W]
 };
 
 /// Forward dynamics: p'' and di/dt from the state, the motor voltages and the external force.
@@ -38,7 +41,8 @@ struct DynamicsOutput {
 ///   M = O W,   I q'' = k_t i - b q' - M,   q' = -J p',   q'' = -J p'' - (J' p')
 /// give (I J + m O) p'' = O (m a_c + F_ext) - (k_t i + I J'p' + b J p'). In exact mode this is
 /// solved as (m 1 + J^T I J) p'' = m a_c + F_ext - J^T (k_t i + I J'p' + b J p'), which is
-/// symmetric positive definite. Allocation-free.
+/// symmetric positive definite. I, k_t, b are each drive's lumped coefficients at the mesh factor
+/// that agrees with the mesh power the solution produces (solve_mesh_factors). Allocation-free.
 /// @param[in] voltage motor voltages u [V] (already saturated by the caller)
 /// @param[in] external_force disturbance on the carrier [N]
 void forward_dynamics(const RobotModel& model, const DriveTrains& drives, MomentMapping mapping,
@@ -63,7 +67,7 @@ struct InverseDynamicsResult {
                                                      const Vec3& external_force,
                                                      const Vec3& current_rate = Vec3::Zero());
 
-/// Stored energy: carrier kinetic + potential (m g z), drum-referred rotor kinetic, inductor [J].
+/// Stored energy: carrier kinetic + potential (m g z), rotor + drum kinetic, inductor [J].
 [[nodiscard]] double stored_energy(const RobotModel& model, const DriveTrains& drives,
                                    const DynamicsState& state);
 /// The same, reusing the winch rates theta' of a forward_dynamics() output at that state.

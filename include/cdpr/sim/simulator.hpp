@@ -90,8 +90,14 @@ struct SimulationResult {
   long integrator_steps{0};
   long rhs_evaluations{0};
   double wall_time_s{0.0};
-  double energy_input{0.0};                    ///< integral of sum u i + F_ext . p' [J]
-  double energy_dissipated{0.0};               ///< integral of R i^2 + b q'^2 + gear loss [J]
+  double energy_input{0.0};       ///< integral of sum u i + F_ext . p' [J]
+  double energy_dissipated{0.0};  ///< integral of R i^2 + b q'^2 + gear loss [J]
+  double energy_gear_loss{0.0};   ///< integral of the gear loss alone [J]
+  /// Lowest gear loss energy of any one mesh since t = 0, over every integration step: 0 (to
+  /// rounding) for passive meshes, negative where a constant-eta mesh creates energy [J].
+  double gear_loss_min{0.0};
+  /// Energy the meshes created: the integral of their negative loss powers [J].
+  double gear_energy_created{0.0};
   std::optional<DynamicsState> blow_up_state;  ///< the last finite state before a blow-up
   double blow_up_time{0.0};
   double stop_time{0.0};    ///< kOutOfRope: start of the control tick that could not be taken

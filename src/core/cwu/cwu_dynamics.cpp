@@ -28,8 +28,9 @@ std::string num(double x) {
 
 unsigned bit(CwuDynamicsEvent e) { return static_cast<unsigned>(e); }
 
-// theta, theta', i, E_in, E_diss
-using State = std::array<double, 5>;
+// theta, theta', i, E_in, E_diss, E_gear (a part of E_diss)
+constexpr std::size_t kStateSize = 6;
+using State = std::array<double, kStateSize>;
 
 // The winch + load + drive, evaluated at one angle.
 struct Local {
@@ -90,9 +91,10 @@ class Plant {
     return std::clamp(std::clamp(u, emf - band, emf + band), -d_.voltage_max, d_.voltage_max);
   }
 
-  // theta'' and the current for state x and controller voltage u (applied() to it).
+  // theta'' and the current for state x and controller voltage u (applied() to it), with the
+  // gear loss power of the mesh factor that agrees with the mesh power (solve_mesh_factors).
   void accel(const State& x, double u_ctrl, const Local& l, double& current, double& theta_ddot,
-             double& current_rate) const {
+             double& current_rate, double* gear_loss = nullptr) const {
     const double w = x[1];
     const double u = applied(u_ctrl, w);
     if (d_.inductance > 0.0) {
@@ -102,29 +104,38 @@ class Plant {
       current = (u - d_.back_emf * w) / d_.resistance;
       current_rate = 0.0;
     }
-    theta_ddot =
-        (d_.torque_constant * current - d_.damping * w - m_ * l.re * (g_ + l.dre * w * w)) /
-        (d_.inertia + m_ * l.re * l.re);
+    const double load = m_ * l.re * (g_ + l.dre * w * w);
+    const double load_inertia = m_ * l.re * l.re;
+    std::array<double, 1> e{}, power{};
+    (void)solve_mesh_factors(std::array<const DriveTrain*, 1>{&d_}, e, power,
+                             [&](const std::array<double, 1>& f, std::array<double, 1>& p) {
+                               const LumpedDrive d = d_.lumped(f[0]);
+                               theta_ddot = (d.torque_constant * current - d.damping * w - load) /
+                                            (d.inertia + load_inertia);
+                               // tau_out = I_d theta'' + the load's torque, times theta'
+                               p[0] = ((d_.drum_inertia + load_inertia) * theta_ddot + load) * w;
+                             });
+    if (gear_loss) *gear_loss = DriveTrain::gear_loss(power[0], e[0]);
   }
 
   void rhs(const State& x, double u, State& dx) const {
     const Local l = local(x[0]);
-    double i = 0.0, a = 0.0, di = 0.0;
-    accel(x, u, l, i, a, di);
+    double i = 0.0, a = 0.0, di = 0.0, gear = 0.0;
+    accel(x, u, l, i, a, di, &gear);
     const double w = x[1];
     dx[0] = w;
     dx[1] = a;
     dx[2] = di;
     dx[3] = applied(u, w) * i;
-    dx[4] = d_.resistance * i * i + d_.damping * w * w +
-            (1.0 / d_.efficiency - 1.0) * d_.torque_constant * i * w;
+    dx[4] = d_.resistance * i * i + d_.motor_damping * w * w + gear;
+    dx[5] = gear;
   }
 
   // Stored energy E (the potential relative to theta = 0).
   [[nodiscard]] double stored(const State& x, const Local& l, double current) const {
     const double w = x[1];
     const double yd = l.re * w;
-    return 0.5 * d_.inertia * w * w + 0.5 * m_ * yd * yd + m_ * g_ * kin_.load_rise(l.s) +
+    return 0.5 * d_.total_inertia() * w * w + 0.5 * m_ * yd * yd + m_ * g_ * kin_.load_rise(l.s) +
            0.5 * d_.inductance * current * current;
   }
 
@@ -171,10 +182,14 @@ class ReferenceModel {
     const Local l = plant_.local(sol.theta);
     r.theta_dot = s.velocity.y() / l.re;
     const double theta_ddot = (s.acceleration.y() - l.dre * r.theta_dot * r.theta_dot) / l.re;
-    const DriveTrain& d = plant_.drive();
+    const DriveTrain& drive = plant_.drive();
     const double m = plant_.mass();
-    r.current = ((d.inertia + m * l.re * l.re) * theta_ddot + d.damping * r.theta_dot +
-                 m * l.re * (plant_.gravity() + l.dre * r.theta_dot * r.theta_dot)) /
+    const double load = m * l.re * (plant_.gravity() + l.dre * r.theta_dot * r.theta_dot);
+    const double load_inertia = m * l.re * l.re;
+    // the motion fixes the mesh power, hence the mesh factor
+    const double power = ((drive.drum_inertia + load_inertia) * theta_ddot + load) * r.theta_dot;
+    const LumpedDrive d = drive.lumped(drive.mesh_factor(power));
+    r.current = ((d.inertia + load_inertia) * theta_ddot + d.damping * r.theta_dot + load) /
                 d.torque_constant;
     return r;
   }
@@ -227,7 +242,9 @@ void validate(const DriveTrain& d, const CwuDynamicsSettings& s) {
   if (!positive(d.torque_constant)) {
     fail("drive torque constant must be > 0 N m/A, got " + num(d.torque_constant));
   }
-  if (!positive(d.inertia)) fail("drive inertia must be > 0 kg m^2, got " + num(d.inertia));
+  if (!positive(d.total_inertia())) {
+    fail("drive inertia must be > 0 kg m^2, got " + num(d.total_inertia()));
+  }
   if (!positive(d.voltage_max)) fail("drive voltage_max must be > 0 V, got " + num(d.voltage_max));
   if (!(d.efficiency > 0.0 && d.efficiency <= 1.0)) {
     fail("drive efficiency must be in (0, 1], got " + num(d.efficiency));
@@ -289,11 +306,11 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
   const long n_steps = std::max(1L, std::lround(span / h));
   result.samples.reserve(static_cast<std::size_t>(n_steps / n_out + 2));
 
-  State x{0.0, 0.0, 0.0, 0.0, 0.0};
+  State x{};
   {
     const Local l = plant.local(0.0);
     if (drive.inductance > 0.0) {
-      x[2] = settings.load_mass * l.re * settings.gravity / drive.torque_constant;
+      x[2] = settings.load_mass * l.re * settings.gravity / drive.at_rest().torque_constant;
     }
   }
   const auto control = [&](double t, const State& s, bool* clipped) {
@@ -405,16 +422,17 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
     }
     const State xa = x;
     plant.rhs(x, u_at(t, x), k1);
-    for (std::size_t j = 0; j < 5; ++j) tmp[j] = x[j] + 0.5 * h * k1[j];
+    for (std::size_t j = 0; j < kStateSize; ++j) tmp[j] = x[j] + 0.5 * h * k1[j];
     plant.rhs(tmp, u_at(t + 0.5 * h, tmp), k2);
-    for (std::size_t j = 0; j < 5; ++j) tmp[j] = x[j] + 0.5 * h * k2[j];
+    for (std::size_t j = 0; j < kStateSize; ++j) tmp[j] = x[j] + 0.5 * h * k2[j];
     plant.rhs(tmp, u_at(t + 0.5 * h, tmp), k3);
-    for (std::size_t j = 0; j < 5; ++j) tmp[j] = x[j] + h * k3[j];
+    for (std::size_t j = 0; j < kStateSize; ++j) tmp[j] = x[j] + h * k3[j];
     plant.rhs(tmp, u_at(t + h, tmp), k4);
-    for (std::size_t j = 0; j < 5; ++j) {
+    for (std::size_t j = 0; j < kStateSize; ++j) {
       x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
     }
     ++sum.steps;
+    sum.gear_loss_min = std::min(sum.gear_loss_min, x[5]);
     const double tb = t + h;
     if (!std::isfinite(x[0]) || !plant.in_range(x[0])) {
       result.status = CwuDynamicsStatus::kOutOfRange;
@@ -471,6 +489,7 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
   sum.radius_final = last.radius;
   sum.energy_input = x[3];
   sum.energy_dissipated = x[4];
+  sum.energy_gear_loss = x[5];
   sum.jump_energy = jump_energy;
   sum.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
