@@ -20,5 +20,9 @@ using Mat3 = Eigen::Matrix3d;
 using SegmentVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSegments, 1>;
 /// A vector with one entry per rope run, capacity kMaxRuns.
 using RunVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRuns, 1>;
+/// One entry per internal rope loop (ker S^T, RobotModel::loop_basis()), capacity kMaxRuns.
+using LoopVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRuns, 1>;
+/// Runs x loops: the run tensions each loop adds per newton of its loop tension.
+using LoopMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRuns, kMaxRuns>;
 
 }  // namespace cdpr

@@ -8,6 +8,7 @@
 
 #include "cdpr/kinematics/inverse_kinematics.hpp"
 #include "cdpr/kinematics/workspace.hpp"
+#include "cdpr/statics/statics.hpp"
 #include "number_text.hpp"
 
 namespace cdpr {
@@ -53,6 +54,30 @@ class IssueList {
  private:
   std::vector<ValidationIssue> issues_;
 };
+
+// A basis of ker S^T (runs x loops) in reduced form: loop j is 1 at its pivot run, the first run
+// whose row is independent of the earlier pivots' rows, and 0 at the other loops' pivots.
+LoopMatrix internal_loops(const Eigen::MatrixXd& S) {
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(S.transpose());
+  const auto runs = S.rows();
+  const auto loops = runs - lu.rank();
+  if (loops == 0) return LoopMatrix(runs, 0);
+  const Eigen::MatrixXd K = lu.kernel();
+  std::vector<Eigen::Index> pivots;
+  for (Eigen::Index r = 0; r < runs && static_cast<Eigen::Index>(pivots.size()) < loops; ++r) {
+    Eigen::MatrixXd rows(static_cast<Eigen::Index>(pivots.size()) + 1, loops);
+    for (std::size_t k = 0; k < pivots.size(); ++k) {
+      rows.row(static_cast<Eigen::Index>(k)) = K.row(pivots[k]);
+    }
+    rows.row(rows.rows() - 1) = K.row(r);
+    if (Eigen::FullPivLU<Eigen::MatrixXd>(rows).rank() == rows.rows()) pivots.push_back(r);
+  }
+  Eigen::MatrixXd P(loops, loops);
+  for (Eigen::Index k = 0; k < loops; ++k) P.row(k) = K.row(pivots[static_cast<std::size_t>(k)]);
+  Eigen::MatrixXd N = K * P.inverse();
+  N = N.unaryExpr([](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; });
+  return N;
+}
 
 void validate_motor(IssueList& issues, const std::string& path, const Motor& motor) {
   issues.positive(path + ".armature_resistance", motor.armature_resistance);
@@ -249,6 +274,7 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
     if (segment_line_[j] < 0) {
       segment_line_[j] = num_lines_++;
       line_anchor.push_back(segments[j].anchor);
+      line_first_segment_.push_back(static_cast<int>(j));
       line_points_.conservativeResize(3, num_lines_);
       line_points_.col(num_lines_ - 1) = point;
     }
@@ -323,6 +349,8 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
     }
   }
   tension_map_ = S * StS.inverse() * radii_.cwiseInverse().asDiagonal();
+  run_lines_ = B;
+  loop_basis_ = internal_loops(S);
 
   // Reference pose: strictly below the anchors, with a nonsingular Jacobian.
   const Vec3& p_ref = spec_.reference_position;
@@ -368,6 +396,37 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
       has_drums_ = true;
     }
   }
+  resolve_pretension();
+}
+
+void RobotModel::resolve_pretension() {
+  const int loops = num_loops();
+  if (!spec_.pretension.empty()) {
+    if (static_cast<int>(spec_.pretension.size()) != loops) {
+      IssueList issues;
+      issues.add("pretension", "gives " + std::to_string(spec_.pretension.size()) +
+                                   " loop tension(s), but the routing has " +
+                                   std::to_string(loops) +
+                                   " internal loop(s) (runs minus independent winch rows)");
+      throw ModelError(issues.take());
+    }
+    pretension_ = Eigen::Map<const Eigen::VectorXd>(spec_.pretension.data(), loops);
+    return;
+  }
+  pretension_ = LoopVector::Zero(loops);
+  if (loops == 0) return;
+  // default: the loop tensions with the largest least-tension margin, carrier at rest at p_ref
+  const StaticsResult hold =
+      statics(*this, spec_.reference_position, Vec3::Zero(), MomentMapping::kExact);
+  const TensionFeasibility f = tension_feasibility(*this, hold.minimum_norm_tensions);
+  if (!std::isfinite(f.margin)) {
+    IssueList issues;
+    issues.add("pretension",
+               "is required: a loop of this routing can tighten every run it holds, so no "
+               "finite loop tension is best; give the rig's pretension [N]");
+    throw ModelError(issues.take());
+  }
+  pretension_ = f.best;
 }
 
 const char* to_string(MomentMapping mapping) noexcept {

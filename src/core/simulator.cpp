@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <Eigen/Dense>
@@ -194,6 +195,15 @@ class ClosedLoop {
     out.torques = scratch_.torques;
     out.tensions = scratch_.tensions;
     out.tensions_ref = ideal.tensions;
+    const RunVector minimum_norm =
+        model_.num_loops() > 0
+            ? RunVector(scratch_.tensions - model_.loop_basis() * model_.pretension())
+            : scratch_.tensions;
+    const TensionFeasibility f = tension_feasibility(model_, minimum_norm);
+    out.loop_lower = f.lower;
+    out.loop_upper = f.upper;
+    out.tension_margin = f.margin;
+    out.line_forces = line_forces(model_, scratch_.tensions);
     out.disturbance = force;
     out.energy_residual =
         stored_energy(model_, drives_, s, scratch_.winch_rates) - energy0 - (x[9] - x[10]);
@@ -314,6 +324,12 @@ std::optional<TrajectoryIssue> check_trajectory(const RobotModel& model, const D
           [&] { return "check_trajectory: period and duration must be > 0"; });
   const double t0 = trajectory.start_time();
   const long n = static_cast<long>(std::ceil(duration / period - 1e-9));
+  // the first slack instant, and the constant pretensions that would hold the whole reference
+  std::optional<TrajectoryIssue> slack;
+  const int loops = model.num_loops();
+  LoopVector lo = LoopVector::Constant(loops, -std::numeric_limits<double>::infinity());
+  LoopVector hi = LoopVector::Constant(loops, std::numeric_limits<double>::infinity());
+  bool any_feasible_everywhere = true;
   for (long k = 0; k <= n; ++k) {
     const double t = t0 + std::min(static_cast<double>(k) * period, duration);
     const TrajectorySample ref = trajectory.sample(t);
@@ -327,14 +343,33 @@ std::optional<TrajectoryIssue> check_trajectory(const RobotModel& model, const D
     const InverseDynamicsResult ideal = inverse_dynamics(
         model, drives, mapping, ref.position, ref.velocity, ref.acceleration, disturbance.force(t));
     const double t_min = ideal.tensions.minCoeff();
-    if (t_min < model.spec().min_tension) {
-      return TrajectoryIssue{t, ref.position,
-                             "following the reference needs a rope tension of " +
-                                 std::to_string(t_min) + " N, below the minimum " +
-                                 std::to_string(model.spec().min_tension) + " N (slack rope)"};
+    if (loops > 0) {
+      const TensionFeasibility f =
+          tension_feasibility(model, ideal.tensions - model.loop_basis() * model.pretension());
+      lo = lo.cwiseMax(f.lower);
+      hi = hi.cwiseMin(f.upper);
+      any_feasible_everywhere = any_feasible_everywhere && f.feasible;
+    }
+    if (!slack && t_min < model.spec().min_tension) {
+      slack = TrajectoryIssue{t, ref.position,
+                              "following the reference needs a rope tension of " +
+                                  std::to_string(t_min) + " N, below the minimum " +
+                                  std::to_string(model.spec().min_tension) + " N (slack rope)"};
     }
   }
-  return std::nullopt;
+  if (slack && loops > 0) {
+    std::string advice;
+    for (int j = 0; j < loops; ++j) {
+      advice += (j ? "; " : "") + std::string("loop ") + std::to_string(j + 1) + " (now " +
+                std::to_string(model.pretension()(j)) + " N): ";
+      advice += lo(j) <= hi(j) ? "[" + std::to_string(lo(j)) + ", " + std::to_string(hi(j)) +
+                                     "] N keeps the whole reference taut"
+                               : "no constant value keeps the whole reference taut";
+    }
+    if (!any_feasible_everywhere) advice += "; at some instant no pretension keeps every rope taut";
+    slack->reason += " with the model's pretension; " + advice;
+  }
+  return slack;
 }
 
 SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,

@@ -18,7 +18,9 @@ WorkspaceCheck check_workspace(const RobotModel& model, const Vec3& p_WA) {
   if (!check.below_anchors) return check;
   check.nonsingular = conditioning(jacobian(model, p_WA)).condition_number <= kMaxJacobianCondition;
   if (!check.nonsingular) return check;
-  check.taut = statics(model, p_WA, Vec3::Zero(), MomentMapping::kExact).slack_runs == 0;
+  // taut when some pretension holds every run: membership is a property of the pose, not of
+  // the loop tension one rig happens to have
+  check.taut = statics(model, p_WA, Vec3::Zero(), MomentMapping::kExact).feasibility.feasible;
   return check;
 }
 

@@ -155,6 +155,11 @@ Json model_to_json(const RobotModel& model) {
   out["seed_adaptation"] = {{"delta", spec.seed.delta},
                             {"double_drive_factor", spec.seed.double_drive_factor}};
   out["min_tension"] = spec.min_tension;
+  // only a given pretension: the default follows the model (mass, geometry) when it is edited
+  if (!spec.pretension.empty()) {
+    out["pretension"] =
+        spec.pretension.size() == 1 ? Json(spec.pretension[0]) : Json(spec.pretension);
+  }
   out["gravity"] = spec.gravity;
   return out;
 }

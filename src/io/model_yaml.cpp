@@ -218,10 +218,10 @@ RobotModel parse_model(std::string_view text, const std::string& file_name) {
   const auto document = internal::parse_document(context, text);
   context.throw_if_errors();
 
-  const MapReader root(
-      context, *document, "",
-      {"schema_version", "name", "description", "frame", "carrier", "segments", "runs", "winches",
-       "reference_position", "moment_mapping", "seed_adaptation", "min_tension", "gravity"});
+  const MapReader root(context, *document, "",
+                       {"schema_version", "name", "description", "frame", "carrier", "segments",
+                        "runs", "winches", "reference_position", "moment_mapping",
+                        "seed_adaptation", "min_tension", "pretension", "gravity"});
   context.throw_if_errors();
 
   internal::check_schema_version(context, root, kModelSchemaVersion);
@@ -250,6 +250,19 @@ RobotModel parse_model(std::string_view text, const std::string& file_name) {
         seed.number("double_drive_factor", false).value_or(spec.seed.double_drive_factor);
   }
   spec.min_tension = root.number("min_tension", false).value_or(spec.min_tension);
+  if (root.has("pretension")) {
+    // one loop tension [N] per internal loop: a number, or a list for several loops
+    const YAML::Node node = root.get("pretension", false);
+    if (node.IsSequence()) {
+      for (std::size_t k = 0; k < node.size(); ++k) {
+        const auto v = internal::read_number(context, node[k], fmt::format("pretension[{}]", k));
+        if (v) spec.pretension.push_back(*v);
+      }
+      if (node.size() == 0) context.error(node, "pretension", "must list at least one tension");
+    } else if (const auto v = root.number("pretension", false)) {
+      spec.pretension.push_back(*v);
+    }
+  }
   spec.gravity = root.number("gravity", false).value_or(spec.gravity);
   context.throw_if_errors();
 

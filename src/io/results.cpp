@@ -24,6 +24,36 @@ void write_file(const std::string& path, std::string_view text) {
 
 Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
+Json finite_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+// The rig's loop tensions and, over the recorded samples, the constant ones that would have kept
+// every run taut (the other loops at the rig's values), and the least feasibility margin.
+Json pretension_json(const RobotModel& model, const SimulationResult& result) {
+  const int loops = model.num_loops();
+  Json value = Json::array(), interval = Json::array();
+  double margin = std::numeric_limits<double>::infinity();
+  for (const auto& s : result.samples) margin = std::min(margin, s.tension_margin);
+  for (int j = 0; j < loops; ++j) {
+    double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& s : result.samples) {
+      lo = std::max(lo, s.loop_lower(j));
+      hi = std::min(hi, s.loop_upper(j));
+    }
+    value.push_back(model.pretension()(j));
+    interval.push_back(lo <= hi ? Json::array({finite_or_null(lo), finite_or_null(hi)})
+                                : Json(nullptr));
+  }
+  return {{"loops", loops},
+          {"value_N", value},
+          {"source", loops == 0 ? "no internal loop"
+                     : model.spec().pretension.empty()
+                         ? "default: the largest least-run-tension margin at the reference "
+                           "position"
+                         : "model file"},
+          {"feasible_interval_N", interval},
+          {"tension_margin_min_N", finite_or_null(margin)}};
+}
+
 }  // namespace
 
 std::string timeseries_header(const RobotModel& model) {
@@ -38,6 +68,10 @@ std::string timeseries_header(const RobotModel& model) {
   for (int i = 1; i <= 3; ++i) h += fmt::format(",i{}[A]", i);
   for (int i = 1; i <= 3; ++i) h += fmt::format(",M{}[N m]", i);
   h += ",Fx[N],Fy[N],Fz[N],energy_residual[J]";
+  for (int j = 1; j <= model.num_loops(); ++j)
+    h += fmt::format(",loop{0}_min[N],loop{0}_max[N]", j);
+  h += ",tension_margin[N]";
+  for (int l = 0; l < model.num_lines(); ++l) h += ",F_line_" + model.line_name(l) + "[N]";
   for (int e = 0; e < kNumEventKinds; ++e) h += std::string(",") + event_name(e);
   return h;
 }
@@ -129,6 +163,7 @@ Json summary_json(const Scenario& scenario, const SimulationResult& result,
     events[event_name(e)] = result.event_counts[static_cast<std::size_t>(e)];
   }
   out["events"] = events;
+  out["pretension"] = pretension_json(model, result);
   out["steps"] = result.integrator_steps;
   out["rhs_evaluations"] = result.rhs_evaluations;
   out["samples"] = result.samples.size();
@@ -190,6 +225,13 @@ void write_run(const std::string& dir, const Scenario& scenario, const Simulatio
     put3(s.torques);
     put3(s.disturbance);
     fmt::format_to(std::back_inserter(csv), ",{:.10g}", s.energy_residual);
+    for (Eigen::Index j = 0; j < s.loop_lower.size(); ++j) {
+      fmt::format_to(std::back_inserter(csv), ",{:.10g},{:.10g}", s.loop_lower(j), s.loop_upper(j));
+    }
+    fmt::format_to(std::back_inserter(csv), ",{:.10g}", s.tension_margin);
+    for (Eigen::Index l = 0; l < s.line_forces.size(); ++l) {
+      fmt::format_to(std::back_inserter(csv), ",{:.10g}", s.line_forces(l));
+    }
     for (int e = 0; e < kNumEventKinds; ++e) {
       fmt::format_to(std::back_inserter(csv), ",{}", (s.events >> e) & 1U);
     }

@@ -14,7 +14,7 @@ struct WorkspaceCheck {
   bool inside_box{false};
   bool below_anchors{false};
   bool nonsingular{false};  ///< cond(J) <= kMaxJacobianCondition
-  bool taut{false};         ///< every run at or above min_tension under gravity (exact statics)
+  bool taut{false};  ///< some pretension holds every run >= min_tension under gravity (exact)
   [[nodiscard]] bool in_workspace() const noexcept {
     return inside_box && below_anchors && nonsingular && taut;
   }

@@ -122,7 +122,10 @@ struct ModelSpec {
   MomentMapping mapping{MomentMapping::kExact};
   SeedAdaptation seed;
   double min_tension{0.0};  ///< a run below this tension counts as slack [N]
-  double gravity{9.81};     ///< [m/s^2], acting along -z
+  /// Tension of each internal loop [N] (RobotModel::loop_basis()); empty: the loop tensions that
+  /// maximise the least run tension of the carrier held at the reference position.
+  std::vector<double> pretension;
+  double gravity{9.81};  ///< [m/s^2], acting along -z
 };
 
 /// The four top corners of a box, named as in models.md sec. 1: k=(0,0,0), h=(d,0,0),
@@ -199,12 +202,34 @@ class RobotModel {
       const noexcept {
     return tension_map_;
   }
+  /// Internal rope loops: a basis N of ker S^T (runs x loops). T_mn + N alpha gives the same
+  /// winch torques and the same force on the carrier for every alpha, so with rigid ropes the
+  /// loop tensions alpha are set by the rig (its pretension), not by the dynamics. Each column
+  /// is 1 at its loop's pivot run (the first run it holds) and 0 at the other loops' pivots.
+  [[nodiscard]] const LoopMatrix& loop_basis() const noexcept { return loop_basis_; }
+  [[nodiscard]] int num_loops() const noexcept { return static_cast<int>(loop_basis_.cols()); }
+  /// The loop tensions alpha of the rig [N]: the model's `pretension`, or its default.
+  [[nodiscard]] const LoopVector& pretension() const noexcept { return pretension_; }
+  /// Run-line incidence B with multiplicity (runs x lines): line force = B^T T [N].
+  [[nodiscard]] const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRuns,
+                                    kMaxSegments>&
+  run_lines() const noexcept {
+    return run_lines_;
+  }
+  /// Name of a geometric line: the name of its first segment.
+  [[nodiscard]] const std::string& line_name(int line) const {
+    return spec_.segments
+        .at(static_cast<std::size_t>(line_first_segment_.at(static_cast<std::size_t>(line))))
+        .name;
+  }
   /// Number of ropes in the direction of each anchor (counting doubled ropes twice).
   [[nodiscard]] const std::vector<int>& ropes_per_anchor() const noexcept {
     return ropes_per_anchor_;
   }
 
  private:
+  void resolve_pretension();
+
   ModelSpec spec_;
   int num_lines_{0};
   Vec3 radii_{Vec3::Zero()};
@@ -216,6 +241,10 @@ class RobotModel {
   std::vector<int> segment_line_;
   Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxRuns, 3> tension_map_;
   std::vector<int> ropes_per_anchor_;
+  LoopMatrix loop_basis_;
+  LoopVector pretension_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRuns, kMaxSegments> run_lines_;
+  std::vector<int> line_first_segment_;
   bool has_drums_{false};
   std::array<std::optional<CwuKinematics>, kNumWinches> windings_;
 };

@@ -68,11 +68,16 @@ struct SimulationSample {
   Vec3 voltage_ref{Vec3::Zero()};   ///< inverse-dynamics voltage of the reference [V]
   Vec3 current{Vec3::Zero()};       ///< [A]
   Vec3 torques{Vec3::Zero()};       ///< rope load torques M [N m]
-  RunVector tensions;               ///< [N]
+  RunVector tensions;               ///< with the model's pretension [N]
   RunVector tensions_ref;           ///< inverse-dynamics tensions of the reference [N]
-  Vec3 disturbance{Vec3::Zero()};   ///< [N]
-  double energy_residual{0.0};      ///< stored - (input - dissipated) since t = 0 [J]
-  unsigned events{0};               ///< Event bits
+  /// Per internal loop: the loop tensions that would keep every run taut here, the other loops
+  /// at the model's pretension (TensionFeasibility::lower/upper) [N].
+  LoopVector loop_lower, loop_upper;
+  double tension_margin{0.0};      ///< TensionFeasibility::margin: < 0 means slack for any alpha
+  SegmentVector line_forces;       ///< tension of each geometric line on the carrier [N]
+  Vec3 disturbance{Vec3::Zero()};  ///< [N]
+  double energy_residual{0.0};     ///< stored - (input - dissipated) since t = 0 [J]
+  unsigned events{0};              ///< Event bits
 };
 
 enum class SimulationStatus {
@@ -112,8 +117,9 @@ struct TrajectoryIssue {
 };
 
 /// Samples the reference every `period` seconds and returns the first sample that leaves the
-/// workspace box or needs a rope-run tension below min_tension (inverse dynamics with the
-/// disturbance), or nothing.
+/// workspace box or needs a rope-run tension below min_tension with the model's pretension
+/// (inverse dynamics with the disturbance), or nothing. For a slack reference the reason says
+/// which constant pretensions would keep the whole reference taut, or that none would.
 [[nodiscard]] std::optional<TrajectoryIssue> check_trajectory(
     const RobotModel& model, const DriveTrains& drives, MomentMapping mapping,
     const Trajectory& trajectory, const Disturbance& disturbance, double period, double duration);
