@@ -1,10 +1,12 @@
 // CWU dynamics and control (cwu_dynamics.hpp) and the CWU scenario loader (cwu_scenario.hpp).
 #include "cdpr/cwu/cwu_dynamics.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -81,7 +83,7 @@ INSTANTIATE_TEST_SUITE_P(CwuDynamics, EnergyBalance, ::testing::Values(1.0, 0.7)
 // reference to integration accuracy, in every form.
 TEST(CwuDynamics, ExactFeedforwardFollowsReference) {
   const CwuCase c = cwusoft_seed_case();
-  for (const CwuForm form : {CwuForm::kPhysical, CwuForm::kSeedLiteral, CwuForm::kMomentArm}) {
+  for (const CwuForm form : {CwuForm::kExact, CwuForm::kPhysical, CwuForm::kSeedLiteral}) {
     CwuDynamicsSettings s = test_settings(c);
     s.form = form;
     s.controller.feedforward = true;
@@ -160,6 +162,55 @@ TEST(CwuScenario, PhasesMatchReference) {
   EXPECT_EQ(j["phases"][0]["kind"], "con");
   EXPECT_EQ(j["phases"][1]["kind"], "smvar");
   EXPECT_EQ(j["reference"]["phases"].size(), ref.size());
+}
+
+// The seed scenario as shipped: power balance F y' + M theta' = 0 (eq. 32) with the torque of the
+// rope about the drum axis, M = -F x (moment arm of the line through B = (a, b) in the direction
+// gamma), at every sample of the reference and of the closed-loop response. Holds to round-off
+// for the file's (default) form, which must therefore be exact; the physical form misses by
+// F y' dl_w/dtheta / R_eff (~1e-4 W, against rope powers of 0.04 W).
+TEST(CwuScenario, SeedScenarioBalancesPowerWithTheMomentArm) {
+  const io::CwuScenario sc = io::load_cwu_scenario(scenario_path("seed-two-cylinder"));
+  ASSERT_TRUE(sc.geometry.has_value());
+  const PulleyPosition& pulley = sc.geometry->pulley();
+  const auto arm = [&](double gamma) {
+    return std::abs(pulley.a * std::sin(gamma) - pulley.b * std::cos(gamma));
+  };
+  struct Worst {
+    double reference{0.0};
+    double response{0.0};
+  };
+  const auto worst = [&](std::optional<CwuForm> form) {
+    const CwuDynamicsResult r = io::run_cwu_scenario(sc, form);
+    EXPECT_EQ(r.status, CwuDynamicsStatus::kCompleted) << r.message;
+    Worst w;
+    for (const CwuSample& s : r.reference.samples) {
+      const double p = s.force * s.y_dot - s.force * arm(s.gamma) * s.theta_dot;
+      w.reference = std::max(w.reference, std::abs(p));
+    }
+    for (const CwuDynamicsSample& s : r.samples) {
+      const double p = s.force * s.y_dot - s.force * arm(s.gamma) * s.theta_dot;
+      w.response = std::max(w.response, std::abs(p));
+    }
+    return w;
+  };
+  EXPECT_EQ(sc.settings.form, CwuForm::kExact);
+  // ... which is also what a file without `form` gets
+  std::string text = io::read_text_file(scenario_path("seed-two-cylinder"));
+  const std::size_t at = text.find("\nform: ");
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at + 1, text.find('\n', at + 1) - at);
+  EXPECT_EQ(io::parse_cwu_scenario(text, "no-form.yaml").settings.form, CwuForm::kExact);
+  const Worst by_default = worst(std::nullopt);
+  const Worst physical = worst(CwuForm::kPhysical);
+  EXPECT_LT(by_default.reference, 1e-9);
+  EXPECT_LT(by_default.response, 1e-9);
+  EXPECT_GT(physical.reference, 1e-5);
+  EXPECT_GT(physical.response, 1e-5);
+  std::printf(
+      "seed scenario max |F y' + M theta'| [W]: default %.2e / %.2e, physical %.2e / %.2e "
+      "(reference / response)\n",
+      by_default.reference, by_default.response, physical.reference, physical.response);
 }
 
 TEST(CwuScenario, SummaryJsonHasRequiredKeys) {
@@ -247,7 +298,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "must be > R_i0"},
         BadCase{"negative mass", "mass: 0.064", "mass: -0.064", "load.mass", "must be > 0 kg"},
         BadCase{"zero gain", "kp: 100.0", "kp: 0.0", "controller.kp", "zero gain"},
-        BadCase{"unknown form", "form: physical", "form: physics", "form", "unknown form"},
+        BadCase{"unknown form", "form: exact", "form: exactly", "form", "unknown form"},
         BadCase{"unknown type", "type: two_cylinder", "type: two_cylindre", "winch.type",
                 "unknown winch type"}),
     [](const ::testing::TestParamInfo<BadCase>& param_info) {

@@ -1,6 +1,6 @@
 // CWU winches (seed sec. 3, models.md sec. 6): continuity where the seed says smooth and the jump
 // where it says jumpy, derivatives against finite differences, the wound length against
-// quadrature, the three kinematic forms (physical, seed_literal, moment_arm) on constructed cases
+// quadrature, the three kinematic forms (exact, physical, seed_literal) on constructed cases
 // and on the seed's CWUSOFT case, the power balance, and the rejection of bad input.
 #include <algorithm>
 #include <array>
@@ -474,9 +474,9 @@ TEST(CwuKinematics, SeedLiteralIsEquation27ByHand) {
   const double lw_dot = dlw * got;
   const double r_dot = dr * got;
   EXPECT_NEAR(got, -(ys_dot / r + lw_dot / r + theta * r_dot / r), 1e-13);
-  // the physical form differs by the theta dR term only, the moment-arm form also by dl_w
+  // the physical form differs by the theta dR term only, the exact form also by dl_w
   const CwuKinematics phys(WinchGeometry(w, pulley), CwuForm::kPhysical);
-  const CwuKinematics arm(WinchGeometry(w, pulley), CwuForm::kMomentArm);
+  const CwuKinematics arm(WinchGeometry(w, pulley), CwuForm::kExact);
   EXPECT_NEAR(phys.theta_rate(s, y_dot), y_dot / (r + dlw), 1e-13);
   EXPECT_NEAR(arm.theta_rate(s, y_dot), y_dot / r, 1e-13);
   // eq. (34) in rates = the finite form -F (R + theta dR + dl_w) (models.md note 1)
@@ -511,29 +511,35 @@ TEST(CwuKinematics, SeedLiteralTimeSeriesSatisfiesEquation27) {
   }
 }
 
-// Power balance (eq. 32 with this module's signs): F y' + M theta' = 0 at every sample, for the
-// physical form M = -F (R + dl_w/dtheta) with F = m (g + y''); and rope conservation: the free
-// rope (y_B - y) + l_w plus the wound length L_w stays constant.
-TEST(CwuKinematics, PhysicalFormBalancesPowerAndConservesRope) {
+// Each form is consistent with itself: F y' + M theta' = 0 at every sample with its own torque
+// M = -F R_eff and F = m (g + y''), and the load rise is its G: the wound length L_w for the
+// exact form, L_w plus the free-length change l_w - l_w(0) for the physical one.
+TEST(CwuKinematics, FormsAreSelfConsistentAndConserveTheirRope) {
   for (const WinchGeometry& g : smooth_geometries()) {
     SCOPED_TRACE(to_string(g.type()));
     const Trajectory traj = vertical_line(-1.0, 0.25, 0.08, 0.4);
-    CwuSettings settings;
-    settings.load_mass = 0.5;
-    const CwuResult run = cwu_kinematics(g, traj, settings);
-    ASSERT_EQ(run.status, CwuStatus::kCompleted) << run.message;
-    const CwuSample& first = run.samples.front();
-    double power_scale = 0.0;
-    for (const CwuSample& s : run.samples) {
-      power_scale = std::max(power_scale, std::abs(s.force * s.y_dot));
-    }
-    ASSERT_GT(power_scale, 0.0);
-    for (const CwuSample& s : run.samples) {
-      ASSERT_NEAR(s.force, 0.5 * (9.81 + s.y_ddot), 1e-12);
-      ASSERT_NEAR(s.force * s.y_dot + s.torque * s.theta_dot, 0.0, 1e-12 * power_scale) << s.t;
-      const WinchState w = g.evaluate(s.theta);
-      ASSERT_NEAR(-(s.y - first.y) + (s.l_w - first.l_w) + w.wound_length, 0.0, 1e-12) << s.t;
-      ASSERT_NEAR(s.torque, -s.force * (w.radius + w.dl_w_dtheta), 1e-14);
+    for (const CwuForm form : {CwuForm::kExact, CwuForm::kPhysical}) {
+      SCOPED_TRACE(to_string(form));
+      CwuSettings settings;
+      settings.form = form;
+      settings.load_mass = 0.5;
+      const CwuResult run = cwu_kinematics(g, traj, settings);
+      ASSERT_EQ(run.status, CwuStatus::kCompleted) << run.message;
+      const CwuSample& first = run.samples.front();
+      double power_scale = 0.0;
+      for (const CwuSample& s : run.samples) {
+        power_scale = std::max(power_scale, std::abs(s.force * s.y_dot));
+      }
+      ASSERT_GT(power_scale, 0.0);
+      for (const CwuSample& s : run.samples) {
+        ASSERT_NEAR(s.force, 0.5 * (9.81 + s.y_ddot), 1e-12);
+        ASSERT_NEAR(s.force * s.y_dot + s.torque * s.theta_dot, 0.0, 1e-12 * power_scale) << s.t;
+        const WinchState w = g.evaluate(s.theta);
+        const bool exact = form == CwuForm::kExact;
+        const double free_change = exact ? 0.0 : s.l_w - first.l_w;
+        ASSERT_NEAR(-(s.y - first.y) + free_change + w.wound_length, 0.0, 1e-12) << s.t;
+        ASSERT_NEAR(s.torque, -s.force * (w.radius + (exact ? 0.0 : w.dl_w_dtheta)), 1e-14);
+      }
     }
   }
 }
@@ -545,7 +551,7 @@ TEST(CwuKinematics, WindingThenUnwindingReturnsThetaToZero) {
       Trajectory::waypoints({Vec3(0.0, -0.9, 0.0), Vec3(0.0, -0.5, 0.0), Vec3(0.0, -0.9, 0.0)},
                             TrapezoidLegs{0.06, 0.5}, 0.3);
   for (const WinchGeometry& g : smooth_geometries()) {
-    for (CwuForm form : {CwuForm::kPhysical, CwuForm::kSeedLiteral, CwuForm::kMomentArm}) {
+    for (CwuForm form : {CwuForm::kExact, CwuForm::kPhysical, CwuForm::kSeedLiteral}) {
       for (CwuIntegrator integrator : {CwuIntegrator::kExactInversion, CwuIntegrator::kRk4}) {
         SCOPED_TRACE(to_string(g.type()) + " " + to_string(form) +
                      (integrator == CwuIntegrator::kRk4 ? " rk4" : " exact"));
@@ -588,7 +594,7 @@ TEST(CwuKinematics, StandardDrumReportsJumpsAndFormsCoincide) {
   const Trajectory traj = vertical_line(-1.0, 0.3, 0.05, 0.5);
   std::array<double, 3> totals{};
   int i = 0;
-  for (CwuForm form : {CwuForm::kPhysical, CwuForm::kSeedLiteral, CwuForm::kMomentArm}) {
+  for (CwuForm form : {CwuForm::kExact, CwuForm::kPhysical, CwuForm::kSeedLiteral}) {
     CwuSettings settings;
     settings.form = form;
     const CwuResult run = cwu_kinematics(g, traj, settings);
@@ -635,7 +641,7 @@ TEST(CwuKinematics, MultiRowFirstLayerFollowsEquations28To31) {
 
 // A lift beyond the winch's capacity stops with kOutOfRange (samples up to it); the seed-literal
 // form can lose monotonicity (R + theta dR/dtheta <= 0 when unwinding a spiral far below its
-// theta = 0) and stops with kSingular, where the physical form carries on.
+// theta = 0) and stops with kSingular, where the exact form carries on.
 TEST(CwuKinematics, OutOfRangeAndSingularAreReported) {
   const WinchGeometry g(seed_two_cylinder(), seed_pulley());
   const CwuResult run = cwu_kinematics(g, vertical_line(-2.0, 1.9, 0.2, 0.5), {});
@@ -657,7 +663,7 @@ TEST(CwuKinematics, OutOfRangeAndSingularAreReported) {
   const CwuResult literal = cwu_kinematics(spiral, down, settings);
   EXPECT_EQ(literal.status, CwuStatus::kSingular);
   EXPECT_THAT(literal.message, HasSubstr("seed_literal"));
-  settings.form = CwuForm::kPhysical;
+  settings.form = CwuForm::kExact;
   EXPECT_EQ(cwu_kinematics(spiral, down, settings).status, CwuStatus::kCompleted);
 }
 
@@ -704,48 +710,92 @@ CwusoftFigures run_cwusoft(CwuForm form,
           ph[0].t_end, ph[1].t_end};
 }
 
-// The default (physical) form against the seed's figures: theta 0 -> 28.82 rad, max theta' 4.235
+// The default (exact) form against the seed's figures: theta 0 -> 28.82 rad, max theta' 4.235
 // rad/s, R = 0.0148 m in the first con phase, con 0-0.48 s, smvar 0.48-1.26 s. Targets: 1.5 % on
 // theta and the max rate, 0.05 s on the phase ends, 0.1 mm on R_initial.
-TEST(CwuSeedCase, PhysicalFormMatchesTheSeedFigures) {
+TEST(CwuSeedCase, ExactFormMatchesTheSeedFigures) {
   using Seed = CwusoftSeedFigures;
-  const CwusoftFigures f = run_cwusoft(CwuForm::kPhysical);
+  const CwusoftFigures f = run_cwusoft(CwuSettings{}.form);
   EXPECT_NEAR(f.theta_total, Seed::theta_total, 0.015 * Seed::theta_total);
   EXPECT_NEAR(f.theta_dot_max, Seed::theta_dot_max, 0.015 * Seed::theta_dot_max);
   EXPECT_NEAR(f.radius_initial, Seed::radius_first_con, 1e-4);
   EXPECT_NEAR(f.con_end, Seed::con_end, 0.05);
   EXPECT_NEAR(f.smvar_end, Seed::smvar_end, 0.05);
-  // models.md's reconstruction: 28.74-28.75 rad, 4.24-4.26 rad/s
-  EXPECT_NEAR(f.theta_total, 28.745, 0.015);
-  EXPECT_NEAR(f.theta_dot_max, 4.25, 0.01);
+  // models.md sec. 6: the exact form gives 28.72 rad (28.716 here), 4.24-4.26 rad/s
+  EXPECT_NEAR(f.theta_total, 28.716, 0.005);
+  EXPECT_NEAR(f.theta_dot_max, 4.248, 0.005);
   std::printf(
-      "[ physical vs seed: theta %+.2f %%, max rate %+.2f %%, smvar end %+.3f s; vs "
+      "[ exact vs seed: theta %+.2f %%, max rate %+.2f %%, smvar end %+.3f s; vs "
       "experiment 27.3 rad: %+.2f %% ]\n",
       100.0 * (f.theta_total / Seed::theta_total - 1.0),
       100.0 * (f.theta_dot_max / Seed::theta_dot_max - 1.0), f.smvar_end - Seed::smvar_end,
       100.0 * (f.theta_total / Seed::theta_experiment - 1.0));
   // RK4 on the ODE gives the same
-  const CwusoftFigures r = run_cwusoft(CwuForm::kPhysical, CwuIntegrator::kRk4);
+  const CwusoftFigures r = run_cwusoft(CwuForm::kExact, CwuIntegrator::kRk4);
   EXPECT_NEAR(r.theta_total, f.theta_total, 1e-6);
   EXPECT_NEAR(r.theta_dot_max, f.theta_dot_max, 1e-6);
   EXPECT_NEAR(r.smvar_end, f.smvar_end, 1e-6);
 }
 
-// seed_literal (eq. 27 with its theta dR term) winds less: 26.58 rad (models.md: ~26.5),
-// clearly apart from the physical form; moment_arm lands within 0.1 % of physical.
-TEST(CwuSeedCase, SeedLiteralAndMomentArmForms) {
-  const CwusoftFigures phys = run_cwusoft(CwuForm::kPhysical);
+// seed_literal (eq. 27 with its theta dR term) winds less: 26.58 rad (models.md: ~26.5), clearly
+// apart; physical (dl_w/dtheta counted again) winds 0.08 % more than exact: 28.740 rad, models.md's
+// first reconstruction (28.74-28.75 rad).
+TEST(CwuSeedCase, SeedLiteralAndPhysicalForms) {
+  const CwusoftFigures exact = run_cwusoft(CwuForm::kExact);
   const CwusoftFigures lit = run_cwusoft(CwuForm::kSeedLiteral);
-  const CwusoftFigures arm = run_cwusoft(CwuForm::kMomentArm);
+  const CwusoftFigures phys = run_cwusoft(CwuForm::kPhysical);
   EXPECT_NEAR(lit.theta_total, 26.576, 0.01);
   EXPECT_NEAR(lit.theta_dot_max, 4.199, 0.01);
-  EXPECT_GT(phys.theta_total - lit.theta_total, 2.0);
+  EXPECT_GT(exact.theta_total - lit.theta_total, 2.0);
   EXPECT_NEAR(lit.con_end, 0.48, 1e-9);  // R, l_w constant in con: every form agrees there
-  EXPECT_NEAR(arm.theta_total, phys.theta_total, 1e-3 * phys.theta_total);
-  EXPECT_LT(arm.theta_total, phys.theta_total);
-  std::printf("[ seed_literal vs seed: theta %+.2f %%; moment_arm: %+.2f %% ]\n",
-              100.0 * (lit.theta_total / CwusoftSeedFigures::theta_total - 1.0),
-              100.0 * (arm.theta_total / CwusoftSeedFigures::theta_total - 1.0));
+  EXPECT_NEAR(phys.theta_total, 28.745, 0.015);
+  EXPECT_NEAR(phys.theta_dot_max, 4.25, 0.01);
+  EXPECT_NEAR(phys.theta_total / exact.theta_total - 1.0, 8.1e-4, 0.5e-4);
+  std::printf(
+      "[ seed_literal vs seed: theta %+.2f %%; physical: %+.2f %%; physical vs exact %+.3f %% ]\n",
+      100.0 * (lit.theta_total / CwusoftSeedFigures::theta_total - 1.0),
+      100.0 * (phys.theta_total / CwusoftSeedFigures::theta_total - 1.0),
+      100.0 * (phys.theta_total / exact.theta_total - 1.0));
+}
+
+// Power balance against the true statics (eq. 32, F y' + M theta' = 0): the rope pulls along the
+// line through the pulley point B = (a, b) in the direction gamma, so its torque about O is
+// M = -F |a sin(gamma) - b cos(gamma)| (the moment arm from the geometry's own gamma, not from
+// any form's R_eff). Along the seed case it vanishes for the default form (to round-off; 1e-9 W
+// against rope powers of 0.04 W) and not for physical, whose theta' = y'/(R + dl_w/dtheta) is
+// off by up to dR/dtheta / l_w = 0.26 %.
+TEST(CwuSeedCase, PowerBalanceWithTheMomentArmHoldsForTheDefaultForm) {
+  const CwuCase c = cwusoft_seed_case();
+  const PulleyPosition& pulley = c.geometry.pulley();
+  const auto worst_residual = [&](CwuForm form, double& worst_rel_reff) {
+    CwuSettings settings;
+    settings.form = form;
+    settings.load_mass = c.load_mass;
+    const CwuResult run = cwu_kinematics(c.geometry, c.trajectory, settings);
+    EXPECT_EQ(run.status, CwuStatus::kCompleted) << run.message;
+    const CwuKinematics kin(c.geometry, form);
+    double worst = 0.0;
+    worst_rel_reff = 0.0;
+    for (const CwuSample& s : run.samples) {
+      const double arm = std::abs(pulley.a * std::sin(s.gamma) - pulley.b * std::cos(s.gamma));
+      const double torque = -s.force * arm;
+      worst = std::max(worst, std::abs(s.force * s.y_dot + torque * s.theta_dot));
+      const WinchState w = c.geometry.evaluate(s.theta);
+      worst_rel_reff = std::max(worst_rel_reff, std::abs(kin.effective_radius(w) / arm - 1.0));
+    }
+    return worst;
+  };
+  double rel_default = 0.0, rel_physical = 0.0;
+  const double by_default = worst_residual(CwuSettings{}.form, rel_default);
+  const double physical = worst_residual(CwuForm::kPhysical, rel_physical);
+  EXPECT_LT(by_default, 1e-9);
+  EXPECT_LT(rel_default, 1e-12);
+  EXPECT_GT(physical, 1e-5);  // [W]: ~1e-4 W where R climbs fastest
+  EXPECT_NEAR(rel_physical, 2.6e-3, 0.1e-3);
+  std::printf(
+      "[ seed case max |F y' + M theta'|: default %.2e W, physical %.2e W; max |R_eff/R - "
+      "1|: %.2e, %.3f %% ]\n",
+      by_default, physical, rel_default, 100.0 * rel_physical);
 }
 
 TEST(CwuSeedCase, CaseData) {
@@ -874,10 +924,12 @@ TEST(CwuGeometry, RejectsBadInputWithClearMessages) {
 }
 
 TEST(CwuKinematics, NamesRoundTrip) {
-  for (CwuForm f : {CwuForm::kPhysical, CwuForm::kSeedLiteral, CwuForm::kMomentArm}) {
+  for (CwuForm f : {CwuForm::kExact, CwuForm::kPhysical, CwuForm::kSeedLiteral}) {
     EXPECT_EQ(parse_cwu_form(to_string(f)), f);
   }
-  EXPECT_FALSE(parse_cwu_form("exact").has_value());
+  EXPECT_EQ(parse_cwu_form("moment_arm"), CwuForm::kExact);  // the former name
+  EXPECT_FALSE(parse_cwu_form("literal").has_value());
+  EXPECT_EQ(CwuSettings{}.form, CwuForm::kExact);
   EXPECT_EQ(to_string(WindingPhase{PhaseKind::kSmvar, 2}), "smvar 2");
   EXPECT_EQ(to_string(WindingPhase{PhaseKind::kSpiral, 0}), "spiral");
   EXPECT_EQ(to_string(PhaseKind::kCon), "con");

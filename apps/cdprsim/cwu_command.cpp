@@ -65,8 +65,10 @@ CwuCommand register_cwu_command(CLI::App& app) {
       ->required();
   cwu->add_option("--out", options->out, "Output folder (default cdprsim-out/cwu-NAME)");
   cwu->add_flag("--json", options->json, "Print the summary as JSON");
-  cwu->add_option("--form", options->form, "Override the kinematic form")
-      ->check(CLI::IsMember({"physical", "seed_literal", "moment_arm"}));
+  // moment_arm: the exact form's former name, still accepted
+  cwu->add_option("--form", options->form,
+                  "Override the kinematic form (default: the file's, exact)")
+      ->check(CLI::IsMember({"exact", "physical", "seed_literal", "moment_arm"}));
   return CwuCommand{cwu, [options]() { return run_cwu(*options); }};
 }
 

@@ -1,5 +1,5 @@
 /// @file
-/// `cdprsim cwu SCENARIO [--out DIR] [--json] [--form physical|seed_literal|moment_arm]`: one CWU
+/// `cdprsim cwu SCENARIO [--out DIR] [--json] [--form exact|physical|seed_literal]`: one CWU
 /// winch with a hanging load (cdpr/io/cwu_scenario.hpp). Writes DIR/timeseries.csv and
 /// DIR/summary.json (default DIR: cdprsim-out/cwu-NAME); prints the summary as JSON with --json,
 /// else a few lines. Exit codes: 0 ok, 2 bad scenario file (FileError, thrown to main), 4 the run

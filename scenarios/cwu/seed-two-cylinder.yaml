@@ -26,7 +26,7 @@ trajectory:
   end_y: -0.335
   v_max: 0.063
   duration: 8.2
-form: physical
+form: exact   # theta' = y'/R (the default); physical, seed_literal: labelled variants
 actuator:
   motor:
     name: "12 V 20 W geared DC motor (PLACEHOLDER figures)"

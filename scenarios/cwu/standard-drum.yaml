@@ -13,7 +13,7 @@ winch:
   pulley: {a: 0.147, b: 0.045}
 load: {mass: 0.064}
 trajectory: {type: trapezoid_line, start_y: -0.815, end_y: -0.335, v_max: 0.063, duration: 8.2}
-form: physical
+form: exact   # theta' = y'/R (the default); physical, seed_literal: labelled variants
 actuator:
   motor:
     name: "12 V 20 W geared DC motor (PLACEHOLDER figures)"

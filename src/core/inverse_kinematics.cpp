@@ -13,10 +13,10 @@ namespace {
 
 // Winches with a drum (docs/dynamics.md sec. 11). The tables give theta_lin,i = u_i / R_ref,i with
 // u_i the rope paid out since p_ref (C times the segment-length changes, as for a constant drum).
-// The drum's physical relation (models.md sec. 6 note 2, seed eqs. 23-27 integrated with the wound
-// length) gives the rope taken up for a winding angle q as G(q) = L_w(q) + l_w(q) - l_w(0); the
-// pay-out angle is theta = -q, so u = -G(-theta) and theta = -G^-1(-u). The rope paid out per
-// radian is R_eff(theta) = G'(q) = R + dl_w/dq.
+// The drum's exact relation (models.md sec. 6 note 2: the rope drawn past the pulley per radian
+// is the moment arm R) gives the rope taken up for a winding angle q as G(q) = L_w(q), the wound
+// length; the pay-out angle is theta = -q, so u = -G(-theta) and theta = -G^-1(-u). The rope paid
+// out per radian is R_eff(theta) = G'(q) = R.
 struct DrumPoint {
   double theta{0.0};  // pay-out angle [rad]
   double r_eff{0.0};  // [m]

@@ -263,13 +263,13 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
   for (int i = 0; i < kNumWinches; ++i) {
     auto& winch = spec_.winches[index(i)];
     if (winch.drum) {
-      // the reference radius: the rope paid out per radian at theta = 0 (physical form,
-      // models.md sec. 6 note 2), so the tables are exact at p_ref
-      const CwuKinematics winding(*winch.drum, CwuForm::kPhysical);
+      // the reference radius: the rope paid out per radian at theta = 0 (the exact form, R_eff =
+      // R, models.md sec. 6 note 2), so the tables are exact at p_ref
+      const CwuKinematics winding(*winch.drum, CwuForm::kExact);
       winch.radius = winding.effective_radius(0.0);
       if (!(winch.radius > 0.0)) {
         issues.add("winches[" + std::to_string(i) + "].drum",
-                   "the rope paid out per radian at the reference, R + dl_w/dtheta = " +
+                   "the rope paid out per radian at the reference, R = " +
                        fmt_number(winch.radius) + " m, must be > 0");
         throw ModelError(issues.take());
       }
@@ -364,7 +364,7 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
   for (int i = 0; i < kNumWinches; ++i) {
     const auto& winch = spec_.winches[index(i)];
     if (winch.drum) {
-      windings_[index(i)].emplace(*winch.drum, CwuForm::kPhysical);
+      windings_[index(i)].emplace(*winch.drum, CwuForm::kExact);
       has_drums_ = true;
     }
   }

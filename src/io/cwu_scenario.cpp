@@ -108,7 +108,7 @@ void read_settings(ReadContext& context, const MapReader& root, CwuScenario& sce
       s.form = *f;
     } else {
       context.error(root.get("form", false), "form",
-                    "unknown form '" + *form + "' (physical, seed_literal, moment_arm)");
+                    "unknown form '" + *form + "' (exact, physical, seed_literal)");
     }
   }
   const MapReader load(context, root.get("load", true), "load", {"mass"});

@@ -124,6 +124,16 @@ check_run(cwu_seed_literal --out ${OUT}/cwu_seed_literal
   --json-gt summary.json theta_total 26
   --exists timeseries.csv
   -- $<TARGET_FILE:cdprsim> cwu seed-two-cylinder --form seed_literal --out ${OUT}/cwu_seed_literal)
+# the default form is exact; physical is still a named variant; moment_arm is the exact form's
+# former name
+cli_case(cwu_seed_json_form 0 "\"form\": \"exact\"" cwu seed-two-cylinder --json --out ${OUT}/cwu_seed_form)
+check_run(cwu_physical --out ${OUT}/cwu_physical
+  --json-eq summary.json form physical
+  --json-gt summary.json reference.theta_total 28.73
+  -- $<TARGET_FILE:cdprsim> cwu seed-two-cylinder --form physical --out ${OUT}/cwu_physical)
+check_run(cwu_moment_arm_alias --out ${OUT}/cwu_moment_arm_alias
+  --json-eq summary.json form exact
+  -- $<TARGET_FILE:cdprsim> cwu seed-two-cylinder --form moment_arm --out ${OUT}/cwu_moment_arm_alias)
 cli_case(cwu_bad_form 64 "form" cwu seed-two-cylinder --form literal)
 # Bad winch data: the message names the file, line, column and key.
 cli_case(cwu_unknown_type 2 "cwu_unknown_type\\.yaml:13:9: winch\\.type: unknown winch type 'two_cylindre'"

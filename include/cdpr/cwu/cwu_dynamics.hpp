@@ -7,7 +7,7 @@
 /// (positive while winding = lifting, also the motor's positive direction), M the rope torque on
 /// the shaft in the winding sense (M = -F R_eff, negative while the rope pulls).
 ///
-/// Model. The kinematic form (physical, seed_literal, moment_arm) gives the holonomic relation
+/// Model. The kinematic form (exact, physical, seed_literal) gives the holonomic relation
 /// y = y0 + G(theta) with R_eff = dG/dtheta (CwuKinematics). Hence
 ///   y'  = R_eff theta',   y'' = R_eff theta'' + R_eff,theta theta'^2,
 ///   F   = m (g + y'')                      (rope force, positive when taut),
@@ -71,7 +71,7 @@ struct CwuControllerSettings {
 };
 
 struct CwuDynamicsSettings {
-  CwuForm form{CwuForm::kPhysical};
+  CwuForm form{CwuForm::kExact};
   double load_mass{0.0};  ///< m [kg], > 0
   double gravity{9.81};   ///< g [m/s^2]
   CwuControllerSettings controller;
@@ -146,7 +146,7 @@ struct CwuDynamicsSummary {
 };
 
 struct CwuDynamicsResult {
-  CwuForm form{CwuForm::kPhysical};
+  CwuForm form{CwuForm::kExact};
   CwuDynamicsStatus status{CwuDynamicsStatus::kCompleted};
   std::string message;  ///< why the run stopped early
   std::vector<CwuDynamicsSample> samples;

@@ -14,19 +14,22 @@
 ///
 /// Three kinematic forms, each a holonomic relation y - y0 = G(theta) with theta = 0 at y = y0,
 /// so theta' = y' / R_eff and M = -F R_eff with R_eff = dG/dtheta:
-/// - `physical` (default, models.md note 2): rope length is conserved,
-///   (y_B - y) + l_w(theta) + L_w(theta) = const with the wound length L_w = integral R dtheta:
-///   G = L_w(theta) + l_w(theta) - l_w(0), R_eff = R + dl_w/dtheta.
+/// - `exact` (default, models.md sec. 6 note 2): G = L_w(theta) = integral R dtheta, R_eff = R.
+///   R is the moment arm of the free rope about O, so the rope's torque on the shaft is -F R and
+///   power balance (eq. 32, F y' + M theta' = 0) forces y' = R theta': for a fixed pulley point
+///   and a taut rope on a convex winding, the rope drawn past B per radian (free plus wrapped) is
+///   exactly R (d(|BA| + arc)/dtheta = R). The change of l_w is already inside it.
+///   "moment_arm" is accepted as an alias of the name.
+/// - `physical` (kept as a labelled variant; the form of models.md note 2 as first written):
+///   (y_B - y) + l_w(theta) + L_w(theta) = const, i.e. G = L_w + l_w - l_w(0),
+///   R_eff = R + dl_w/dtheta. It adds the free-length change a second time (dl_w/dtheta =
+///   -R dR/dtheta / l_w, up to 0.26 % of R on the seed's winch, +0.08 % on theta_total), so
+///   F y' + M theta' != 0 with the true torque -F R.
 /// - `seed_literal`: eq. (27) as printed, theta' = -(y_s' + l_w' + theta R')/R with y_s = -y,
 ///   l_w' = dl_w/dtheta theta', R' = dR/dtheta theta'; solved for theta':
 ///   theta' (R + dl_w/dtheta + theta dR/dtheta) = y'. It integrates exactly to eq. (23),
 ///   G = theta R(theta) + l_w(theta) - l_w(0) (the theta dR term treats the wound rope as if it all
 ///   sat at the current radius), and depends on where theta = 0 is.
-/// - `moment_arm` (not in the seed; for comparison): G = L_w, R_eff = R. For a fixed pulley point
-///   and a taut rope on a convex winding the rate at which free plus wrapped rope is taken up is
-///   exactly the moment arm R of the free rope about O (d(|BA| + arc)/dtheta = R), so the
-///   physical form's dl_w/dtheta term (about -R dR/dtheta / l_w, 0.16 % of R on the seed's winch)
-///   is itself a small double count.
 ///
 /// Jumps (standard drum, multi-row winch with riser_angle = 0): between jumps dR/dtheta = 0, and
 /// a jump feeds no impulse into any form (R_eff stays finite); the l_w step of a jump and the
@@ -44,10 +47,16 @@
 
 namespace cdpr {
 
-enum class CwuForm { kPhysical, kSeedLiteral, kMomentArm };
-/// "physical", "seed_literal", "moment_arm".
+/// The kinematic form (see the file comment). kExact is the default everywhere.
+enum class CwuForm {
+  kExact,        ///< G = L_w, R_eff = R (power balance with the moment arm)
+  kPhysical,     ///< G = L_w + l_w - l_w(0): counts the free-length change twice
+  kSeedLiteral,  ///< eq. (27)/(23) as printed
+};
+/// "exact", "physical", "seed_literal".
 [[nodiscard]] std::string to_string(CwuForm form);
-/// Inverse of to_string; nothing for an unknown name.
+/// Inverse of to_string, also reading "moment_arm" as kExact (its former name); nothing for an
+/// unknown name.
 [[nodiscard]] std::optional<CwuForm> parse_cwu_form(std::string_view name);
 
 enum class CwuStatus {
@@ -69,7 +78,7 @@ struct CwuSolution {
 /// the load torque. A copyable value; all queries are const and allocation-free.
 class CwuKinematics {
  public:
-  explicit CwuKinematics(WinchGeometry geometry, CwuForm form = CwuForm::kPhysical);
+  explicit CwuKinematics(WinchGeometry geometry, CwuForm form = CwuForm::kExact);
 
   [[nodiscard]] const WinchGeometry& geometry() const noexcept { return geometry_; }
   [[nodiscard]] CwuForm form() const noexcept { return form_; }
@@ -80,8 +89,8 @@ class CwuKinematics {
     return load_rise(geometry_.evaluate(theta));
   }
 
-  /// R_eff = dG/dtheta [m]: physical R + dl_w/dtheta, seed_literal R + theta dR/dtheta +
-  /// dl_w/dtheta, moment_arm R.
+  /// R_eff = dG/dtheta [m]: exact R, physical R + dl_w/dtheta, seed_literal R + theta dR/dtheta +
+  /// dl_w/dtheta.
   [[nodiscard]] double effective_radius(const WinchState& state) const;
   [[nodiscard]] double effective_radius(double theta) const {
     return effective_radius(geometry_.evaluate(theta));
@@ -92,8 +101,8 @@ class CwuKinematics {
     return y_dot / effective_radius(state);
   }
 
-  /// Load torque M = -F R_eff [N m] in the winding sense for a rope force F [N] (eq. 34 in the
-  /// finite form of models.md note 1, for seed_literal; M = -F (R + dl_w/dtheta) for physical).
+  /// Load torque M = -F R_eff [N m] in the winding sense for a rope force F [N]: eq. (40)
+  /// M = -F R for exact; eq. (34) in the finite form of models.md note 1 for seed_literal.
   [[nodiscard]] double load_torque(const WinchState& state, double force) const {
     return -force * effective_radius(state);
   }
@@ -141,7 +150,7 @@ enum class CwuIntegrator {
 };
 
 struct CwuSettings {
-  CwuForm form{CwuForm::kPhysical};
+  CwuForm form{CwuForm::kExact};
   CwuIntegrator integrator{CwuIntegrator::kExactInversion};
   double output_period{1e-3};  ///< time between samples [s], > 0 (the last sample is at the end)
   double rk4_step{1e-4};       ///< RK4 step [s], > 0 (rounded down to divide output_period)
@@ -210,7 +219,7 @@ struct CwuSummary {
 };
 
 struct CwuResult {
-  CwuForm form{CwuForm::kPhysical};
+  CwuForm form{CwuForm::kExact};
   CwuStatus status{CwuStatus::kCompleted};
   std::string message;  ///< why the run stopped early (empty when completed)
   std::vector<CwuSample> samples;

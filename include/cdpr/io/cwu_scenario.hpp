@@ -20,7 +20,7 @@
 ///   load: {mass}                                  [kg], > 0
 ///   trajectory: {type: trapezoid_line, start_y, end_y, v_max, duration | accel_time}
 ///     (Trajectory::trapezoid_line from (0, start_y, 0) to (0, end_y, 0))
-///   form: physical | seed_literal | moment_arm    (default physical)
+///   form: exact | physical | seed_literal         (default exact; moment_arm = exact)
 ///   actuator: {motor: catalogue name | inline motor block, gearbox: name | block,
 ///              gear_ratio, drum_inertia, neglect_inductance}
 ///   controller: {kp, kv, feedforward, period}     kp > 0 [V/rad], kv >= 0, period >= 0 [s]

@@ -92,9 +92,9 @@ struct Winch {
   /// Constant drum winding radius R_i [m]. With a `drum` it is not read: RobotModel sets it to the
   /// drum's reference radius R_eff(0) (docs/model-format.md, `winches[i].drum`).
   double radius{0.0};
-  /// Variable-radius winding (seed sec. 3, models.md sec. 6): the rope paid out is the physical
-  /// wound length, theta = 0 at the reference pose is the geometry's initial state. Empty: a
-  /// constant drum of `radius`.
+  /// Variable-radius winding (seed sec. 3, models.md sec. 6): the rope paid out is the wound
+  /// length L_w (the exact CWU form), theta = 0 at the reference pose is the geometry's initial
+  /// state. Empty: a constant drum of `radius`.
   std::optional<WinchGeometry> drum;
   double drum_inertia{0.0};    ///< [kg m^2]
   std::vector<RunDrive> runs;  ///< one run (single) or two (differential, double)
@@ -161,8 +161,8 @@ class RobotModel {
   /// True if some winch has a drum geometry (then the tables are linearised at p_ref and the
   /// kinematics map each pay-out through the drum's wound length, docs/dynamics.md sec. 11).
   [[nodiscard]] bool has_drums() const noexcept { return has_drums_; }
-  /// The physical CWU kinematics of winch i's drum (winding-positive angle, load rise = rope taken
-  /// up), or nullptr for a constant drum.
+  /// The exact-form CWU kinematics of winch i's drum (winding-positive angle, load rise = rope
+  /// taken up), or nullptr for a constant drum.
   [[nodiscard]] const CwuKinematics* winding(int i) const noexcept {
     const auto& w = windings_[static_cast<std::size_t>(i)];
     return w ? &*w : nullptr;

@@ -30,20 +30,21 @@ std::string num(double x) { return internal::number_text(x); }
 
 std::string to_string(CwuForm form) {
   switch (form) {
+    case CwuForm::kExact:
+      return "exact";
     case CwuForm::kPhysical:
       return "physical";
     case CwuForm::kSeedLiteral:
       return "seed_literal";
-    case CwuForm::kMomentArm:
-      return "moment_arm";
   }
   return "unknown";
 }
 
 std::optional<CwuForm> parse_cwu_form(std::string_view name) {
+  if (name == "exact") return CwuForm::kExact;
   if (name == "physical") return CwuForm::kPhysical;
   if (name == "seed_literal") return CwuForm::kSeedLiteral;
-  if (name == "moment_arm") return CwuForm::kMomentArm;
+  if (name == "moment_arm") return CwuForm::kExact;  // the exact form's former name
   return std::nullopt;
 }
 
@@ -103,7 +104,7 @@ double CwuKinematics::jump_sum(const std::vector<double>& prefix, double theta) 
 
 double CwuKinematics::load_rise(const WinchState& s) const {
   switch (form_) {
-    case CwuForm::kMomentArm:
+    case CwuForm::kExact:
       return s.wound_length;
     case CwuForm::kPhysical:
       return s.wound_length + (s.l_w - l_w0_ - jump_sum(prefix_dl_w_, s.theta));
@@ -116,7 +117,7 @@ double CwuKinematics::load_rise(const WinchState& s) const {
 
 double CwuKinematics::effective_radius(const WinchState& s) const {
   switch (form_) {
-    case CwuForm::kMomentArm:
+    case CwuForm::kExact:
       return s.radius;
     case CwuForm::kPhysical:
       return s.radius + s.dl_w_dtheta;
