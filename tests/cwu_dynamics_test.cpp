@@ -107,7 +107,9 @@ TEST(CwuScenario, SeedScenarioIsTheSeedCase) {
   for (const double theta : {0.0, 3.0, 10.0, 28.0}) {
     EXPECT_NEAR(sc.geometry->radius(theta), c.geometry.radius(theta), 1e-12) << theta;
     EXPECT_NEAR(sc.geometry->l_w(theta), c.geometry.l_w(theta), 1e-12) << theta;
+    EXPECT_NEAR(sc.geometry->gamma(theta), c.geometry.gamma(theta), 1e-12) << theta;
   }
+  EXPECT_EQ(sc.geometry->pulley().branch, TangentBranch::kMinus);  // gamma falls (seed Fig. 28)
   EXPECT_DOUBLE_EQ(sc.settings.load_mass, c.load_mass);
   EXPECT_DOUBLE_EQ(sc.trajectory.end_time(), c.trajectory.end_time());
   EXPECT_NE(sc.actuator_source.find("PLACEHOLDER"), std::string::npos);

@@ -798,6 +798,39 @@ TEST(CwuSeedCase, PowerBalanceWithTheMomentArmHoldsForTheDefaultForm) {
       by_default, physical, rel_default, 100.0 * rel_physical);
 }
 
+// Seed sec. 3.6, Fig. 28: "when cable is winding both l_w and gamma decrease their values", and
+// both are constant in the con sectors. The default tangent branch gives that; kPlus would make
+// gamma rise.
+TEST(CwuSeedCase, GammaFallsWhileWinding) {
+  EXPECT_EQ(PulleyPosition{}.branch, TangentBranch::kMinus);
+  const CwuCase c = cwusoft_seed_case();
+  EXPECT_EQ(c.geometry.pulley().branch, TangentBranch::kMinus);
+  CwuSettings settings;
+  settings.load_mass = c.load_mass;
+  const CwuResult run = cwu_kinematics(c.geometry, c.trajectory, settings);
+  ASSERT_EQ(run.status, CwuStatus::kCompleted) << run.message;
+  int falling = 0;
+  for (const CwuSample& s : run.samples) {
+    ASSERT_GE(s.theta_dot, 0.0) << s.t;  // lifting: winding all along
+    ASSERT_LE(s.gamma_dot, 0.0) << s.t;
+    ASSERT_LE(s.l_w_dot, 0.0) << s.t;
+    if (s.phase.kind == PhaseKind::kCon) {
+      ASSERT_EQ(s.gamma_dot, 0.0) << s.t;
+    } else if (s.theta_dot > 0.0 && s.radius_dot > 0.0) {
+      ASSERT_LT(s.gamma_dot, 0.0) << s.t;
+      ++falling;
+    }
+  }
+  EXPECT_GT(falling, 1000);
+  const double drop = run.samples.front().gamma - run.samples.back().gamma;
+  // gamma = beta - asin(R / D): R 14.8 -> 18.77 mm on D = 153.7 mm
+  const double d = c.geometry.pulley_distance();
+  EXPECT_NEAR(drop,
+              std::asin(run.summary.radius_final / d) - std::asin(run.summary.radius_initial / d),
+              1e-12);
+  EXPECT_GT(drop, 0.02);
+}
+
 TEST(CwuSeedCase, CaseData) {
   const CwuCase c = cwusoft_seed_case();
   EXPECT_EQ(c.geometry.type(), WinchType::kTwoCylinder);

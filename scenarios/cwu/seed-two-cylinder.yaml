@@ -17,7 +17,7 @@ winch:
   layers: 8
   initial_layer: 1
   initial_phase: 2.2974987235942232
-  pulley: {a: 0.147, b: 0.045, branch: plus}
+  pulley: {a: 0.147, b: 0.045, branch: minus}   # gamma falls while winding (seed Fig. 28)
 load:
   mass: 0.064
 trajectory:

@@ -953,7 +953,7 @@
     const pulley = P.pulley || {};
     const a = Number(pulley.a), b = Number(pulley.b);
     need(Number.isFinite(a) && Number.isFinite(b), "winch.parameters.pulley {a, b} missing");
-    const sign = pulley.branch === "minus" ? -1 : 1;
+    const sign = pulley.branch === "plus" ? 1 : -1; // minus is the default (winch_geometry.hpp)
     const t = col(run, "t[s]");
     const y = col(run, "y[m]"), yRef = col(run, "y_ref[m]");
     const theta = col(run, "theta[rad]"), R = col(run, "R[m]"), gamma = col(run, "gamma[rad]");

@@ -30,17 +30,19 @@
 namespace cdpr {
 
 /// Which of the two tangents from B to the winding circle the free rope is (only gamma depends
-/// on it; R, l_w and the sectors do not).
+/// on it; R, l_w and the sectors do not). The seed's gamma falls while winding ("when cable is
+/// winding both l_w and gamma decrease", sec. 3.6, Fig. 28) as R rises, which is kMinus: the
+/// default. models.md sec. 6 writes the kPlus formula, which makes gamma rise.
 enum class TangentBranch {
-  kPlus,   ///< gamma = atan2(b, a) + asin(R / D): gamma rises with R (models.md sec. 6; default)
-  kMinus,  ///< gamma = atan2(b, a) - asin(R / D): gamma falls with R (the seed's Fig. 28 wording)
+  kPlus,   ///< gamma = atan2(b, a) + asin(R / D): gamma rises with R
+  kMinus,  ///< gamma = atan2(b, a) - asin(R / D): gamma falls with R (seed Fig. 28; default)
 };
 
 /// Pulley point B relative to the winch axis O.
 struct PulleyPosition {
   double a{0.0};  ///< horizontal offset of B from O [m]
   double b{0.0};  ///< vertical offset of B from O [m]
-  TangentBranch branch{TangentBranch::kPlus};
+  TangentBranch branch{TangentBranch::kMinus};
 };
 
 /// A plain drum of constant winding radius (one layer, no axial motion): R, l_w, gamma constant.

@@ -16,7 +16,7 @@
 ///       multi_row:    core_radius, rope_diameter, drum_width, flange_height, layers,
 ///                     initial_angle, section_cc_angle, riser_angle
 ///       constant:     radius
-///     pulley: {a, b, branch: plus | minus (default plus)}
+///     pulley: {a, b, branch: minus | plus (default minus: gamma falls while winding)}
 ///   load: {mass}                                  [kg], > 0
 ///   trajectory: {type: trapezoid_line, start_y, end_y, v_max, duration | accel_time}
 ///     (Trajectory::trapezoid_line from (0, start_y, 0) to (0, end_y, 0))
