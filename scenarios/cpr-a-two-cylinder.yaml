@@ -1,4 +1,4 @@
-# The seed's comparison case (sec. 2.3) on CPR-A with two-cylinder winches
+# The seed's comparison case (sec. 2.3) on CPR-A with a two-cylinder double drum M3
 # (models/cpr-a-two-cylinder.yaml), everything else as scenarios/cpr-a.yaml; the summary compares
 # it with the same run on constant drums of the reference radius (compare_constant_drums). SI.
 # [S] stated in the seed: p_start, p_end, trapezoidal speed with v_max = 0.417 m/s, the wind-like
@@ -8,7 +8,7 @@
 #     figures, which are PLACEHOLDERS (data/motors.yaml).
 schema_version: 1
 name: paper-cpr-a-two-cylinder
-description: "Seed sec. 2.3 case on CPR-A with two-cylinder winches, compared with constant drums"
+description: "Seed sec. 2.3 case on CPR-A with a two-cylinder drum M3, compared with constant drums"
 model: cpr-a-two-cylinder
 actuators:
   motor: heinzmann-sl100f     # PLACEHOLDER figures (models.md sec. 5)

@@ -22,9 +22,11 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// CPR-A's text with its three `radius: 0.1` replaced by `drum` (a flow mapping).
-std::string cpr_a_with_drum(const std::string& drum) {
-  std::string text(io::builtin_model_text("cpr-a"));
+// A built-in model's text with its three `radius: 0.1` replaced by `drum` (a flow mapping). Only
+// constant drums on cpr-a (its M1, M2 are capstans); rscpr has three single drives, each of
+// which may have any winding.
+std::string with_drums(const char* model, const std::string& drum) {
+  std::string text(io::builtin_model_text(model));
   const std::string key = "radius: 0.1,";
   const std::string value = "drum: " + drum + ",";
   for (std::size_t at = text.find(key); at != std::string::npos;
@@ -42,7 +44,7 @@ class DrumModels : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     if (GetParam() == "spiral") {
-      model_.emplace(io::parse_model(cpr_a_with_drum(kSpiral), "spiral.yaml"));
+      model_.emplace(io::parse_model(with_drums("rscpr", kSpiral), "spiral.yaml"));
     } else {
       model_.emplace(io::load_model("cpr-a-two-cylinder"));
     }
@@ -147,7 +149,8 @@ INSTANTIATE_TEST_SUITE_P(TwoCylinderAndSpiral, DrumModels,
 TEST(CprDrums, ConstantBlockEqualsNoBlock) {
   const RobotModel plain = io::load_model("cpr-a");
   const RobotModel block = io::parse_model(
-      cpr_a_with_drum("{type: constant, radius: 0.1, pulley: {a: 0.5, b: 0.3}}"), "constant.yaml");
+      with_drums("cpr-a", "{type: constant, radius: 0.1, pulley: {a: 0.5, b: 0.3}}"),
+      "constant.yaml");
   ASSERT_TRUE(block.has_drums());
   EXPECT_EQ(block.radii(), plain.radii());
   const DriveTrains drives = test::placeholder_drives();
@@ -208,10 +211,14 @@ TEST(CprDrums, TwoCylinderScenarioRunsCleanAndComparesWithConstantDrums) {
     EXPECT_EQ(c["torque_max_Nm"][key].size(), 3U);
   }
   ASSERT_EQ(c["motor_angle_difference_max_rad"].size(), 3U);
-  double largest = 0.0;
-  for (const auto& x : c["motor_angle_difference_max_rad"])
-    largest = std::max(largest, x.get<double>());
-  EXPECT_GT(largest, 0.05);  // the winding radius changes the motor angles visibly
+  const auto& diff = c["motor_angle_difference_max_rad"];
+  // Only M3 has a drum: it winds 2.5 rad from mid con, 0.9 rad of it into smvar where R rises
+  // by up to 0.6 mm, so it needs a few mrad less (5.8e-3 rad); the capstans M1, M2 keep 0.1 m
+  // and differ only through the carrier's slightly different path (~1e-6 rad).
+  EXPECT_GT(diff[2].get<double>(), 3e-3);
+  EXPECT_LT(diff[2].get<double>(), 1e-2);
+  EXPECT_LT(diff[0].get<double>(), 1e-4);
+  EXPECT_LT(diff[1].get<double>(), 1e-4);
   // the constant-drum twin has the reference radii and no drums
   const RobotModel twin = io::constant_drum_model(*scenario.model);
   EXPECT_FALSE(twin.has_drums());
@@ -255,41 +262,54 @@ TEST(CprDrums, BadDrumBlocksAreRejectedAtTheirKeys) {
   };
   {
     const std::string t = replaced("type: two_cylinder", "type: oval");
-    expect_model_error(t, "winches[0].drum.type", line_of(t, "type: oval"),
+    expect_model_error(t, "winches[2].drum.type", line_of(t, "type: oval"),
                        "unknown winch type 'oval'");
   }
   {
     const std::string t = replaced("layers: 12                # [A]", "layer: 12");
-    expect_model_error(t, "winches[0].drum.layer", line_of(t, "layer: 12"), "unknown key");
+    expect_model_error(t, "winches[2].drum.layer", line_of(t, "layer: 12"), "unknown key");
   }
   {
     const std::string t = replaced("large_radius: 0.079", "large_radius: 0.070");
-    expect_model_error(t, "winches[0].drum.large_radius", line_of(t, "large_radius: 0.070"),
+    expect_model_error(t, "winches[2].drum.large_radius", line_of(t, "large_radius: 0.070"),
                        "must be > R_i0");
   }
   {
     const std::string t = replaced("rope_diameter: 0.003", "rope_diameter: -0.003");
-    expect_model_error(t, "winches[0].drum.rope_diameter", line_of(t, "rope_diameter: -0.003"),
+    expect_model_error(t, "winches[2].drum.rope_diameter", line_of(t, "rope_diameter: -0.003"),
                        "must be > 0");
   }
   {  // d != 2 eps: refused by the geometry, reported at the block
     const std::string t = replaced("rope_diameter: 0.003", "rope_diameter: 0.004");
-    expect_model_error(t, "winches[0].drum", line_of(t, "drum:\n"), "rope_diameter");
+    expect_model_error(t, "winches[2].drum", line_of(t, "drum:\n"), "rope_diameter");
   }
   {  // the pulley inside the winding
-    const std::string t = replaced("pulley: {a: 0.5, b: 0.3, branch: plus}   # [m] [A]",
-                                   "pulley: {a: 0.05, b: 0.03}");
-    expect_model_error(t, "winches[0].drum", line_of(t, "drum:\n"), "pulley");
+    const std::string t =
+        replaced("pulley: {a: 0.5, b: 0.3}  # [m] [A]", "pulley: {a: 0.05, b: 0.03}");
+    expect_model_error(t, "winches[2].drum", line_of(t, "drum:\n"), "pulley");
   }
   {
-    const std::string t =
-        replaced("    drive: differential\n    runs: {rope1_out",
-                 "    drive: differential\n    radius: 0.1\n    runs: {rope1_out");
-    expect_model_error(t, "winches[0].radius", line_of(t, "radius: 0.1\n"), "not both");
+    const std::string t = replaced("    drive: double\n    runs: {rope1_in",
+                                   "    drive: double\n    radius: 0.1\n    runs: {rope1_in");
+    expect_model_error(t, "winches[2].radius", line_of(t, "radius: 0.1\n"), "not both");
   }
   {  // the reference state must be inside the winding
     const std::string t = replaced("initial_layer: 7          #", "initial_layer: 12         #");
-    expect_model_error(t, "winches[0].drum", line_of(t, "drum:\n"), "initial_layer");
+    expect_model_error(t, "winches[2].drum", line_of(t, "drum:\n"), "initial_layer");
+  }
+  {  // a capstan (differential drive) on a variable-radius drum: it cannot climb layers
+    const std::string t = replaced(
+        "{name: M1, drive: differential, radius: 0.1,",
+        "{name: M1, drive: differential, drum: {type: spiral, core_radius: 0.09, rope_diameter: "
+        "0.004, turns: 9, initial_angle: 20.0, pulley: {a: 0.5, b: 0.3}},");
+    expect_model_error(t, "winches[0].drum", line_of(t, "{name: M1"),
+                       "a differential (capstan) drive cannot wind on a variable-radius drum");
+  }
+  {  // ... while a constant drum block on it is a constant drum
+    const std::string t = replaced("{name: M1, drive: differential, radius: 0.1,",
+                                   "{name: M1, drive: differential, drum: {type: constant, "
+                                   "radius: 0.1, pulley: {a: 0.5, b: 0.3}},");
+    EXPECT_NO_THROW((void)io::parse_model(t, "ok.yaml"));
   }
 }
 
@@ -308,8 +328,9 @@ TEST(CprDrums, CompareConstantDrumsNeedsDrums) {
 // Outside a drum's winding range: IK throws a clear error, FK reports unreachable.
 TEST(CprDrums, BeyondTheDrumRangeIsAnErrorNotNaN) {
   const RobotModel model = io::parse_model(
-      cpr_a_with_drum("{type: spiral, core_radius: 0.09, rope_diameter: 0.004, turns: 3, "
-                      "initial_angle: 6.0, pulley: {a: 0.5, b: 0.3}}"),
+      with_drums("rscpr",
+                 "{type: spiral, core_radius: 0.09, rope_diameter: 0.004, turns: 3, "
+                 "initial_angle: 6.0, pulley: {a: 0.5, b: 0.3}}"),
       "short.yaml");
   try {
     (void)inverse_kinematics(model, Vec3(0.3, 0.3, -1.4));
@@ -326,8 +347,9 @@ TEST(CprDrums, BeyondTheDrumRangeIsAnErrorNotNaN) {
 TEST(CprDrums, RunningOutOfRopeStopsTheRun) {
   // the paper trajectory pays winch 1 out by about 1 m: a 3-turn spiral of ~0.1 m holds less
   const RobotModel model = io::parse_model(
-      cpr_a_with_drum("{type: spiral, core_radius: 0.09, rope_diameter: 0.004, turns: 3, "
-                      "initial_angle: 9.0, pulley: {a: 0.5, b: 0.3}}"),
+      with_drums("rscpr",
+                 "{type: spiral, core_radius: 0.09, rope_diameter: 0.004, turns: 3, "
+                 "initial_angle: 9.0, pulley: {a: 0.5, b: 0.3}}"),
       "short.yaml");
   const SimulationResult r =
       simulate(model, test::placeholder_drives(0.7, 0.0), test::paper_trajectory(),

@@ -91,7 +91,8 @@ int run_demo(const std::string& out) {
   cwu.quiet = true;
   worst = std::max(worst, run_cwu(cwu));
 
-  // Issue 4's coupling: CPR-A on two-cylinder drums, compared with constant drums in its summary.
+  // Issue 4's coupling: CPR-A with a two-cylinder drum M3 (the capstans M1, M2 keep constant
+  // drums, issue 9), compared with constant drums in its summary.
   RunOptions drums;
   drums.scenario = "cpr-a-two-cylinder";
   drums.out = drum_dir;
@@ -126,10 +127,11 @@ int run_demo(const std::string& out) {
     progress.step(4, "report cpr-a-two-cylinder");
     report.dir = drum_dir;
     entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(), "CPR-A on two-cylinder winches",
-         "The same case with the seed's two-cylinder CWU winches as drums: the winding radius "
-         "changes as the rope winds, so the motor angles and torques differ from the constant "
-         "drums; the summary holds the comparison with constant 0.1 m drums."});
+        {fs::relative(write_report(report), out).generic_string(), "CPR-A with a two-cylinder drum",
+         "The same case with the seed's two-cylinder CWU winch as the double drum M3 (the "
+         "capstans M1, M2 keep constant drums): the winding radius changes as the rope winds, "
+         "so M3's angle and torque differ from a constant drum's; the summary holds the "
+         "comparison with constant 0.1 m drums."});
   }
   const std::string index = (fs::path(out) / "index.html").string();
   io::write_text_file(index, index_html(entries));
@@ -151,7 +153,7 @@ int run_demo(const std::string& out) {
     const Json& angles = c["motor_angle_difference_max_rad"];
     fmt::print(
         "cpr-a on two-cylinder drums: max carrier {:.3f} mm (constant drums {:.3f} mm), motor "
-        "angles differ by up to {:.3f} / {:.3f} / {:.3f} rad\n",
+        "angles differ by up to {:.2g} / {:.2g} / {:.2g} rad\n",
         1e3 * c["carrier_error_max_m"]["drums"].get<double>(),
         1e3 * c["carrier_error_max_m"]["constant"].get<double>(), angles[0].get<double>(),
         angles[1].get<double>(), angles[2].get<double>());
@@ -165,9 +167,10 @@ int run_demo(const std::string& out) {
 
 DemoCommand register_demo_command(CLI::App& app) {
   auto out = std::make_shared<std::string>("cdprsim-demo");
-  CLI::App* demo = app.add_subcommand("demo",
-                                      "Run the CPR-A..D comparison, the CWU seed case and CPR-A on "
-                                      "two-cylinder drums; write their HTML reports");
+  CLI::App* demo =
+      app.add_subcommand("demo",
+                         "Run the CPR-A..D comparison, the CWU seed case and CPR-A with "
+                         "a two-cylinder drum; write their HTML reports");
   demo->add_option("--out", *out, "Output folder (default cdprsim-demo)");
   return DemoCommand{demo, [out]() { return run_demo(*out); }};
 }

@@ -145,6 +145,17 @@ void validate_structure(IssueList& issues, const ModelSpec& spec) {
     if (winch.name.empty()) issues.add(path + ".name", "must not be empty");
     if (!names.insert(winch.name).second) issues.add(path + ".name", "duplicate winch name");
     if (!winch.drum) issues.positive(path + ".radius", winch.radius);
+    // A capstan winds one run on as it pays the other out, so the rope on it stays the same and
+    // cannot climb (or leave) layers: only a constant radius describes it.
+    if (winch.drive == DriveType::kDifferential && winch.drum &&
+        winch.drum->type() != WinchType::kConstantDrum) {
+      issues.add(path + ".drum",
+                 "a differential (capstan) drive cannot wind on a variable-radius drum (" +
+                     to_string(winch.drum->type()) +
+                     "): it winds one run on while paying the other out, so the rope on the drum "
+                     "stays constant and cannot climb layers; use `radius:` or a `type: "
+                     "constant` drum, or a single or double drive");
+    }
     issues.non_negative(path + ".drum_inertia", winch.drum_inertia);
     const std::size_t expected = winch.drive == DriveType::kSingle ? 1 : 2;
     if (winch.runs.size() != expected) {

@@ -60,6 +60,9 @@ check_run(simulate_two_cylinder --out ${OUT}/simulate_two_cylinder
   --json-gt summary.json constant_drum_comparison.carrier_error_max_m.constant 0
   -- $<TARGET_FILE:cdprsim> simulate cpr-a-two-cylinder --out ${OUT}/simulate_two_cylinder)
 cli_case(validate_bad_drum 2 "bad_drum.yaml:20:18: winches\\[0\\].drum.type: unknown winch type 'oval'" validate ${DATA}/bad_drum.yaml)
+# a capstan (differential drive) on a variable-radius drum is refused at its drum key
+cli_case(validate_differential_drum 2 "differential_drum.yaml:21:5: winches\\[0\\].drum: a differential \\(capstan\\) drive cannot wind on a variable-radius drum" validate ${DATA}/differential_drum.yaml)
+cli_case(ik_differential_drum 2 "differential_drum.yaml:21:5: winches\\[0\\].drum:" ik ${DATA}/differential_drum.yaml --position 1.6 1.3 -0.5)
 cli_case(simulate_json 0 "\"carrier_error_max\": [0-9]" simulate cpr-a --json --out ${OUT}/simulate_json)
 cli_case(simulate_unknown_scenario 2 "cannot open the file" simulate cpr-z --out ${OUT}/simulate_unknown_scenario)
 cli_case(simulate_leaves_box 3 "scenario_leaves_box\\.yaml: trajectory refused before simulating: at t = 2\\.6690 s, p = \\(1\\.3000, 1\\.0000, -1\\.500[0-9]\\) m, the reference leaves the workspace box"
