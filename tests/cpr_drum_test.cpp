@@ -212,9 +212,9 @@ TEST(CprDrums, TwoCylinderScenarioRunsCleanAndComparesWithConstantDrums) {
   }
   ASSERT_EQ(c["motor_angle_difference_max_rad"].size(), 3U);
   const auto& diff = c["motor_angle_difference_max_rad"];
-  // Only M3 has a drum: it winds 2.5 rad from mid con, 0.9 rad of it into smvar where R rises
-  // by up to 0.6 mm, so it needs a few mrad less (5.8e-3 rad); the capstans M1, M2 keep 0.1 m
-  // and differ only through the carrier's slightly different path (~1e-6 rad).
+  // Only M3 has a drum: it winds up to 2.9 rad from mid con, 1.3 rad of it into smvar where R
+  // rises by up to 1.1 mm, so it needs a few mrad less (5.8e-3 rad); the capstans M1, M2 keep
+  // 0.1 m and differ only through the carrier's slightly different path (~1e-6 rad).
   EXPECT_GT(diff[2].get<double>(), 3e-3);
   EXPECT_LT(diff[2].get<double>(), 1e-2);
   EXPECT_LT(diff[0].get<double>(), 1e-4);
