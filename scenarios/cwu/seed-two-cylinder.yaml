@@ -17,7 +17,7 @@ winch:
   layers: 8
   initial_layer: 1
   initial_phase: 2.2974987235942232
-  pulley: {a: 0.147, b: 0.045, branch: plus}
+  pulley: {a: 0.147, b: 0.045, branch: minus}   # gamma falls while winding (seed Fig. 28)
 load:
   mass: 0.064
 trajectory:
@@ -26,7 +26,7 @@ trajectory:
   end_y: -0.335
   v_max: 0.063
   duration: 8.2
-form: physical
+form: exact   # theta' = y'/R (the default); physical, seed_literal: labelled variants
 actuator:
   motor:
     name: "12 V 20 W geared DC motor (PLACEHOLDER figures)"

@@ -170,6 +170,17 @@ void validate_structure(IssueList& issues, const ModelSpec& spec) {
     if (winch.name.empty()) issues.add(path + ".name", "must not be empty");
     if (!names.insert(winch.name).second) issues.add(path + ".name", "duplicate winch name");
     if (!winch.drum) issues.positive(path + ".radius", winch.radius);
+    // A capstan winds one run on as it pays the other out, so the rope on it stays the same and
+    // cannot climb (or leave) layers: only a constant radius describes it.
+    if (winch.drive == DriveType::kDifferential && winch.drum &&
+        winch.drum->type() != WinchType::kConstantDrum) {
+      issues.add(path + ".drum",
+                 "a differential (capstan) drive cannot wind on a variable-radius drum (" +
+                     to_string(winch.drum->type()) +
+                     "): it winds one run on while paying the other out, so the rope on the drum "
+                     "stays constant and cannot climb layers; use `radius:` or a `type: "
+                     "constant` drum, or a single or double drive");
+    }
     issues.non_negative(path + ".drum_inertia", winch.drum_inertia);
     const std::size_t expected = winch.drive == DriveType::kSingle ? 1 : 2;
     if (winch.runs.size() != expected) {
@@ -289,13 +300,13 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
   for (int i = 0; i < kNumWinches; ++i) {
     auto& winch = spec_.winches[index(i)];
     if (winch.drum) {
-      // the reference radius: the rope paid out per radian at theta = 0 (physical form,
-      // models.md sec. 6 note 2), so the tables are exact at p_ref
-      const CwuKinematics winding(*winch.drum, CwuForm::kPhysical);
+      // the reference radius: the rope paid out per radian at theta = 0 (the exact form, R_eff =
+      // R, models.md sec. 6 note 2), so the tables are exact at p_ref
+      const CwuKinematics winding(*winch.drum, CwuForm::kExact);
       winch.radius = winding.effective_radius(0.0);
       if (!(winch.radius > 0.0)) {
         issues.add("winches[" + std::to_string(i) + "].drum",
-                   "the rope paid out per radian at the reference, R + dl_w/dtheta = " +
+                   "the rope paid out per radian at the reference, R = " +
                        fmt_number(winch.radius) + " m, must be > 0");
         throw ModelError(issues.take());
       }
@@ -392,7 +403,7 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
   for (int i = 0; i < kNumWinches; ++i) {
     const auto& winch = spec_.winches[index(i)];
     if (winch.drum) {
-      windings_[index(i)].emplace(*winch.drum, CwuForm::kPhysical);
+      windings_[index(i)].emplace(*winch.drum, CwuForm::kExact);
       has_drums_ = true;
     }
   }

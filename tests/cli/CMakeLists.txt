@@ -60,6 +60,9 @@ check_run(simulate_two_cylinder --out ${OUT}/simulate_two_cylinder
   --json-gt summary.json constant_drum_comparison.carrier_error_max_m.constant 0
   -- $<TARGET_FILE:cdprsim> simulate cpr-a-two-cylinder --out ${OUT}/simulate_two_cylinder)
 cli_case(validate_bad_drum 2 "bad_drum.yaml:20:18: winches\\[0\\].drum.type: unknown winch type 'oval'" validate ${DATA}/bad_drum.yaml)
+# a capstan (differential drive) on a variable-radius drum is refused at its drum key
+cli_case(validate_differential_drum 2 "differential_drum.yaml:21:5: winches\\[0\\].drum: a differential \\(capstan\\) drive cannot wind on a variable-radius drum" validate ${DATA}/differential_drum.yaml)
+cli_case(ik_differential_drum 2 "differential_drum.yaml:21:5: winches\\[0\\].drum:" ik ${DATA}/differential_drum.yaml --position 1.6 1.3 -0.5)
 cli_case(simulate_json 0 "\"carrier_error_max\": [0-9]" simulate cpr-a --json --out ${OUT}/simulate_json)
 cli_case(simulate_unknown_scenario 2 "cannot open the file" simulate cpr-z --out ${OUT}/simulate_unknown_scenario)
 cli_case(simulate_leaves_box 3 "scenario_leaves_box\\.yaml: trajectory refused before simulating: at t = 2\\.6690 s, p = \\(1\\.3000, 1\\.0000, -1\\.500[0-9]\\) m, the reference leaves the workspace box"
@@ -124,6 +127,16 @@ check_run(cwu_seed_literal --out ${OUT}/cwu_seed_literal
   --json-gt summary.json theta_total 26
   --exists timeseries.csv
   -- $<TARGET_FILE:cdprsim> cwu seed-two-cylinder --form seed_literal --out ${OUT}/cwu_seed_literal)
+# the default form is exact; physical is still a named variant; moment_arm is the exact form's
+# former name
+cli_case(cwu_seed_json_form 0 "\"form\": \"exact\"" cwu seed-two-cylinder --json --out ${OUT}/cwu_seed_form)
+check_run(cwu_physical --out ${OUT}/cwu_physical
+  --json-eq summary.json form physical
+  --json-gt summary.json reference.theta_total 28.73
+  -- $<TARGET_FILE:cdprsim> cwu seed-two-cylinder --form physical --out ${OUT}/cwu_physical)
+check_run(cwu_moment_arm_alias --out ${OUT}/cwu_moment_arm_alias
+  --json-eq summary.json form exact
+  -- $<TARGET_FILE:cdprsim> cwu seed-two-cylinder --form moment_arm --out ${OUT}/cwu_moment_arm_alias)
 cli_case(cwu_bad_form 64 "form" cwu seed-two-cylinder --form literal)
 # Bad winch data: the message names the file, line, column and key.
 cli_case(cwu_unknown_type 2 "cwu_unknown_type\\.yaml:13:9: winch\\.type: unknown winch type 'two_cylindre'"
