@@ -65,7 +65,7 @@ cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_models.cpp
         models/cpr-c.yaml models/cpr-d.yaml models/cpr-a-two-cylinder.yaml)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_data.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinData
-  FILES data/motors.yaml)
+  FILES data/motors.yaml data/actuator-catalogue.yaml)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinScenarios
   FILES scenarios/rscpr.yaml scenarios/rfcpr.yaml scenarios/cpr-a.yaml scenarios/cpr-b.yaml
@@ -97,6 +97,7 @@ add_library(cdpr_io
   src/io/model_json.cpp
   src/io/builtin.cpp
   src/io/actuator_yaml.cpp
+  src/io/actuator_catalogue.cpp
   src/io/scenario_yaml.cpp
   src/io/cwu_scenario.cpp
   src/io/winch_yaml.cpp

@@ -9,7 +9,20 @@
 #   rotor_inertia        kg m^2     datasheet g cm^2 * 1e-7
 #   viscous_friction     N m s/rad  datasheet mNm/rpm * 60 / (2 pi 1000)
 #   voltage_max          V          nominal (supply) voltage
-#   current_max          A          max. continuous current unless `source` says otherwise
+#   current_max          A          amplifier current limit of the model (the current is held
+#                                   below it); entries below set it to the max. continuous
+#                                   current unless `source` says otherwise
+#   current_nominal, current_peak         A      motor ratings: max. continuous, peak (stall)
+#   torque_nominal, torque_peak           N m    the same as torques (used where no current)
+#   speed_max                             rad/s  max. permissible motor speed (rpm * pi / 30)
+#   gearbox torque_rated, torque_repeated_peak, torque_momentary   N m at the output
+#   gearbox input_speed_max, input_speed_rated                     rad/s at the input
+# Ratings are optional: one that no source gives is left out (no limit is checked), never 0.
+#
+# This file holds the paper's named drives (Heinzmann SL100F, Harmonic Drive HFUC-14-50) and a
+# few others without a manufacturer datasheet copy. Sourced manufacturer data (maxon, Beckhoff)
+# are in data/actuator-catalogue.yaml, in the manufacturers' units; models and scenarios name
+# entries of both files by id (docs/model-format.md sec. 5).
 #   gearbox ratio        -          motor angle / output angle; a belt stage is NOT included
 #   gearbox inertia      kg m^2     referred to the input (motor) shaft
 #   gearbox efficiency   (0, 1]     one constant value; real gearboxes vary with speed,
@@ -33,7 +46,9 @@ schema_version: 1
 motors:
   # PLACEHOLDER for tests only: these are NOT datasheet figures. The seed names this motor
   # (Heinzmann SL100F), but no datasheet was found (models.md sec. 5). The numbers are a
-  # plausible ~140 W, 24 V permanent-magnet DC motor. No current limit is given.
+  # plausible ~140 W, 24 V permanent-magnet DC motor. No current limit is given, and no
+  # rating (nominal or peak current or torque, max. speed): with no sourced figure the current,
+  # speed and thermal checks of a run report "no limit" for this motor.
   heinzmann-sl100f:
     armature_resistance: 0.6
     armature_inductance: 0.5e-3
@@ -49,6 +64,9 @@ motors:
       J_r 1e-4 kg m^2, B 1e-5 N m s/rad). No Heinzmann SL100F datasheet was found.
 
   # maxon RE 40, 40 mm, graphite brushes, 150 W, 24 V winding, order no. 148877.
+  # Note: the sourced maxon page copy (data/actuator-catalogue.yaml) gives order no. 148877 as
+  # the 48 V winding and 148867 as the 24 V one (maxon-RE40-150W-24V-148867: R 0.299 ohm,
+  # J 142 g cm^2, nominal 6 A): prefer that entry; this one is kept for files that name it.
   maxon-re40-148877:
     armature_resistance: 0.316
     armature_inductance: 0.08e-3
@@ -129,16 +147,27 @@ gearboxes:
   # Harmonic Drive HFUC-2A cup-type component sets. Efficiency is not a single catalogue
   # number: it varies with input speed, load torque and temperature. 0.7 is chosen inside the
   # 65-80 % range models.md sec. 5 gives for HFUC-14, and used for the other sizes too.
+  # No sourced figure exists for any HFUC size: data/actuator-catalogue.yaml found catalogue
+  # copies whose rating tables were not reachable. The HFUC-14-50 ratings below are the recalled
+  # ones of models.md sec. 5 [R] (verify); HFUC-17-50 and HFUC-20-80 have none.
   hfuc-14-50:
     ratio: 50.0
     inertia: 0.033e-4
     efficiency: 0.7
+    torque_rated: 5.4            # [N m] at 2000 rpm input
+    torque_repeated_peak: 18.0   # [N m]
+    torque_momentary: 35.0       # [N m]
+    input_speed_max: 890.118     # [rad/s] = 8500 rpm
+    input_speed_rated: 366.519   # [rad/s] = 3500 rpm, max. average input speed
     name: "Harmonic Drive HFUC-14-50-2A-GR"
     source: >-
       Harmonic Drive CSF/HFUC-2A component-set catalogue, edition unknown; recalled
       catalogue data, verify (models.md sec. 5 [R]): ratio 50, input moment of inertia
-      0.033e-4 kg m^2. Efficiency 0.7 chosen inside the recalled 65-80 % range. The seed's
-      drive adds a belt stage, not included here: multiply the ratio by the belt ratio.
+      0.033e-4 kg m^2, rated torque 5.4 N m (2000 rpm input), repeated peak torque 18 N m,
+      momentary peak torque 35 N m, max. input speed 8500 rpm, max. average input speed
+      3500 rpm (limit for average torque 6.9 N m, not used). Efficiency 0.7 chosen inside
+      the recalled 65-80 % range. The seed's drive adds a belt stage, not included here:
+      multiply the ratio by the belt ratio.
 
   hfuc-17-50:
     ratio: 50.0
@@ -168,7 +197,8 @@ gearboxes:
     name: "maxon planetary gearhead GP 42 C, 3-stage, 43:1"
     source: >-
       maxon motor catalogue, GP 42 C (42 mm, ceramic version); edition and order number
-      unknown. All figures recalled, verify. Ratio 43 is the nominal value; the
+      unknown. All figures recalled, verify; the sourced entry maxon-GP42C-43-203120 of
+      data/actuator-catalogue.yaml supersedes them. Ratio 43 is the nominal value; the
       catalogue lists an exact fraction close to it. Mass inertia 15 g cm^2 at the input.
       Efficiency 0.72 is the catalogue's max. efficiency for 3 stages, so the real value
       under load is lower. maxon lists it as a combination for the RE 40 (recalled).

@@ -14,6 +14,7 @@ add_executable(cdpr_tests
   cwu_dynamics_test.cpp
   report_io_test.cpp
   cpr_drum_test.cpp
+  actuator_limits_test.cpp
   fuzz_regression_test.cpp)
 target_include_directories(cdpr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cdpr_tests PRIVATE cdpr_io GTest::gtest GTest::gmock cdpr_warnings)

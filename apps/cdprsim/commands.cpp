@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cdpr/cdpr.hpp"
+#include "cdpr/io/catalogue.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/results.hpp"
 #include "cdpr/io/scenario.hpp"
@@ -70,6 +72,30 @@ void add_mapping_option(CLI::App* command, ModelOptions& options) {
 
 std::string box_text(const Box& box) {
   return fmt::format("[0, {}] x [0, {}] x [{}, 0] m", box.d, box.s, -box.v);
+}
+
+// The catalogue (built-in, or one file checked on its own), one entry a line or as JSON.
+int run_catalogue(const std::string& file, bool json) {
+  const io::Catalogue& catalogue =
+      file.empty() ? io::builtin_catalogue() : io::load_catalogue_file(file);
+  if (json) {
+    fmt::print("{}\n", io::catalogue_to_json(catalogue).dump(2));
+    return kExitOk;
+  }
+  const auto opt = [](const std::optional<double>& v, double scale, const char* unit) {
+    return v ? fmt::format("{:.5g} {}", *v * scale, unit) : std::string("-");
+  };
+  for (const auto& [id, m] : catalogue.motors) {
+    fmt::print("motor    {:<34} {:>5.1f} V  nominal {:>9}  peak {:>9}  max {:>10}  {}\n", id,
+               m.voltage_max, opt(m.current_nominal, 1.0, "A"), opt(m.current_peak, 1.0, "A"),
+               opt(m.speed_max, 30.0 / std::numbers::pi, "rpm"), m.name);
+  }
+  for (const auto& [id, g] : catalogue.gearboxes) {
+    fmt::print("gearbox  {:<34} {:>7.4g}:1  rated {:>9}  peak {:>9}  input max {:>10}  {}\n", id,
+               g.ratio, opt(g.torque_rated, 1.0, "N m"), opt(g.torque_repeated_peak, 1.0, "N m"),
+               opt(g.input_speed_max, 30.0 / std::numbers::pi, "rpm"), g.name);
+  }
+  return kExitOk;
 }
 
 int run_models() {
@@ -256,7 +282,8 @@ std::function<int()> register_commands(CLI::App& app) {
   // Option storage lives as long as the app: the returned closure reads it after parsing.
   struct State {
     ModelOptions show, ik, fk;
-    std::string validate_file;
+    std::string validate_file, catalogue_file;
+    bool catalogue_json{false};
     std::vector<double> position, force, angles, guess;
     RunOptions simulate, compare;
   };
@@ -310,13 +337,17 @@ std::function<int()> register_commands(CLI::App& app) {
       ->check(CLI::IsMember({"exact", "seed_adapted"}));
 
   auto* scenarios = app.add_subcommand("scenarios", "List the built-in scenario names");
+  auto* catalogue = app.add_subcommand(
+      "catalogue", "List the motor and gearbox catalogue (SI), or check a catalogue FILE");
+  catalogue->add_option("FILE", state->catalogue_file, "A catalogue file instead of the built-in");
+  catalogue->add_flag("--json", state->catalogue_json, "Print JSON");
 
   const CwuCommand cwu = register_cwu_command(app);
   const ReportCommand report = register_report_command(app);
   const DemoCommand demo = register_demo_command(app);
 
-  return [&app, state, models, show, validate, ik, fk, simulate, compare, scenarios, cwu, report,
-          demo]() -> int {
+  return [&app, state, models, show, validate, ik, fk, simulate, compare, scenarios, catalogue, cwu,
+          report, demo]() -> int {
     if (cwu.command->parsed()) return cwu.run();
     if (report.command->parsed()) return report.run();
     if (demo.command->parsed()) return demo.run();
@@ -326,6 +357,7 @@ std::function<int()> register_commands(CLI::App& app) {
       for (const auto& name : io::builtin_scenario_names()) fmt::print("{}\n", name);
       return kExitOk;
     }
+    if (catalogue->parsed()) return run_catalogue(state->catalogue_file, state->catalogue_json);
     if (models->parsed()) return run_models();
     if (show->parsed()) return run_show(state->show);
     if (validate->parsed()) return run_validate(state->validate_file);

@@ -12,6 +12,25 @@ void require(bool ok, const std::string& what, double value) {
 
 }  // namespace
 
+DriveLimits drive_limits(const Motor& motor, const Gearbox& gearbox, double drum_inertia) {
+  DriveLimits limits;
+  limits.motor_ratio = gearbox.ratio;
+  limits.belt_ratio = gearbox.ratio / gearbox.stage_ratio.value_or(gearbox.ratio);
+  limits.drum_inertia = drum_inertia;
+  const auto current = [&](std::optional<double> amps, std::optional<double> torque) {
+    if (amps || !torque || !(motor.torque_constant > 0)) return amps;
+    return std::optional(*torque / motor.torque_constant);
+  };
+  limits.current_nominal = current(motor.current_nominal, motor.torque_nominal);
+  limits.current_peak = current(motor.current_peak, motor.torque_peak);
+  limits.motor_speed_max = motor.speed_max;
+  limits.gear_input_speed_max = gearbox.input_speed_max;
+  limits.gear_torque_rated = gearbox.torque_rated;
+  limits.gear_torque_peak = gearbox.torque_repeated_peak;
+  limits.gear_torque_momentary = gearbox.torque_momentary;
+  return limits;
+}
+
 DriveTrain make_drive_train(const Motor& motor, const Gearbox& gearbox, double drum_inertia) {
   require(std::isfinite(motor.armature_resistance) && motor.armature_resistance > 0,
           "motor armature_resistance", motor.armature_resistance);
@@ -34,6 +53,7 @@ DriveTrain make_drive_train(const Motor& motor, const Gearbox& gearbox, double d
   drive.voltage_max = motor.voltage_max;
   drive.current_max = motor.current_max;
   drive.efficiency = eta;
+  drive.limits = drive_limits(motor, gearbox, drum_inertia);
   return drive;
 }
 

@@ -1,6 +1,7 @@
 // Motor and gearbox blocks (model files, scenarios) and the catalogue that names them.
 #include <fmt/format.h>
 
+#include "actuator_fields.hpp"
 #include "cdpr/io/catalogue.hpp"
 #include "embedded_table.hpp"
 #include "strict_yaml.hpp"
@@ -15,35 +16,78 @@ namespace internal {
 
 namespace {
 
-enum class Bound { kPositive, kNonNegative, kFraction };
+const char* rule_text(Bound bound) {
+  switch (bound) {
+    case Bound::kPositive:
+      return "> 0";
+    case Bound::kNonNegative:
+      return ">= 0";
+    case Bound::kFraction:
+      return "in (0, 1]";
+    case Bound::kFinite:
+      return "finite";
+  }
+  return "";
+}
+
+bool in_bound(double v, Bound bound) {
+  switch (bound) {
+    case Bound::kPositive:
+      return v > 0.0;
+    case Bound::kNonNegative:
+      return v >= 0.0;
+    case Bound::kFraction:
+      return v > 0.0 && v <= 1.0;
+    case Bound::kFinite:
+      return true;  // read_number already refuses NaN and Inf
+  }
+  return false;
+}
 
 // A number of the block with its physical range; the error sits at the key.
-double bounded(ReadContext& context, const MapReader& reader, const char* key, bool required,
-               double fallback, Bound bound, const char* unit) {
+std::optional<double> bounded(ReadContext& context, const MapReader& reader, std::string_view key,
+                              bool required, Bound bound, const char* unit) {
   const auto value = reader.number(key, required);
-  if (!value) return fallback;
-  const double v = *value;
-  const bool ok = bound == Bound::kPositive      ? v > 0.0
-                  : bound == Bound::kNonNegative ? v >= 0.0
-                                                 : (v > 0.0 && v <= 1.0);
-  if (!ok) {
-    const char* rule = bound == Bound::kPositive      ? "> 0"
-                       : bound == Bound::kNonNegative ? ">= 0"
-                                                      : "in (0, 1]";
-    context.error(reader.get(key, required), reader.child_path(key),
-                  fmt::format("must be {}{}{}, got {}", rule, *unit ? " " : "", unit, v));
+  if (!value) return std::nullopt;
+  if (!in_bound(*value, bound)) {
+    context.error(
+        reader.get(key, required), reader.child_path(key),
+        fmt::format("must be {}{}{}, got {}", rule_text(bound), *unit ? " " : "", unit, *value));
   }
-  return v;
+  return value;
+}
+
+double bounded(ReadContext& context, const MapReader& reader, std::string_view key, bool required,
+               double fallback, Bound bound, const char* unit) {
+  return bounded(context, reader, key, required, bound, unit).value_or(fallback);
+}
+
+// The allowed keys of a block: its fixed keys, then the table's optional ones.
+template <typename Struct, std::size_t N>
+std::vector<std::string_view> keys_with(std::initializer_list<std::string_view> fixed,
+                                        const std::array<OptionalField<Struct>, N>& table) {
+  std::vector<std::string_view> keys(fixed);
+  for (const auto& field : table) keys.push_back(field.key);
+  return keys;
+}
+
+template <typename Struct, std::size_t N>
+void read_optional_fields(ReadContext& context, const MapReader& reader,
+                          const std::array<OptionalField<Struct>, N>& table, Struct& out) {
+  for (const auto& field : table) {
+    out.*field.member = bounded(context, reader, field.key, false, field.bound, field.unit);
+  }
 }
 
 }  // namespace
 
 std::optional<Motor> read_motor(ReadContext& context, const YAML::Node& node,
                                 const std::string& path) {
-  const MapReader reader(
-      context, node, path,
+  static const std::vector<std::string_view> kKeys = keys_with(
       {"name", "armature_resistance", "armature_inductance", "torque_constant", "back_emf_constant",
-       "rotor_inertia", "viscous_friction", "voltage_max", "current_max", "source"});
+       "rotor_inertia", "viscous_friction", "voltage_max", "current_max", "source"},
+      kMotorOptionalFields);
+  const MapReader reader(context, node, path, kKeys);
   if (!reader.valid()) return std::nullopt;
   Motor motor;
   motor.name = reader.string("name", false).value_or("");
@@ -59,12 +103,15 @@ std::optional<Motor> read_motor(ReadContext& context, const YAML::Node& node,
   motor.voltage_max = read("voltage_max", true, Bound::kPositive, "V");
   motor.current_max = read("current_max", false, Bound::kNonNegative, "A");
   motor.source = reader.string("source", false).value_or("");
+  read_optional_fields(context, reader, kMotorOptionalFields, motor);
   return motor;
 }
 
 std::optional<Gearbox> read_gearbox(ReadContext& context, const YAML::Node& node,
                                     const std::string& path) {
-  const MapReader reader(context, node, path, {"name", "ratio", "inertia", "efficiency", "source"});
+  static const std::vector<std::string_view> kKeys =
+      keys_with({"name", "ratio", "inertia", "efficiency", "source"}, kGearboxOptionalFields);
+  const MapReader reader(context, node, path, kKeys);
   if (!reader.valid()) return std::nullopt;
   Gearbox gearbox;
   gearbox.name = reader.string("name", false).value_or("");
@@ -73,6 +120,7 @@ std::optional<Gearbox> read_gearbox(ReadContext& context, const YAML::Node& node
       bounded(context, reader, "inertia", false, 0.0, Bound::kNonNegative, "kg m^2 (motor side)");
   gearbox.efficiency = bounded(context, reader, "efficiency", false, 1.0, Bound::kFraction, "");
   gearbox.source = reader.string("source", false).value_or("");
+  read_optional_fields(context, reader, kGearboxOptionalFields, gearbox);
   return gearbox;
 }
 
@@ -143,10 +191,12 @@ Catalogue parse_catalogue(std::string_view text, const std::string& file_name) {
         if (auto motor = internal::read_motor(context, item.second, path)) {
           if (motor->name.empty()) motor->name = name;
           catalogue.motors.emplace(name, *motor);
+          catalogue.origin[name] = file_name;
         }
       } else if (auto gearbox = internal::read_gearbox(context, item.second, path)) {
         if (gearbox->name.empty()) gearbox->name = name;
         catalogue.gearboxes.emplace(name, *gearbox);
+        catalogue.origin[name] = file_name;
       }
     }
   }
@@ -154,12 +204,52 @@ Catalogue parse_catalogue(std::string_view text, const std::string& file_name) {
   return catalogue;
 }
 
+Catalogue load_catalogue_file(const std::string& path) {
+  const std::string text = read_text_file(path);
+  internal::ReadContext context(path);
+  const auto document = internal::parse_document(context, text);
+  context.throw_if_errors();
+  if (document->IsMap() && (*document)["gearheads"].IsDefined()) {
+    return parse_actuator_catalogue(text, path);
+  }
+  return parse_catalogue(text, path);
+}
+
+void merge_catalogue(Catalogue& into, const Catalogue& more) {
+  std::vector<Diagnostic> clashes;
+  const auto clash = [&](const std::string& id) {
+    const auto a = into.origin.find(id);
+    const auto b = more.origin.find(id);
+    clashes.push_back({b == more.origin.end() ? "catalogue" : b->second, 1, 1, id,
+                       "id already defined in " +
+                           (a == into.origin.end() ? std::string("the catalogue") : a->second)});
+  };
+  for (const auto& [id, motor] : more.motors) {
+    if (into.motors.count(id) || into.gearboxes.count(id)) clash(id);
+  }
+  for (const auto& [id, gearbox] : more.gearboxes) {
+    if (into.motors.count(id) || into.gearboxes.count(id)) clash(id);
+  }
+  if (!clashes.empty()) throw FileError(std::move(clashes));
+  into.motors.insert(more.motors.begin(), more.motors.end());
+  into.gearboxes.insert(more.gearboxes.begin(), more.gearboxes.end());
+  into.compatible.insert(more.compatible.begin(), more.compatible.end());
+  into.origin.insert(more.origin.begin(), more.origin.end());
+}
+
 const Catalogue& builtin_catalogue() {
   static const Catalogue catalogue = [] {
-    const std::string_view text = internal::embedded_text(
-        {cdpr::internal::kBuiltinData, static_cast<std::size_t>(cdpr::internal::kBuiltinDataCount)},
-        "motors");
-    return text.empty() ? Catalogue{} : parse_catalogue(text, "builtin:data/motors.yaml");
+    const std::span<const internal::EmbeddedFile> files{
+        cdpr::internal::kBuiltinData, static_cast<std::size_t>(cdpr::internal::kBuiltinDataCount)};
+    Catalogue merged;
+    if (const auto text = internal::embedded_text(files, "motors"); !text.empty()) {
+      merged = parse_catalogue(text, "builtin:data/motors.yaml");
+    }
+    if (const auto text = internal::embedded_text(files, "actuator-catalogue"); !text.empty()) {
+      merge_catalogue(merged,
+                      parse_actuator_catalogue(text, "builtin:data/actuator-catalogue.yaml"));
+    }
+    return merged;
   }();
   return catalogue;
 }

@@ -74,6 +74,7 @@ void read_actuator(ReadContext& context, const MapReader& root, CwuScenario& sce
                                                      "actuator.gearbox", gearbox_label)
                         .value_or(Gearbox{});
   if (const auto ratio = block.number("gear_ratio", false)) {
+    if (!gearbox.stage_ratio) gearbox.stage_ratio = gearbox.ratio;  // the belt follows it
     gearbox.ratio = *ratio;
     gearbox_label += fmt::format(", total ratio set to {}", *ratio);
   }

@@ -2,6 +2,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "actuator_fields.hpp"
+#include "cdpr/io/catalogue.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "winch_yaml.hpp"
 
@@ -11,31 +13,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
-
-Json motor_json(const Motor& motor) {
-  Json out;
-  out["name"] = motor.name;
-  out["armature_resistance"] = motor.armature_resistance;
-  out["armature_inductance"] = motor.armature_inductance;
-  out["torque_constant"] = motor.torque_constant;
-  out["back_emf_constant"] = motor.back_emf_constant;
-  out["rotor_inertia"] = motor.rotor_inertia;
-  out["viscous_friction"] = motor.viscous_friction;
-  out["voltage_max"] = motor.voltage_max;
-  out["current_max"] = motor.current_max;
-  out["source"] = motor.source;
-  return out;
-}
-
-Json gearbox_json(const Gearbox& gearbox) {
-  Json out;
-  out["name"] = gearbox.name;
-  out["ratio"] = gearbox.ratio;
-  out["inertia"] = gearbox.inertia;
-  out["efficiency"] = gearbox.efficiency;
-  out["source"] = gearbox.source;
-  return out;
-}
 
 std::string number_text(double x) {
   char buffer[64];
@@ -104,6 +81,59 @@ void write_yaml(const Json& value, int indent, std::string& out) {
 
 }  // namespace
 
+Json motor_to_json(const Motor& motor) {
+  Json out;
+  out["name"] = motor.name;
+  out["armature_resistance"] = motor.armature_resistance;
+  out["armature_inductance"] = motor.armature_inductance;
+  out["torque_constant"] = motor.torque_constant;
+  out["back_emf_constant"] = motor.back_emf_constant;
+  out["rotor_inertia"] = motor.rotor_inertia;
+  out["viscous_friction"] = motor.viscous_friction;
+  out["voltage_max"] = motor.voltage_max;
+  out["current_max"] = motor.current_max;
+  out["source"] = motor.source;
+  // absent ratings stay absent (never 0)
+  for (const auto& field : internal::kMotorOptionalFields) {
+    if (const auto& v = motor.*field.member) out[std::string(field.key)] = *v;
+  }
+  return out;
+}
+
+Json gearbox_to_json(const Gearbox& gearbox) {
+  Json out;
+  out["name"] = gearbox.name;
+  out["ratio"] = gearbox.ratio;
+  out["inertia"] = gearbox.inertia;
+  out["efficiency"] = gearbox.efficiency;
+  out["source"] = gearbox.source;
+  for (const auto& field : internal::kGearboxOptionalFields) {
+    if (const auto& v = gearbox.*field.member) out[std::string(field.key)] = *v;
+  }
+  return out;
+}
+
+Json catalogue_to_json(const Catalogue& catalogue) {
+  const auto entries = [&](const auto& map, auto&& to_json) {
+    Json list = Json::array();
+    for (const auto& [id, item] : map) {
+      Json entry = {{"id", id}};
+      const Json fields = to_json(item);  // items() of a temporary would dangle
+      for (const auto& [key, value] : fields.items()) entry[key] = value;
+      if (const auto it = catalogue.origin.find(id); it != catalogue.origin.end()) {
+        entry["file"] = it->second;
+      }
+      if (const auto it = catalogue.compatible.find(id); it != catalogue.compatible.end()) {
+        entry["compatible"] = it->second;
+      }
+      list.push_back(std::move(entry));
+    }
+    return list;
+  };
+  return {{"motors", entries(catalogue.motors, motor_to_json)},
+          {"gearboxes", entries(catalogue.gearboxes, gearbox_to_json)}};
+}
+
 Json model_to_json(const RobotModel& model) {
   const ModelSpec& spec = model.spec();
   Json out;
@@ -145,8 +175,8 @@ Json model_to_json(const RobotModel& model) {
       drives[spec.runs[static_cast<std::size_t>(drive.run)].name] = drive.sign;
     }
     w["runs"] = drives;
-    if (winch.motor) w["motor"] = motor_json(*winch.motor);
-    if (winch.gearbox) w["gearbox"] = gearbox_json(*winch.gearbox);
+    if (winch.motor) w["motor"] = motor_to_json(*winch.motor);
+    if (winch.gearbox) w["gearbox"] = gearbox_to_json(*winch.gearbox);
     winches.push_back(w);
   }
   out["winches"] = winches;

@@ -186,11 +186,15 @@ void read_winches(ReadContext& context, const MapReader& root, ModelSpec& spec) 
         }
       }
     }
-    if (reader.has("motor"))
-      winch.motor = internal::read_motor(context, reader.get("motor", false), path + ".motor");
+    // a block, or the id of a catalogue entry (data/motors.yaml, data/actuator-catalogue.yaml)
+    std::string label;
+    if (reader.has("motor")) {
+      winch.motor = internal::read_motor_reference(context, reader.get("motor", false),
+                                                   path + ".motor", label);
+    }
     if (reader.has("gearbox")) {
-      winch.gearbox =
-          internal::read_gearbox(context, reader.get("gearbox", false), path + ".gearbox");
+      winch.gearbox = internal::read_gearbox_reference(context, reader.get("gearbox", false),
+                                                       path + ".gearbox", label);
     }
     spec.winches.push_back(winch);
   }

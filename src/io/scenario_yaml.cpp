@@ -128,6 +128,8 @@ void read_actuators(ReadContext& context, const MapReader& root, Scenario& scena
                                                      "actuators.gearbox", gearbox_label)
                         .value_or(Gearbox{});
   if (const auto ratio = block.number("gear_ratio", false)) {
+    // the belt sits after the gearbox: its output torque is the drum's over the belt ratio
+    if (!gearbox.stage_ratio) gearbox.stage_ratio = gearbox.ratio;
     gearbox.ratio = *ratio;
     gearbox_label += fmt::format(", total ratio set to {} (belt included)", *ratio);
   }

@@ -44,7 +44,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-std::string suggest(std::string_view key, std::initializer_list<std::string_view> allowed) {
+std::string suggest(std::string_view key, std::span<const std::string_view> allowed) {
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(2, key.size() / 3) + 1;
   for (const auto candidate : allowed) {
@@ -101,7 +101,7 @@ void ReadContext::throw_if_errors() {
 }
 
 MapReader::MapReader(ReadContext& context, const YAML::Node& node, std::string path,
-                     std::initializer_list<std::string_view> allowed)
+                     std::span<const std::string_view> allowed)
     : context_(context), node_(node), path_(std::move(path)) {
   if (!node.IsDefined()) return;  // absent: a required key was reported missing by get()
   if (!node.IsMap()) {

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,7 +50,12 @@ class MapReader {
   /// Records an error unless node is a mapping; flags unknown keys (with a suggestion) and
   /// duplicate keys.
   MapReader(ReadContext& context, const YAML::Node& node, std::string path,
-            std::initializer_list<std::string_view> allowed);
+            std::initializer_list<std::string_view> allowed)
+      : MapReader(context, node, std::move(path),
+                  std::span<const std::string_view>(allowed.begin(), allowed.size())) {}
+  /// The same with the allowed keys built at run time (tables of fields).
+  MapReader(ReadContext& context, const YAML::Node& node, std::string path,
+            std::span<const std::string_view> allowed);
 
   [[nodiscard]] bool valid() const { return valid_; }
   [[nodiscard]] const std::string& path() const { return path_; }
@@ -118,7 +124,10 @@ void check_schema_version(ReadContext& context, const MapReader& root, int expec
 [[nodiscard]] std::optional<YAML::Node> parse_document(ReadContext& context, std::string_view text);
 
 /// The closest allowed key to a misspelt one, or empty when none is close.
-[[nodiscard]] std::string suggest(std::string_view key,
-                                  std::initializer_list<std::string_view> allowed);
+[[nodiscard]] std::string suggest(std::string_view key, std::span<const std::string_view> allowed);
+[[nodiscard]] inline std::string suggest(std::string_view key,
+                                         std::initializer_list<std::string_view> allowed) {
+  return suggest(key, std::span<const std::string_view>(allowed.begin(), allowed.size()));
+}
 
 }  // namespace cdpr::io::internal

@@ -88,6 +88,16 @@ cli_case(simulate_nan 2 "scenario_nan\\.yaml:20:10: trajectory\\.v_max: must be 
   simulate ${DATA}/scenario_nan.yaml --out ${OUT}/simulate_nan)
 cli_case(simulate_no_trajectory_type 2 "scenario_no_trajectory_type\\.yaml:[0-9]+:[0-9]+: trajectory\\.type: unknown or missing trajectory type"
   simulate ${DATA}/scenario_no_trajectory_type.yaml --out ${OUT}/simulate_no_trajectory_type)
+# The catalogue (built-in and a file) and bad entries: file:line:col and the key path.
+cli_case(catalogue_json 0 "\"id\": \"maxon-RE40-150W-24V-148867\"" catalogue --json)
+cli_case(catalogue_list 0 "gearbox +hfuc-14-50 +50:1 +rated +5.4 N m" catalogue)
+cli_case(catalogue_file_ok 0 "motor +maxon-EC45flat-70W-24V-397172" catalogue ${DATA}/catalogue_ok.yaml)
+cli_case(catalogue_unknown_key 2 "catalogue_unknown_key\\.yaml:33:5: motors\\[0\\]\\.max_speed_rmp: unknown key \\(did you mean 'max_speed_rpm'\\?\\)"
+  catalogue ${DATA}/catalogue_unknown_key.yaml)
+cli_case(catalogue_wrong_unit 2 "catalogue_wrong_unit\\.yaml:16:5: motors\\[0\\]\\.nominal_torque_Nm: unknown key \\(did you mean 'nominal_torque_mNm'\\?\\)"
+  catalogue ${DATA}/catalogue_wrong_unit.yaml)
+cli_case(catalogue_missing_key 2 "catalogue_missing_key\\.yaml:6:5: motors\\[0\\]\\.terminal_resistance_Ohm: missing required key"
+  catalogue ${DATA}/catalogue_missing_key.yaml)
 check_run(compare_exact --out ${OUT}/compare_exact
   --match "^results: .*/comparison\\.csv"
   --lines comparison.csv 5

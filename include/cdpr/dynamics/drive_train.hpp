@@ -4,11 +4,34 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "cdpr/model/robot_model.hpp"
 #include "cdpr/types.hpp"
 
 namespace cdpr {
+
+/// The ratings of one drive train where they apply: motor current and speed, gearbox output
+/// torque and input speed (docs/model-format.md sec. 5). Absent: the motor or gearbox data give
+/// none. Checked by simulate() at every integration step (Event::kTorqueLimit, ...).
+struct DriveLimits {
+  double motor_ratio{1.0};   ///< motor angle / drum angle, gearbox and belt [-]
+  double belt_ratio{1.0};    ///< gearbox output angle / drum angle (a belt after the gearbox) [-]
+  double drum_inertia{0.0};  ///< J_d, between the gearbox output and the ropes [kg m^2]
+  std::optional<double> current_nominal;        ///< max. continuous motor current [A]
+  std::optional<double> current_peak;           ///< peak (stall) motor current [A]
+  std::optional<double> motor_speed_max;        ///< [rad/s] at the motor shaft
+  std::optional<double> gear_input_speed_max;   ///< [rad/s] at the gearbox input (motor shaft)
+  std::optional<double> gear_torque_rated;      ///< gearbox output, continuous [N m]
+  std::optional<double> gear_torque_peak;       ///< gearbox output, repeated peak [N m]
+  std::optional<double> gear_torque_momentary;  ///< gearbox output, momentary [N m]
+};
+
+/// Limits of a motor + gearbox. A torque rating of the motor becomes a current rating through
+/// C_M where no current is given.
+/// @param[in] drum_inertia [kg m^2]
+[[nodiscard]] DriveLimits drive_limits(const Motor& motor, const Gearbox& gearbox,
+                                       double drum_inertia);
 
 /// One drive train referred to the drum angle q (winding-positive, q = -theta).
 ///
@@ -29,6 +52,8 @@ struct DriveTrain {
   /// Gearbox efficiency eta, kept to account the gear loss (1/eta - 1) k_t i q' in the energy
   /// balance. The constant-eta reflection makes that loss negative when the load back-drives.
   double efficiency{1.0};
+  /// Motor and gearbox ratings (absent: no limit given; coefficient-only drives have none).
+  DriveLimits limits;
 
   /// The seed's coefficients with L_a = 0 (eq. 5): u = G_v q'' + L_v q' + S_v M.
   [[nodiscard]] double gv() const noexcept { return resistance * inertia / torque_constant; }

@@ -71,9 +71,29 @@ struct Motor {
   double back_emf_constant{0.0};    ///< C_E [V s / rad]
   double rotor_inertia{0.0};        ///< J_r [kg m^2]
   double viscous_friction{0.0};     ///< B [N m s / rad]
-  double voltage_max{0.0};          ///< supply limit [V]
-  double current_max{0.0};          ///< [A], 0 = unlimited
+  double voltage_max{0.0};          ///< supply (nominal) voltage, the limit of u [V]
+  double current_max{0.0};          ///< amplifier current limit [A], 0 = unlimited
   std::string source;               ///< where the figures come from (datasheet, placeholder, ...)
+
+  // Ratings and limits (docs/model-format.md sec. 5). Absent: the source gives none; a limit is
+  // never 0 for "none". Checked by every simulation run (torque/current/speed/thermal events).
+  std::optional<double> current_nominal;  ///< max. continuous (nominal) current [A]
+  std::optional<double> torque_nominal;   ///< max. continuous (nominal) torque [N m]
+  std::optional<double> current_peak;     ///< peak current: stall current at U_n, or max. [A]
+  std::optional<double> torque_peak;      ///< peak torque: stall torque at U_n, or max. [N m]
+  std::optional<double> speed_max;        ///< max. permissible shaft speed [rad/s]
+
+  // Further datasheet figures (catalogue entries); not used by the dynamics yet.
+  std::optional<double> no_load_speed;               ///< at U_n [rad/s]
+  std::optional<double> no_load_current;             ///< at U_n [A]
+  std::optional<double> nominal_speed;               ///< at the nominal torque and U_n [rad/s]
+  std::optional<double> friction_torque;             ///< Coulomb estimate C_M I_0 (derived) [N m]
+  std::optional<double> thermal_resistance_winding;  ///< winding-housing R_th1 [K/W]
+  std::optional<double> thermal_resistance_housing;  ///< housing-ambient R_th2 [K/W]
+  std::optional<double> thermal_time_constant_winding;  ///< [s]
+  std::optional<double> thermal_time_constant_motor;    ///< [s]
+  std::optional<double> winding_temperature_max;        ///< [degC]
+  std::optional<double> mass;                           ///< [kg]
 };
 
 /// Gearbox between motor and drum.
@@ -83,6 +103,18 @@ struct Gearbox {
   double inertia{0.0};     ///< at the input (motor) side [kg m^2]
   double efficiency{1.0};  ///< (0, 1]
   std::string source;
+
+  /// The gearbox's own ratio when `ratio` also holds a belt stage after it (a scenario's
+  /// gear_ratio); absent: `ratio` is the gearbox alone. Output torques and input speeds of the
+  /// gearbox follow from it.
+  std::optional<double> stage_ratio;
+  // Ratings and limits at the output (torques) and input (speeds); absent: not given.
+  std::optional<double> torque_rated;          ///< rated (max. continuous) output torque [N m]
+  std::optional<double> torque_repeated_peak;  ///< repeated-peak (max. intermittent) [N m]
+  std::optional<double> torque_momentary;      ///< momentary (emergency-stop) [N m]
+  std::optional<double> input_speed_max;       ///< max. (intermittent) input speed [rad/s]
+  std::optional<double> input_speed_rated;     ///< max. continuous / nominal input speed [rad/s]
+  std::optional<double> mass;                  ///< [kg]
 };
 
 /// A winch: a drum driven by one motor, of constant radius or with a CWU winding geometry.
