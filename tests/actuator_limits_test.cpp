@@ -1,7 +1,10 @@
 // The actuator catalogue (data/actuator-catalogue.yaml): strict loading, unit conversion checked
-// by hand against the YAML, bad entries refused at file:line:col.
+// by hand against the YAML, bad entries refused at file:line:col; and the drive-limit events of
+// simulate(): flagged with peak ratios when a limit is exceeded, nothing when within.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <string>
 
@@ -11,6 +14,7 @@
 #include "cdpr/cdpr.hpp"
 #include "cdpr/io/catalogue.hpp"
 #include "cdpr/io/model_io.hpp"
+#include "cdpr/io/results.hpp"
 #include "cdpr/io/scenario.hpp"
 
 namespace cdpr {
@@ -254,6 +258,149 @@ TEST(ActuatorCatalogue, ScenariosAndModelsReferenceEntriesById) {
   EXPECT_EQ(l.gear_torque_peak, 22.0);
   EXPECT_NEAR(*l.motor_speed_max, 12000 * kRpm, 1e-9);
   EXPECT_THAT(s.actuator_sources[0], HasSubstr("maxon-RE40-150W-48V-148877"));
+}
+
+// ---- limit events of simulate() ----
+
+struct LimitRun {
+  io::Scenario scenario;
+  SimulationResult result;
+  nlohmann::ordered_json summary;
+};
+
+LimitRun run_cpr_a(const std::function<void(DriveLimits&)>& edit, double duration = 1.5,
+                   IntegratorKind kind = IntegratorKind::kRk4, double output_period = 1e-3) {
+  LimitRun r{io::load_scenario("cpr-a"), {}, {}};
+  for (auto& d : r.scenario.drives) edit(d.limits);
+  r.scenario.settings.duration = duration;
+  r.scenario.settings.integrator.kind = kind;
+  r.scenario.settings.output_period = output_period;
+  r.result = simulate(*r.scenario.model, r.scenario.drives, r.scenario.trajectory,
+                      r.scenario.disturbance, r.scenario.settings);
+  r.summary = io::summary_json(r.scenario, r.result);
+  return r;
+}
+
+int count(const SimulationResult& r, Event e) {
+  return r.event_counts[static_cast<std::size_t>(std::countr_zero(static_cast<unsigned>(e)))];
+}
+
+TEST(DriveLimits, WithinEveryLimitNothingIsFlagged) {
+  const LimitRun r = run_cpr_a([](DriveLimits& l) {
+    l.current_nominal = 1e3;
+    l.current_peak = 1e4;
+    l.motor_speed_max = 1e5;
+    l.gear_torque_rated = 1e3;
+    l.gear_torque_peak = 1e4;
+  });
+  ASSERT_EQ(r.result.status, SimulationStatus::kCompleted);
+  for (const Event e : {Event::kTorqueLimit, Event::kCurrentLimit, Event::kSpeedLimit}) {
+    EXPECT_EQ(count(r.result, e), 0);
+  }
+  const auto& events = r.summary["events"];
+  EXPECT_EQ(events["torque_limit"], 0);
+  EXPECT_EQ(events["current_limit"], 0);
+  EXPECT_EQ(events["speed_limit"], 0);
+  EXPECT_EQ(events["thermal_limit"], 0);
+  for (const char* kind : {"torque_limit", "current_limit", "speed_limit", "thermal_limit"}) {
+    SCOPED_TRACE(kind);
+    const auto& block = r.summary["limits"][kind];
+    ASSERT_TRUE(block["peak_ratio"].is_number());
+    EXPECT_GT(block["peak_ratio"].get<double>(), 0.0);
+    EXPECT_LT(block["peak_ratio"].get<double>(), 1.0);
+  }
+  for (const auto& w : r.summary["limits"]["torque_limit"]["winches"]) {
+    EXPECT_TRUE(w["intervals"].empty());
+  }
+}
+
+TEST(DriveLimits, ExceededTorqueLimitIsFlaggedWithItsPeakRatio) {
+  const double limit = 10.0;  // N m; CPR-A's double drum M3 needs ~25-32 N m
+  const LimitRun r = run_cpr_a([&](DriveLimits& l) { l.gear_torque_peak = limit; });
+  ASSERT_EQ(r.result.status, SimulationStatus::kCompleted);
+  EXPECT_GT(count(r.result, Event::kTorqueLimit), 0);
+  const LimitTrace& m3 = r.result.limits[static_cast<std::size_t>(LimitKind::kGearTorque)][2];
+  ASSERT_EQ(m3.limit, limit);
+  // the step-wise peak bounds every recorded sample's |M - J_d theta''| (here ~|M|)
+  double sampled = 0.0;
+  for (const auto& s : r.result.samples) sampled = std::max(sampled, std::abs(s.torques(2)));
+  EXPECT_GE(m3.peak, sampled * (1 - 1e-3));
+  EXPECT_LE(m3.peak, sampled * 1.02);
+  ASSERT_GT(m3.num_intervals, 0);
+  double interval_peak = 0.0;
+  for (int k = 0; k < m3.num_intervals; ++k) {
+    const LimitInterval& iv = m3.intervals[static_cast<std::size_t>(k)];
+    EXPECT_LE(iv.t_start, iv.t_end);
+    EXPECT_GT(iv.peak_ratio, 1.0);
+    interval_peak = std::max(interval_peak, iv.peak_ratio);
+  }
+  EXPECT_NEAR(interval_peak, m3.peak / limit, 1e-12);
+  const auto& block = r.summary["limits"]["torque_limit"];
+  EXPECT_EQ(block["samples"], count(r.result, Event::kTorqueLimit));
+  EXPECT_NEAR(block["peak_ratio"].get<double>(), m3.peak / limit, 1e-12);
+  EXPECT_EQ(block["winches"][2]["limit_is"], "repeated_peak");
+  EXPECT_FALSE(block["winches"][2]["intervals"].empty());
+  // the flagged samples carry the bit; the CSV column comes from it
+  const auto flagged = std::count_if(r.result.samples.begin(), r.result.samples.end(), [](auto& s) {
+    return (s.events & static_cast<unsigned>(Event::kTorqueLimit)) != 0;
+  });
+  EXPECT_EQ(flagged, count(r.result, Event::kTorqueLimit));
+}
+
+TEST(DriveLimits, CurrentSpeedAndThermalLimits) {
+  const LimitRun r = run_cpr_a([](DriveLimits& l) {
+    l.current_peak = 5.0;       // A; M3 draws ~15 A
+    l.current_nominal = 0.1;    // A; every motor's RMS is above
+    l.motor_speed_max = 100.0;  // rad/s; M1 turns ~280 rad/s at the motor
+  });
+  EXPECT_GT(count(r.result, Event::kCurrentLimit), 0);
+  EXPECT_GT(count(r.result, Event::kSpeedLimit), 0);
+  EXPECT_GT(r.summary["limits"]["current_limit"]["peak_ratio"].get<double>(), 1.0);
+  EXPECT_GT(r.summary["limits"]["speed_limit"]["peak_ratio"].get<double>(), 1.0);
+  EXPECT_EQ(r.summary["limits"]["speed_limit"]["winches"][0]["limit_is"], "motor");
+  EXPECT_EQ(r.summary["events"]["thermal_limit"], 3);
+  const auto& th = r.summary["limits"]["thermal_limit"]["winches"][2];
+  EXPECT_TRUE(th["exceeded"].get<bool>());
+  EXPECT_NEAR(th["current_ratio"].get<double>(), th["current_rms_A"].get<double>() / 0.1, 1e-12);
+  // the step-weighted RMS agrees with the RMS of the 1 ms samples
+  const LimitTrace& i3 = r.result.limits[static_cast<std::size_t>(LimitKind::kMotorCurrent)][2];
+  double sum = 0.0;
+  for (const auto& s : r.result.samples) sum += s.current(2) * s.current(2);
+  EXPECT_NEAR(i3.rms, std::sqrt(sum / static_cast<double>(r.result.samples.size())), 0.01 * i3.rms);
+}
+
+// Limits are checked at integration steps, not only at recorded samples: with 50 ms samples the
+// step-wise peak exceeds every sample and lies between them; the adaptive integrator checks too.
+TEST(DriveLimits, CheckedAtEveryStepNotOnlyAtSamples) {
+  const LimitRun coarse =
+      run_cpr_a([](DriveLimits& l) { l.gear_torque_peak = 10.0; }, 1.5, IntegratorKind::kRk4, 0.05);
+  const LimitTrace& m3 = coarse.result.limits[static_cast<std::size_t>(LimitKind::kGearTorque)][2];
+  double sampled = 0.0;
+  for (const auto& s : coarse.result.samples) sampled = std::max(sampled, std::abs(s.torques(2)));
+  EXPECT_GT(m3.peak, sampled);
+  EXPECT_GT(std::abs(std::remainder(m3.t_peak, 0.05)), 1e-6);
+  const LimitRun dopri =
+      run_cpr_a([](DriveLimits& l) { l.gear_torque_peak = 10.0; }, 1.5, IntegratorKind::kDopri5);
+  EXPECT_GT(count(dopri.result, Event::kTorqueLimit), 0);
+  EXPECT_NEAR(dopri.result.limits[static_cast<std::size_t>(LimitKind::kGearTorque)][2].peak,
+              coarse.result.limits[static_cast<std::size_t>(LimitKind::kGearTorque)][2].peak,
+              0.01 * m3.peak);
+}
+
+// A drive with no ratings (the placeholder motor) reports its figures with a null limit.
+TEST(DriveLimits, AbsentLimitsAreNullNotZero) {
+  const LimitRun r = run_cpr_a([](DriveLimits& l) {
+    DriveLimits none;
+    none.motor_ratio = l.motor_ratio;
+    l = none;
+  });
+  for (const char* kind : {"torque_limit", "current_limit", "speed_limit", "thermal_limit"}) {
+    EXPECT_TRUE(r.summary["limits"][kind]["peak_ratio"].is_null()) << kind;
+  }
+  const auto& w = r.summary["limits"]["current_limit"]["winches"][2];
+  EXPECT_TRUE(w["limit"].is_null());
+  EXPECT_GT(w["peak"].get<double>(), 1.0);
+  EXPECT_EQ(r.summary["events"]["thermal_limit"], 0);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ function(report_browser_case name results kind)
   set_tests_properties(report.browser_${name} PROPERTIES
     FIXTURES_REQUIRED report_html_${results} TIMEOUT 180)
 endfunction()
-report_browser_case(simulate simulate simulate)
+report_browser_case(simulate simulate simulate torque_limit)
 report_browser_case(simulate_seed simulate-seed simulate slack_rope)
 report_browser_case(compare compare compare slack_rope)
 report_browser_case(cwu cwu cwu)

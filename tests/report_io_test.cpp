@@ -71,8 +71,8 @@ TEST_F(ReportIo, SimulateDataDecimatesAndMergesEvents) {
   const RobotModel model = io::load_model("cpr-a");
   const std::string header = io::timeseries_header(model);
   const int columns = static_cast<int>(std::count(header.begin(), header.end(), ',')) + 1;
-  // slack_rope is the sixth column from the end
-  const int slack = columns - 6;
+  // the event columns close the header, slack_rope first
+  const int slack = columns - kNumEventKinds;
   const int flags[10] = {0, 1, 1, 0, 0, 0, 0, 0, 1, 1};
   std::string csv = header + "\n";
   for (int r = 0; r < 10; ++r) {
@@ -80,7 +80,7 @@ TEST_F(ReportIo, SimulateDataDecimatesAndMergesEvents) {
       if (c > 0) csv += ",";
       if (c == 0) {
         csv += std::to_string(0.001 * r);
-      } else if (c >= slack) {  // the six event columns: slack_rope flagged, the others not
+      } else if (c >= slack) {  // the event columns: slack_rope flagged, the others not
         csv += c == slack ? std::to_string(flags[r]) : "0";
       } else {
         csv += "1.23456789";
@@ -100,7 +100,7 @@ TEST_F(ReportIo, SimulateDataDecimatesAndMergesEvents) {
   ASSERT_EQ(run["data"][0].size(), 4U);  // rows 0, 3, 6, 9: the last one kept
   EXPECT_DOUBLE_EQ(run["data"][0][3].get<double>(), 0.009);
   EXPECT_DOUBLE_EQ(run["data"][1][0].get<double>(), 1.234568);  // 7 significant digits
-  EXPECT_EQ(run["columns"].size(), static_cast<std::size_t>(columns - 6));
+  EXPECT_EQ(run["columns"].size(), static_cast<std::size_t>(columns - kNumEventKinds));
   ASSERT_EQ(run["events"].size(), 2U);
   EXPECT_EQ(run["events"][0]["kind"], "slack_rope");
   EXPECT_DOUBLE_EQ(run["events"][0]["t_start"].get<double>(), 0.001);

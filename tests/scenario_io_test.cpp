@@ -246,13 +246,14 @@ TEST(ScenarioIo, OptionalSettings) {
 TEST(ScenarioIo, EveryBuiltinLoads) {
   const auto names = io::builtin_scenario_names();
   ASSERT_EQ(names, (std::vector<std::string>{"rscpr", "rfcpr", "cpr-a", "cpr-b", "cpr-c", "cpr-d",
-                                             "cpr-a-two-cylinder"}));
+                                             "cpr-a-two-cylinder", "cpr-a-maxon"}));
   for (const auto& name : names) {
     const io::Scenario s = io::load_scenario(name);
     EXPECT_EQ(s.file, "builtin:" + name);
     EXPECT_EQ(s.name, "paper-" + name);
     ASSERT_TRUE(s.model.has_value()) << name;
-    EXPECT_EQ(s.model->name(), name);
+    // cpr-a-maxon: the cpr-a model on catalogue drives
+    EXPECT_EQ(s.model->name(), name == "cpr-a-maxon" ? "cpr-a" : name);
     EXPECT_EQ(s.trajectory.start_position(), Vec3(1.6, 1.3, -0.5)) << name;
     EXPECT_EQ(s.trajectory.end_position(), Vec3(1.0, 0.7, -0.2)) << name;
     EXPECT_EQ(s.actuator_sources.size(), 3U) << name;

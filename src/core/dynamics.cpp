@@ -75,6 +75,7 @@ void forward_dynamics(const RobotModel& model, const DriveTrains& drives, Moment
   out.acceleration = acceleration;
   out.winch_angles = ik.winch_angles;
   out.winch_rates = theta_rate;
+  out.winch_accel = J * acceleration + jdot_v;
   out.jacobian = J;
   out.torques = net + d.inertia.cwiseProduct(J * acceleration);
   out.tensions = run_tensions(model, out.torques, ik.winch_angles);

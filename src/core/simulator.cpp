@@ -70,7 +70,91 @@ class ClosedLoop {
       any_inductance_ = any_inductance_ || d.inductance > 0.0;
       any_current_limit_ = any_current_limit_ || (d.inductance == 0.0 && d.current_max > 0.0);
     }
+    for (int i = 0; i < kNumWinches; ++i) {
+      const DriveLimits& l = drives_[static_cast<std::size_t>(i)].limits;
+      const auto lower = [](std::optional<double> a, std::optional<double> b) {
+        return a && b ? std::optional(std::min(*a, *b)) : (a ? a : b);
+      };
+      trace(LimitKind::kGearTorque, i).limit =
+          l.gear_torque_peak ? l.gear_torque_peak : l.gear_torque_rated;
+      trace(LimitKind::kMotorCurrent, i).limit = l.current_peak;
+      trace(LimitKind::kMotorSpeed, i).limit = lower(l.motor_speed_max, l.gear_input_speed_max);
+    }
   }
+
+  // The actuator limits on the dynamics in scratch_, i.e. at the state of time t: called at
+  // every integration step and recorded sample. RMS sums weigh each value by the time to the
+  // next check; a stretch over a limit sets its event bit for the next recorded sample.
+  void check_limits(double t) {
+    if (t < limit_time_) return;  // a blow-up record re-reads an earlier state
+    const double dt = t - limit_time_;
+    limit_time_ = t;
+    for (int i = 0; i < kNumWinches; ++i) {
+      const DriveLimits& l = drives_[static_cast<std::size_t>(i)].limits;
+      // gearbox output = drum drive torque M - J_d theta'', divided down by a belt after it
+      const double values[kNumLimitKinds] = {
+          std::abs(scratch_.torques(i) - l.drum_inertia * scratch_.winch_accel(i)) / l.belt_ratio,
+          std::abs(scratch_.current(i)), std::abs(scratch_.winch_rates(i)) * l.motor_ratio};
+      for (int k = 0; k < kNumLimitKinds; ++k) {
+        LimitTrace& tr = limits_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+        double& last = last_values_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+        sum_squares_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)] += last * last * dt;
+        if (tr.limit && last > *tr.limit) tr.time_over += dt;
+        const double v = values[k];
+        last = v;
+        if (v > tr.peak) {
+          tr.peak = v;
+          tr.t_peak = t;
+        }
+        if (!tr.limit || !(v > *tr.limit)) continue;
+        limit_flags_ |= kLimitBits[k];
+        const double ratio = v / *tr.limit;
+        double& last_over = last_over_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+        if (tr.intervals_total > 0 && t - last_over <= settings_.output_period * (1 + 1e-9)) {
+          // the same stretch; extend it while it is one of the stored ones
+          if (tr.num_intervals == tr.intervals_total) {
+            LimitInterval& open = tr.intervals[static_cast<std::size_t>(tr.num_intervals - 1)];
+            open.t_end = t;
+            open.peak_ratio = std::max(open.peak_ratio, ratio);
+          }
+        } else {
+          ++tr.intervals_total;
+          if (tr.num_intervals < kMaxLimitIntervals) {
+            tr.intervals[static_cast<std::size_t>(tr.num_intervals++)] = {t, t, ratio};
+          }
+        }
+        last_over = t;
+      }
+    }
+  }
+
+  LimitTrace& trace(LimitKind kind, int winch) {
+    return limits_[static_cast<std::size_t>(kind)][static_cast<std::size_t>(winch)];
+  }
+
+  // check_limits() at a state the right-hand side has not just evaluated (adaptive steps).
+  void check_limits_at(const DynamicsState& s, double t) {
+    const Vec3 u = continuous_ ? control(t, s, nullptr) : held_voltage;
+    (void)dynamics(s, u, disturbance_.force(t), nullptr);
+    check_limits(t);
+  }
+
+  // The run's traces, RMS over [t0, last check].
+  LimitTraces finish_limits(double t0) {
+    const double span = limit_time_ - t0;
+    for (int k = 0; k < kNumLimitKinds; ++k) {
+      for (int i = 0; i < kNumWinches; ++i) {
+        LimitTrace& tr = limits_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+        const double sum = sum_squares_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+        tr.rms = span > 0.0
+                     ? std::sqrt(sum / span)
+                     : last_values_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+      }
+    }
+    return limits_;
+  }
+
+  void start_limits(double t0) { limit_time_ = t0; }
 
   // Voltage of the PD law (+ feedforward) at time t, saturated; sets Event bits in *flags.
   Vec3 control(double t, const DynamicsState& s, unsigned* flags) const {
@@ -174,6 +258,9 @@ class ClosedLoop {
     bool limited = false;
     const Vec3 applied = dynamics(s, u, force, &limited);
     if (limited) flags |= bit(Event::kCurrentSaturation);
+    check_limits(t);
+    flags |= limit_flags_;
+    limit_flags_ = 0;
     const TrajectorySample ref = trajectory_.sample(t);
     const InverseDynamicsResult ideal = inverse_dynamics(
         model_, drives_, settings_.mapping, ref.position, ref.velocity, ref.acceleration, force);
@@ -223,11 +310,22 @@ class ClosedLoop {
   bool any_inductance_{false};
   bool any_current_limit_{false};  ///< some drive has L = 0 and a current limit
   DynamicsOutput scratch_;
+  // actuator-limit bookkeeping (check_limits), [kind][winch]
+  static constexpr unsigned kLimitBits[kNumLimitKinds] = {
+      static_cast<unsigned>(Event::kTorqueLimit), static_cast<unsigned>(Event::kCurrentLimit),
+      static_cast<unsigned>(Event::kSpeedLimit)};
+  LimitTraces limits_{};
+  std::array<std::array<double, kNumWinches>, kNumLimitKinds> last_values_{};
+  std::array<std::array<double, kNumWinches>, kNumLimitKinds> sum_squares_{};
+  std::array<std::array<double, kNumWinches>, kNumLimitKinds> last_over_{};  ///< last t over
+  double limit_time_{0.0};   ///< time of the last check
+  unsigned limit_flags_{0};  ///< limit bits since the last sample
 };
 
 void rk4_step(ClosedLoop& loop, State& x, double t, double h) {
   State k1, k2, k3, k4, tmp;
   loop.rhs(x, k1, t);
+  loop.check_limits(t);  // k1 is the dynamics at the step's start: the check costs nothing
   for (std::size_t j = 0; j < kStateSize; ++j) tmp[j] = x[j] + 0.5 * h * k1[j];
   loop.rhs(tmp, k2, t + 0.5 * h);
   for (std::size_t j = 0; j < kStateSize; ++j) tmp[j] = x[j] + 0.5 * h * k2[j];
@@ -288,9 +386,10 @@ void validate_simulation_settings(const RobotModel& model, const DriveTrains& dr
 }
 
 const char* event_name(int k) noexcept {
-  static constexpr const char* kNames[kNumEventKinds] = {"slack_rope",         "voltage_saturation",
-                                                         "current_saturation", "left_workspace",
-                                                         "singular_jacobian",  "blow_up"};
+  static constexpr const char* kNames[kNumEventKinds] = {
+      "slack_rope",     "voltage_saturation", "current_saturation",
+      "left_workspace", "singular_jacobian",  "blow_up",
+      "torque_limit",   "current_limit",      "speed_limit"};
   return k >= 0 && k < kNumEventKinds ? kNames[k] : "unknown";
 }
 
@@ -351,6 +450,7 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
     if (d.inductance > 0.0) x[static_cast<std::size_t>(6 + i)] = hold(i) / d.torque_constant;
   }
   const double energy0 = stored_energy(model, drives, unpack(x));
+  loop.start_limits(t0);
 
   // The outer loop runs once per control tick (or per output sample when control is continuous).
   const double tick = continuous ? settings.output_period : settings.controller.period;
@@ -389,8 +489,12 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
         for (long j = 0; j < sub; ++j) rk4_step(loop, x, ta + static_cast<double>(j) * h, h);
         result.integrator_steps += sub;
       } else {
-        result.integrator_steps += static_cast<long>(
-            odeint::integrate_adaptive(dopri, system, x, ta, tb, std::min(dopri_dt, tb - ta)));
+        // the observer sees every accepted step: the limits are checked there
+        const auto observe = [&loop](const State& state, double t) {
+          loop.check_limits_at(unpack(state), t);
+        };
+        result.integrator_steps += static_cast<long>(odeint::integrate_adaptive(
+            dopri, system, x, ta, tb, std::min(dopri_dt, tb - ta), observe));
       }
       if (!finite_and_bounded(x, settings.blow_up_limit)) {
         result.status = SimulationStatus::kBlowUp;
@@ -427,6 +531,7 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
       if (sample.events & (1U << e)) ++result.event_counts[static_cast<std::size_t>(e)];
     }
   }
+  result.limits = loop.finish_limits(t0);
   result.rhs_evaluations = loop.rhs_evaluations;
   // after a blow-up x is not finite: report the totals of the last finite state
   const State& last_finite = result.status == SimulationStatus::kCompleted ? x : last_good;

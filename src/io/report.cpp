@@ -89,11 +89,12 @@ Json number7(double x) {
   return Json(rounded);
 }
 
-// The six simulate event columns, and for other CSVs any unit-less 0/1 column.
+// The simulate event columns, and for other CSVs any unit-less 0/1 column.
 bool is_event_column(const CsvColumn& column) {
-  static const std::set<std::string> kKnown = {"slack_rope",         "voltage_saturation",
-                                               "current_saturation", "left_workspace",
-                                               "singular_jacobian",  "blow_up"};
+  static const std::set<std::string> kKnown = {
+      "slack_rope",     "voltage_saturation", "current_saturation",
+      "left_workspace", "singular_jacobian",  "blow_up",
+      "torque_limit",   "current_limit",      "speed_limit"};
   if (column.text) return false;
   if (kKnown.count(column.name) > 0) return true;
   if (column.name.find('[') != std::string::npos || column.values.empty()) return false;

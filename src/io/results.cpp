@@ -24,6 +24,113 @@ void write_file(const std::string& path, std::string_view text) {
 
 Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
+Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+
+Json ratio_or_null(double value, const std::optional<double>& limit) {
+  return limit ? Json(value / *limit) : Json(nullptr);
+}
+
+// The actuator-limit block of summary.json (docs/scenario-format.md): per limit, per winch, the
+// threshold, peak and peak ratio, RMS, and the stretches over the threshold. Adds the run-level
+// count events.thermal_limit (winches whose RMS load exceeds a continuous rating).
+Json limits_json(const Scenario& scenario, const SimulationResult& result, Json& events) {
+  const auto& winches = scenario.model->spec().winches;
+  struct Kind {
+    const char* event;
+    LimitKind kind;
+    const char* quantity;
+    const char* unit;
+  };
+  const Kind kinds[] = {
+      {"torque_limit", LimitKind::kGearTorque, "gearbox output torque", "N m"},
+      {"current_limit", LimitKind::kMotorCurrent, "motor current", "A"},
+      {"speed_limit", LimitKind::kMotorSpeed, "motor (gearbox input) speed", "rad/s"},
+  };
+  Json out = Json::object();
+  for (const Kind& kind : kinds) {
+    Json rows = Json::array();
+    std::optional<double> worst;
+    for (int i = 0; i < kNumWinches; ++i) {
+      const auto w = static_cast<std::size_t>(i);
+      const LimitTrace& tr = result.limits[static_cast<std::size_t>(kind.kind)][w];
+      const DriveLimits& l = scenario.drives[w].limits;
+      Json row = {{"winch", i < static_cast<int>(winches.size()) ? winches[w].name : ""},
+                  {"limit", optional_number(tr.limit)},
+                  {"peak", tr.peak},
+                  {"t_peak", tr.t_peak},
+                  {"peak_ratio", ratio_or_null(tr.peak, tr.limit)},
+                  {"rms", tr.rms}};
+      if (kind.kind == LimitKind::kGearTorque) {
+        row["limit_is"] =
+            l.gear_torque_peak ? "repeated_peak" : (l.gear_torque_rated ? "rated" : "none");
+        row["rated"] = optional_number(l.gear_torque_rated);
+        row["repeated_peak"] = optional_number(l.gear_torque_peak);
+        row["momentary"] = optional_number(l.gear_torque_momentary);
+        row["peak_ratio_momentary"] = ratio_or_null(tr.peak, l.gear_torque_momentary);
+      } else if (kind.kind == LimitKind::kMotorCurrent) {
+        row["nominal"] = optional_number(l.current_nominal);
+      } else {
+        row["motor_speed_max"] = optional_number(l.motor_speed_max);
+        row["gear_input_speed_max"] = optional_number(l.gear_input_speed_max);
+        row["limit_is"] = !tr.limit                                              ? "none"
+                          : l.motor_speed_max && *tr.limit == *l.motor_speed_max ? "motor"
+                                                                                 : "gearbox";
+      }
+      row["time_over_s"] = tr.time_over;
+      row["intervals_total"] = tr.intervals_total;
+      Json intervals = Json::array();
+      for (int k = 0; k < tr.num_intervals; ++k) {
+        const LimitInterval& iv = tr.intervals[static_cast<std::size_t>(k)];
+        intervals.push_back(
+            {{"t_start", iv.t_start}, {"t_end", iv.t_end}, {"peak_ratio", iv.peak_ratio}});
+      }
+      row["intervals"] = std::move(intervals);
+      if (tr.limit) worst = std::max(worst.value_or(0.0), tr.peak / *tr.limit);
+      rows.push_back(std::move(row));
+    }
+    out[kind.event] = {{"quantity", kind.quantity},
+                       {"unit", kind.unit},
+                       {"samples", events[kind.event]},
+                       {"peak_ratio", optional_number(worst)},
+                       {"winches", std::move(rows)}};
+  }
+  // thermal: the run's RMS motor current against the nominal (continuous) current, and the RMS
+  // gearbox output torque against the rated torque
+  Json rows = Json::array();
+  int over = 0;
+  std::optional<double> worst;
+  for (int i = 0; i < kNumWinches; ++i) {
+    const auto w = static_cast<std::size_t>(i);
+    const DriveLimits& l = scenario.drives[w].limits;
+    const LimitTrace& current =
+        result.limits[static_cast<std::size_t>(LimitKind::kMotorCurrent)][w];
+    const LimitTrace& torque = result.limits[static_cast<std::size_t>(LimitKind::kGearTorque)][w];
+    const Json motor_ratio = ratio_or_null(current.rms, l.current_nominal);
+    const Json gear_ratio = ratio_or_null(torque.rms, l.gear_torque_rated);
+    bool exceeded = false;
+    for (const Json* r : {&motor_ratio, &gear_ratio}) {
+      if (r->is_null()) continue;
+      worst = std::max(worst.value_or(0.0), r->get<double>());
+      exceeded = exceeded || r->get<double>() > 1.0;
+    }
+    over += exceeded ? 1 : 0;
+    rows.push_back({{"winch", i < static_cast<int>(winches.size()) ? winches[w].name : ""},
+                    {"current_rms_A", current.rms},
+                    {"current_nominal_A", optional_number(l.current_nominal)},
+                    {"current_ratio", motor_ratio},
+                    {"gear_torque_rms_Nm", torque.rms},
+                    {"gear_torque_rated_Nm", optional_number(l.gear_torque_rated)},
+                    {"gear_torque_ratio", gear_ratio},
+                    {"exceeded", exceeded}});
+  }
+  events["thermal_limit"] = over;
+  out["thermal_limit"] = {{"quantity", "RMS motor current and RMS gearbox output torque"},
+                          {"winches_over", over},
+                          {"peak_ratio", optional_number(worst)},
+                          {"winches", std::move(rows)}};
+  return out;
+}
+
 }  // namespace
 
 std::string timeseries_header(const RobotModel& model) {
@@ -128,7 +235,9 @@ Json summary_json(const Scenario& scenario, const SimulationResult& result,
   for (int e = 0; e < kNumEventKinds; ++e) {
     events[event_name(e)] = result.event_counts[static_cast<std::size_t>(e)];
   }
+  const Json limits = limits_json(scenario, result, events);
   out["events"] = events;
+  out["limits"] = limits;
   out["steps"] = result.integrator_steps;
   out["rhs_evaluations"] = result.rhs_evaluations;
   out["samples"] = result.samples.size();

@@ -88,7 +88,36 @@ cli_case(simulate_nan 2 "scenario_nan\\.yaml:20:10: trajectory\\.v_max: must be 
   simulate ${DATA}/scenario_nan.yaml --out ${OUT}/simulate_nan)
 cli_case(simulate_no_trajectory_type 2 "scenario_no_trajectory_type\\.yaml:[0-9]+:[0-9]+: trajectory\\.type: unknown or missing trajectory type"
   simulate ${DATA}/scenario_no_trajectory_type.yaml --out ${OUT}/simulate_no_trajectory_type)
-# The catalogue (built-in and a file) and bad entries: file:line:col and the key path.
+# Drive limits (docs/scenario-format.md sec. 6): the paper drives exceed the recalled HFUC-14-50
+# torques; catalogue drives by id, over and within their limits; the catalogue and bad entries.
+check_run(simulate_limits --out ${OUT}/simulate_limits
+  --json-keys summary.json limits
+  --json-gt summary.json events.torque_limit 0
+  --json-gt summary.json limits.torque_limit.peak_ratio 1
+  --json-eq summary.json limits.torque_limit.winches.2.limit 18.0
+  --json-eq summary.json limits.current_limit.peak_ratio null
+  --json-eq summary.json events.current_limit 0
+  --json-eq summary.json events.speed_limit 0
+  --header timeseries.csv "t[s],x[m]"
+  --contains timeseries.csv "blow_up,torque_limit,current_limit,speed_limit"
+  -- $<TARGET_FILE:cdprsim> simulate cpr-a --out ${OUT}/simulate_limits)
+check_run(simulate_catalogue_exceeds --out ${OUT}/simulate_catalogue_exceeds
+  --match "events: [0-9]+ torque_limit"
+  --json-gt summary.json events.torque_limit 0
+  --json-gt summary.json limits.torque_limit.peak_ratio 1.3
+  --json-eq summary.json limits.torque_limit.winches.2.limit 22.0
+  --json-eq summary.json events.current_limit 0
+  -- $<TARGET_FILE:cdprsim> simulate ${DATA}/scenario_catalogue_exceeds.yaml --out ${OUT}/simulate_catalogue_exceeds)
+cli_case(simulate_catalogue_strict 5 "--strict: [1-9][0-9]* flagged sample"
+  simulate ${DATA}/scenario_catalogue_exceeds.yaml --strict --out ${OUT}/simulate_catalogue_strict)
+check_run(simulate_catalogue_within --out ${OUT}/simulate_catalogue_within
+  --match "events: none"
+  --json-eq summary.json events.torque_limit 0
+  --json-eq summary.json events.current_limit 0
+  --json-eq summary.json events.speed_limit 0
+  --json-eq summary.json events.thermal_limit 0
+  --json-gt summary.json limits.speed_limit.peak_ratio 0.5
+  -- $<TARGET_FILE:cdprsim> simulate cpr-a-maxon --strict --out ${OUT}/simulate_catalogue_within)
 cli_case(catalogue_json 0 "\"id\": \"maxon-RE40-150W-24V-148867\"" catalogue --json)
 cli_case(catalogue_list 0 "gearbox +hfuc-14-50 +50:1 +rated +5.4 N m" catalogue)
 cli_case(catalogue_file_ok 0 "motor +maxon-EC45flat-70W-24V-397172" catalogue ${DATA}/catalogue_ok.yaml)
@@ -178,7 +207,7 @@ function(report_case name results kind)
   set_tests_properties(cli.report_${name} PROPERTIES FIXTURES_REQUIRED report_results_${results}
                        FIXTURES_SETUP report_html_${results})
 endfunction()
-report_case(simulate simulate simulate)
+report_case(simulate simulate simulate torque_limit)
 report_case(simulate_seed simulate-seed simulate slack_rope)
 report_case(compare compare compare slack_rope)
 report_case(cwu cwu cwu)

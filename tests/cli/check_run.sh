@@ -14,7 +14,8 @@
 #   --header FILE PREFIX      the first line of FILE starts with PREFIX (literally)
 #   --lines FILE N            FILE has exactly N lines
 #   --json-keys FILE K1,K2..  FILE is a JSON object holding every top-level key K
-#   --json-eq FILE KEY VALUE  KEY (dotted path, e.g. events.blow_up) equals VALUE (as text)
+#   --json-eq FILE KEY VALUE  KEY (dotted path, e.g. events.blow_up or a.list.0.b) equals VALUE
+#                             (as text; JSON null reads null)
 #   --json-gt FILE KEY NUMBER KEY (dotted path) is a number > NUMBER
 #   --csv-column FILE COLUMN VALUES  the CSV column COLUMN holds exactly VALUES (comma list),
 #                                    in order
@@ -61,6 +62,9 @@ json_query() {
 import json, sys
 value = json.load(open(sys.argv[1]))
 for part in sys.argv[2].split("."):
+    if isinstance(value, list) and part.isdigit() and int(part) < len(value):
+        value = value[int(part)]
+        continue
     if not isinstance(value, dict) or part not in value:
         sys.exit("no key " + sys.argv[2])
     value = value[part]

@@ -167,6 +167,10 @@ async function testFile(browser, file, opts) {
     for (const ev of opts.events) {
       const n = await page.locator(`.cdpr-event[data-kind="${ev}"]`).count();
       check(file, `event ${ev} listed`, n > 0, `${n} .cdpr-event[data-kind=${ev}]`);
+      if (ev.endsWith("_limit")) {  // drive limits also have a row in the limits table
+        const rows = await page.locator(`.cdpr-limit[data-kind="${ev}"]`).count();
+        check(file, `limit ${ev} in the limits table`, rows > 0, `${rows} .cdpr-limit[data-kind=${ev}]`);
+      }
     }
     mkdirSync(opts.screenshots, { recursive: true });
     const shot = path.join(opts.screenshots, `${shotName(file)}-${kind}.png`);

@@ -15,6 +15,9 @@
     left_workspace: "rgba(120, 80, 30, 0.20)",
     singular_jacobian: "rgba(80, 80, 80, 0.20)",
     blow_up: "rgba(0, 0, 0, 0.25)",
+    torque_limit: "rgba(200, 0, 90, 0.18)",    // drive limits (summary.limits)
+    current_limit: "rgba(90, 0, 200, 0.14)",
+    speed_limit: "rgba(0, 120, 200, 0.16)",
     out_of_range: "rgba(0, 110, 110, 0.22)",   // cwu: the winch ran empty or full
   };
   // CWU phase kinds (summary.phases[].kind): colour for the label, a lighter fill for the bands.
@@ -369,14 +372,57 @@
       tension_min: "N", tension_max: "N", simulated_time_s: "s", wall_time_s: "s",
       "energy.input_J": "J", "energy.dissipated_J": "J", "energy.residual_max_J": "J",
     };
-    const rows = flatten(s, "", []).filter(([k]) => k !== "actuators").map(([k, v]) => [k, v, units[k] || (k.startsWith("events.") ? "samples" : "")]);
+    const rows = flatten(s, "", []).filter(([k]) => k !== "actuators" && !k.startsWith("limits.")).map(([k, v]) => [k, v, units[k] || (k.startsWith("events.") ? "samples" : "")]);
     const acts = Array.isArray(s.actuators) ? s.actuators : [];
     wrap.append(placeholderNote(acts.join(" ")) || "");
+    wrap.append(limitsSection(s.limits) || "");
     // the three winches usually share one drive train: say it once
     const sources = acts.length > 1 && acts.every((a) => a === acts[0]) ? [`winches 1-${acts.length}: ${acts[0]}`] : acts.map((a, i) => `winch ${i + 1}: ${a}`);
     wrap.append(el("details", {}, el("summary", {}, "All summary figures"), kvTable(rows),
       sources.length ? el("div", {}, el("h4", {}, "Drive data sources"), el("ul", { class: "cdpr-sources" }, sources.map((a) => el("li", {}, a)))) : null));
     return wrap;
+  }
+
+  // Actuator limits (summary.limits, docs/scenario-format.md): per limit and winch the
+  // threshold, the run's peak (RMS for thermal) and their ratio; a ratio above 1 is marked.
+  const LIMIT_LABELS = {
+    torque_limit: "gearbox output torque", current_limit: "motor current",
+    speed_limit: "motor speed", thermal_limit: "thermal: RMS current / RMS gearbox torque",
+  };
+  function limitsSection(limits) {
+    if (!limits || typeof limits !== "object") return null;
+    const ratio = (r) => r == null ? "–" : el("span", { class: r > 1 ? "cdpr-badval" : "" }, fmt(r, 3));
+    const rows = [];
+    for (const kind of ["torque_limit", "current_limit", "speed_limit"]) {
+      const b = limits[kind];
+      if (!b || !Array.isArray(b.winches)) continue;
+      for (const w of b.winches) {
+        const iv = Array.isArray(w.intervals) ? w.intervals : [];
+        const spans = iv.slice(0, 3).map((i) => `${fmt(i.t_start)}–${fmt(i.t_end)} s`).join(", ") +
+          (w.intervals_total > 3 ? ` (+${w.intervals_total - 3})` : "");
+        rows.push(el("tr", { class: "cdpr-limit", "data-kind": kind, "data-winch": w.winch },
+          ...[LIMIT_LABELS[kind], w.winch, w.limit == null ? "none given" : `${fmt(w.limit)} ${b.unit}`,
+            `${fmt(w.peak)} ${b.unit}`, ratio(w.peak_ratio), spans || "–"].map((c) => el("td", {}, c))));
+      }
+    }
+    const th = limits.thermal_limit;
+    if (th && Array.isArray(th.winches)) {
+      for (const w of th.winches) {
+        const r = [w.current_ratio, w.gear_torque_ratio].filter((x) => x != null);
+        const lim = [w.current_nominal_A != null ? `${fmt(w.current_nominal_A)} A` : null,
+          w.gear_torque_rated_Nm != null ? `${fmt(w.gear_torque_rated_Nm)} N m` : null].filter(Boolean).join(" / ");
+        rows.push(el("tr", { class: "cdpr-limit", "data-kind": "thermal_limit", "data-winch": w.winch },
+          ...[LIMIT_LABELS.thermal_limit, w.winch, lim || "none given",
+            `${fmt(w.current_rms_A)} A / ${fmt(w.gear_torque_rms_Nm)} N m`,
+            r.length ? ratio(Math.max(...r)) : "–", "whole run"].map((c) => el("td", {}, c))));
+      }
+    }
+    if (!rows.length) return null;
+    return el("div", { class: "cdpr-limits" }, el("h3", {}, "Actuator limits"),
+      el("table", { class: "cdpr-table" },
+        el("thead", {}, el("tr", {}, ["limit", "winch", "limit value", "peak (thermal: RMS)", "peak / limit", "over the limit"].map((h) => el("th", {}, h)))),
+        el("tbody", {}, rows)),
+      el("p", { class: "cdpr-note" }, "Checked at every integration step. Torque: gearbox output against its repeated-peak (else rated) torque; current: against the motor's peak (stall) current; speed: against the lower of the motor's max. speed and the gearbox's max. input speed; thermal: the run's RMS against the continuous ratings. \"none given\": the drive data hold no such figure."));
   }
 
   // The catalogue marks motor data without a datasheet as PLACEHOLDER; the figures that depend

@@ -24,6 +24,7 @@ struct DynamicsOutput {
   Vec3 current{Vec3::Zero()};       ///< actual armature currents [A]
   Vec3 winch_angles{Vec3::Zero()};  ///< theta, pay-out positive [rad]; q = -theta
   Vec3 winch_rates{Vec3::Zero()};   ///< theta' [rad/s]
+  Vec3 winch_accel{Vec3::Zero()};   ///< theta'' = J p'' + J'p' [rad/s^2]
   Mat3 jacobian{Mat3::Zero()};      ///< J at the state [rad/m]
   Vec3 torques{Vec3::Zero()};       ///< rope load torque M on each drum, pay-out sense [N m]
   RunVector tensions;               ///< rope-run tensions [N]

@@ -23,8 +23,13 @@ enum class Event : unsigned {
   kLeftWorkspace = 1U << 3,      ///< the carrier left the box or rose to the anchor plane
   kSingularJacobian = 1U << 4,   ///< J numerically singular
   kBlowUp = 1U << 5,             ///< NaN or a state beyond the blow-up limit: the run stops
+  /// Actuator limits (DriveLimits), checked at every integration step; a sample is flagged when
+  /// some step since the previous sample was over the limit.
+  kTorqueLimit = 1U << 6,   ///< gearbox output torque over its repeated peak (or rated) torque
+  kCurrentLimit = 1U << 7,  ///< motor current over its peak (stall) current
+  kSpeedLimit = 1U << 8,    ///< motor speed over its max., or over the gearbox's max. input speed
 };
-inline constexpr int kNumEventKinds = 6;
+inline constexpr int kNumEventKinds = 9;
 /// snake_case name of event bit k (0..kNumEventKinds-1): "slack_rope", "voltage_saturation", ...
 [[nodiscard]] const char* event_name(int k) noexcept;
 
@@ -83,10 +88,43 @@ enum class SimulationStatus {
 /// "completed", "blow_up", "out_of_rope".
 [[nodiscard]] const char* to_string(SimulationStatus status);
 
+/// The quantities checked against the drives' limits (simulate(), every integration step).
+enum class LimitKind {
+  kGearTorque,    ///< |gearbox output torque| = |M - J_d theta''| / belt ratio [N m]
+  kMotorCurrent,  ///< |i| [A]
+  kMotorSpeed,    ///< |motor shaft speed| = N |theta'| [rad/s]
+};
+inline constexpr int kNumLimitKinds = 3;
+inline constexpr int kMaxLimitIntervals = 32;
+
+/// A stretch of steps over a limit.
+struct LimitInterval {
+  double t_start{0.0};     ///< first step over the limit [s]
+  double t_end{0.0};       ///< last step over the limit [s]
+  double peak_ratio{0.0};  ///< max value / limit inside [-]
+};
+
+/// One limit quantity of one winch over a run (fixed size: the step loop does not allocate).
+struct LimitTrace {
+  /// The event threshold: gearbox repeated-peak torque (else rated), motor peak current, the
+  /// lower of motor max. speed and gearbox max. input speed. Absent: none given, nothing flagged.
+  std::optional<double> limit;
+  double peak{0.0};        ///< max |value| over the run (unit of the quantity)
+  double t_peak{0.0};      ///< [s]
+  double rms{0.0};         ///< time RMS of |value| over the run (thermal load)
+  double time_over{0.0};   ///< time spent over the limit [s]
+  int intervals_total{0};  ///< stretches over the limit; closer than an output period are merged
+  int num_intervals{0};    ///< how many of them `intervals` holds (the first kMaxLimitIntervals)
+  std::array<LimitInterval, kMaxLimitIntervals> intervals{};
+};
+/// limits[kind][winch], kind as LimitKind.
+using LimitTraces = std::array<std::array<LimitTrace, kNumWinches>, kNumLimitKinds>;
+
 struct SimulationResult {
   SimulationStatus status{SimulationStatus::kCompleted};
   std::vector<SimulationSample> samples;
   std::array<int, kNumEventKinds> event_counts{};  ///< samples flagged with each event
+  LimitTraces limits{};  ///< actuator-limit quantities, checked at every integration step
   long integrator_steps{0};
   long rhs_evaluations{0};
   double wall_time_s{0.0};

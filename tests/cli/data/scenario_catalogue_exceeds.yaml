@@ -1,0 +1,32 @@
+# CLI test: the seed case on CPR-A with a maxon RE 40 48 V on a GP 42 C 43:1 (catalogue ids): the
+# double drum M3 needs ~32 N m, over the gearhead's 22 N m intermittent torque.
+schema_version: 1
+name: catalogue-exceeds
+description: "Seed sec. 2.3 case on CPR-A: p_start -> p_end, trapezoid 0.417 m/s, 110 N wind"
+model: cpr-a
+actuators:
+  motor: maxon-RE40-150W-48V-148877
+  gearbox: maxon-GP42C-43-203120
+  drum_inertia: 2.0e-3        # [kg m^2] [A]
+  neglect_inductance: true    # the seed's eq. (5) has no armature inductance
+trajectory:
+  type: trapezoid_line
+  start: [1.6, 1.3, -0.5]     # [m] p_start [S]
+  end: [1.0, 0.7, -0.2]       # [m] p_end [S]
+  v_max: 0.417                # [m/s] [S]
+  accel_time: 0.54            # [s] [A] T - t_a = 2.16 s is fixed by the seed's figures
+disturbance:
+  type: sinusoid              # P_p = [0, 110 sin(4 pi t), 0] N, models.md's reading [I]
+  amplitude: [0, 110, 0]      # [N]
+  frequency: [0, 2, 0]        # [Hz]
+controller:                   # the seed's local PD law (eq. 22) on every motor
+  kp: 400                     # [V/rad] [A] zeta ~ 0.5 with G_v = 0.057, L_v = 2.755
+  kv: 2                       # [V s/rad] [A]
+  feedforward: false
+  period: 1.0e-3              # [s] 1 kHz control, zero-order hold
+integrator:
+  method: rk4
+  step: 5.0e-4                # [s] 2 steps per tick; 0.25 ms changes the path by < 1e-9 m
+duration: 3.5                 # [s] the motion ends at 2.70 s; 0.8 s to settle
+output:
+  period: 1.0e-3              # [s]
