@@ -3,7 +3,7 @@
 # 25:1 planetary gearhead (110410), a combination maxon lists, and a 2:1 belt after the gearhead.
 # Every figure of motor and gearhead is manufacturer data (data/actuator-catalogue.yaml). Chosen
 # here [A]: the belt, so that the run stays within every limit of these drives (docs/validation.md
-# sec. 9: peak ratios); gains, control period and drum inertia as in cpr-a, not retuned. Units: SI.
+# sec. 10: peak ratios); gains, control period and drum inertia as in cpr-a, not retuned. Units: SI.
 schema_version: 1
 name: paper-cpr-a-maxon
 description: "Seed sec. 2.3 case on CPR-A with maxon RE 65 + GP 81 A drives (catalogue data)"

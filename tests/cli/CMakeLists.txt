@@ -88,7 +88,7 @@ cli_case(simulate_nan 2 "scenario_nan\\.yaml:20:10: trajectory\\.v_max: must be 
   simulate ${DATA}/scenario_nan.yaml --out ${OUT}/simulate_nan)
 cli_case(simulate_no_trajectory_type 2 "scenario_no_trajectory_type\\.yaml:[0-9]+:[0-9]+: trajectory\\.type: unknown or missing trajectory type"
   simulate ${DATA}/scenario_no_trajectory_type.yaml --out ${OUT}/simulate_no_trajectory_type)
-# Drive limits (docs/scenario-format.md sec. 6): the paper drives exceed the recalled HFUC-14-50
+# Drive limits (docs/scenario-format.md sec. 7.4): the paper drives exceed the recalled HFUC-14-50
 # torques; catalogue drives by id, over and within their limits; the catalogue and bad entries.
 check_run(simulate_limits --out ${OUT}/simulate_limits
   --json-keys summary.json limits
