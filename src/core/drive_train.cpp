@@ -33,6 +33,25 @@ std::optional<GearEfficiencyModel> gear_efficiency_model_from_string(
   return std::nullopt;
 }
 
+DriveLimits drive_limits(const Motor& motor, const Gearbox& gearbox, double drum_inertia) {
+  DriveLimits limits;
+  limits.motor_ratio = gearbox.ratio;
+  limits.belt_ratio = gearbox.ratio / gearbox.stage_ratio.value_or(gearbox.ratio);
+  limits.drum_inertia = drum_inertia;
+  const auto current = [&](std::optional<double> amps, std::optional<double> torque) {
+    if (amps || !torque || !(motor.torque_constant > 0)) return amps;
+    return std::optional(*torque / motor.torque_constant);
+  };
+  limits.current_nominal = current(motor.current_nominal, motor.torque_nominal);
+  limits.current_peak = current(motor.current_peak, motor.torque_peak);
+  limits.motor_speed_max = motor.speed_max;
+  limits.gear_input_speed_max = gearbox.input_speed_max;
+  limits.gear_torque_rated = gearbox.torque_rated;
+  limits.gear_torque_peak = gearbox.torque_repeated_peak;
+  limits.gear_torque_momentary = gearbox.torque_momentary;
+  return limits;
+}
+
 DriveTrain make_drive_train(const Motor& motor, const Gearbox& gearbox, double drum_inertia,
                             const GearOptions& gear) {
   require(std::isfinite(motor.armature_resistance) && motor.armature_resistance > 0,
@@ -60,6 +79,7 @@ DriveTrain make_drive_train(const Motor& motor, const Gearbox& gearbox, double d
   drive.efficiency = gearbox.efficiency;
   drive.gear_model = gear.model;
   drive.mesh_power_band = gear.power_band;
+  drive.limits = drive_limits(motor, gearbox, drum_inertia);
   return drive;
 }
 

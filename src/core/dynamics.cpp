@@ -99,6 +99,7 @@ void forward_dynamics(const RobotModel& model, const DriveTrains& drives, Moment
 
   out.winch_angles = ik.winch_angles;
   out.winch_rates = theta_rate;
+  out.winch_accel = J * out.acceleration + jdot_v;
   out.jacobian = J;
   out.tensions = run_tensions(model, out.torques, ik.winch_angles);
   out.electrical_power = voltage.dot(out.current);
@@ -111,6 +112,8 @@ void forward_dynamics(const RobotModel& model, const DriveTrains& drives, Moment
     out.gear_loss_power(i) = DriveTrain::gear_loss(power[k], e[k]);
     resistive += d.resistance * out.current(i) * out.current(i);
     friction += d.motor_damping * theta_rate(i) * theta_rate(i);
+    // datasheet k_e and k_t differ by a few %: (k_e - k_t) i q' leaves the ledger there
+    friction += (d.back_emf - d.torque_constant) * out.current(i) * q_rate(i);
   }
   out.dissipated_power = resistive + friction + out.gear_loss_power.sum();
   out.external_power = external_force.dot(state.velocity);

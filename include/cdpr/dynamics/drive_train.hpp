@@ -42,6 +42,28 @@ struct LumpedDrive {
   double damping{0.0};          ///< e b_m [N m s/rad]
 };
 
+/// The ratings of one drive train where they apply: motor current and speed, gearbox output
+/// torque and input speed (docs/model-format.md sec. 5). Absent: the motor or gearbox data give
+/// none. Checked by simulate() at every integration step (Event::kTorqueLimit, ...).
+struct DriveLimits {
+  double motor_ratio{1.0};   ///< motor angle / drum angle, gearbox and belt [-]
+  double belt_ratio{1.0};    ///< gearbox output angle / drum angle (a belt after the gearbox) [-]
+  double drum_inertia{0.0};  ///< J_d, between the gearbox output and the ropes [kg m^2]
+  std::optional<double> current_nominal;        ///< max. continuous motor current [A]
+  std::optional<double> current_peak;           ///< peak (stall) motor current [A]
+  std::optional<double> motor_speed_max;        ///< [rad/s] at the motor shaft
+  std::optional<double> gear_input_speed_max;   ///< [rad/s] at the gearbox input (motor shaft)
+  std::optional<double> gear_torque_rated;      ///< gearbox output, continuous [N m]
+  std::optional<double> gear_torque_peak;       ///< gearbox output, repeated peak [N m]
+  std::optional<double> gear_torque_momentary;  ///< gearbox output, momentary [N m]
+};
+
+/// Limits of a motor + gearbox. A torque rating of the motor becomes a current rating through
+/// C_M where no current is given.
+/// @param[in] drum_inertia [kg m^2]
+[[nodiscard]] DriveLimits drive_limits(const Motor& motor, const Gearbox& gearbox,
+                                       double drum_inertia);
+
 /// One drive train referred to the drum angle q (winding-positive, q = -theta).
 ///
 /// Motor side (rotor and gear input, referred to the drum): I_m q'' = k_t i - b_m q' - N tau_in;
@@ -64,6 +86,8 @@ struct DriveTrain {
   double efficiency{1.0};       ///< gearbox efficiency eta, (0, 1]
   GearEfficiencyModel gear_model{GearEfficiencyModel::kPassive};
   double mesh_power_band{kDefaultMeshPowerBand};  ///< P_0 of the passive blend [W], > 0
+  /// Motor and gearbox ratings (absent: no limit given; coefficient-only drives have none).
+  DriveLimits limits;
 
   /// The mesh factor e at mesh power P = tau_out q' (power the gear delivers to the drum) [W]:
   /// passive eta^tanh(P / P_0) (eta while the motor drives, 1/eta while the load drives, 1 at

@@ -24,6 +24,7 @@ struct DynamicsOutput {
   Vec3 current{Vec3::Zero()};          ///< actual armature currents [A]
   Vec3 winch_angles{Vec3::Zero()};     ///< theta, pay-out positive [rad]; q = -theta
   Vec3 winch_rates{Vec3::Zero()};      ///< theta' [rad/s]
+  Vec3 winch_accel{Vec3::Zero()};      ///< theta'' = J p'' + J'p' [rad/s^2]
   Mat3 jacobian{Mat3::Zero()};         ///< J at the state [rad/m]
   Vec3 torques{Vec3::Zero()};          ///< rope load torque M on each drum, pay-out sense [N m]
   RunVector tensions;                  ///< rope-run tensions [N]
@@ -31,7 +32,7 @@ struct DynamicsOutput {
   Vec3 mesh_factor{Vec3::Ones()};      ///< e of each mesh at this state (DriveTrain::mesh_factor)
   double electrical_power{0.0};        ///< sum u i delivered by the supplies [W]
   Vec3 gear_loss_power{Vec3::Zero()};  ///< P (1/e - 1) of each mesh: >= 0 when passive [W]
-  double dissipated_power{0.0};        ///< sum R i^2 + b_m q'^2 + gear loss [W]
+  double dissipated_power{0.0};  ///< sum R i^2 + b_m q'^2 + gear loss + (k_e - k_t) i q' [W]
   double external_power{0.0};          ///< F_ext . p' [W]
 };
 

@@ -127,7 +127,9 @@ class Plant {
     dx[1] = a;
     dx[2] = di;
     dx[3] = applied(u, w) * i;
-    dx[4] = d_.resistance * i * i + d_.motor_damping * w * w + gear;
+    // datasheet k_e and k_t differ by a few %: (k_e - k_t) i theta' leaves the ledger there
+    dx[4] = d_.resistance * i * i + d_.motor_damping * w * w + gear +
+            (d_.back_emf - d_.torque_constant) * i * w;
     dx[5] = gear;
   }
 
