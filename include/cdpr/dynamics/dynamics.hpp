@@ -32,7 +32,7 @@ struct DynamicsOutput {
   Vec3 mesh_factor{Vec3::Ones()};      ///< e of each mesh at this state (DriveTrain::mesh_factor)
   double electrical_power{0.0};        ///< sum u i delivered by the supplies [W]
   Vec3 gear_loss_power{Vec3::Zero()};  ///< P (1/e - 1) of each mesh: >= 0 when passive [W]
-  double dissipated_power{0.0};  ///< sum R i^2 + b_m q'^2 + gear loss + (k_e - k_t) i q' [W]
+  double dissipated_power{0.0};        ///< sum R i^2 + b_m q'^2 + gear loss + (k_e - k_t) i q' [W]
   double external_power{0.0};          ///< F_ext . p' [W]
 };
 
