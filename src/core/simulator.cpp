@@ -415,29 +415,39 @@ double hadamard_ratio(const Mat3& J) noexcept {
   return norms > 0.0 ? std::abs(J.determinant()) / norms : 0.0;
 }
 
-std::optional<TrajectoryIssue> check_trajectory(const RobotModel& model, const DriveTrains& drives,
-                                                MomentMapping mapping, const Trajectory& trajectory,
-                                                const Disturbance& disturbance, double period,
-                                                double duration) {
+namespace {
+
+// One pass over the reference at the check instants: the first instant that leaves the box, is
+// singular or needs a slack rope with the model's pretension, and (whatever happens) the
+// constant loop tensions that keep every instant taut.
+struct ReferenceScan {
+  std::optional<TrajectoryIssue> issue;  // box or singularity: the scan stops there
+  std::optional<TrajectoryIssue> slack;
+  PretensionRange range;
+};
+
+ReferenceScan scan_reference(const RobotModel& model, const DriveTrains& drives,
+                             MomentMapping mapping, const Trajectory& trajectory,
+                             const Disturbance& disturbance, double period, double duration) {
   require(period > 0 && duration > 0,
           [&] { return "check_trajectory: period and duration must be > 0"; });
+  ReferenceScan scan;
+  const int loops = model.num_loops();
+  scan.range.lower = LoopVector::Constant(loops, -std::numeric_limits<double>::infinity());
+  scan.range.upper = LoopVector::Constant(loops, std::numeric_limits<double>::infinity());
   const double t0 = trajectory.start_time();
   const long n = static_cast<long>(std::ceil(duration / period - 1e-9));
-  // the first slack instant, and the constant pretensions that would hold the whole reference
-  std::optional<TrajectoryIssue> slack;
-  const int loops = model.num_loops();
-  LoopVector lo = LoopVector::Constant(loops, -std::numeric_limits<double>::infinity());
-  LoopVector hi = LoopVector::Constant(loops, std::numeric_limits<double>::infinity());
-  bool any_feasible_everywhere = true;
   for (long k = 0; k <= n; ++k) {
     const double t = t0 + std::min(static_cast<double>(k) * period, duration);
     const TrajectorySample ref = trajectory.sample(t);
     if (!inside_box(model, ref.position) || ref.position.z() >= model.anchor_plane_z()) {
-      return TrajectoryIssue{t, ref.position, "the reference leaves the workspace box"};
+      scan.issue = TrajectoryIssue{t, ref.position, "the reference leaves the workspace box"};
+      return scan;
     }
     const Mat3 J = jacobian(model, ref.position);
     if (hadamard_ratio(J) < kSingularHadamardRatio) {
-      return TrajectoryIssue{t, ref.position, "the Jacobian is singular at the reference"};
+      scan.issue = TrajectoryIssue{t, ref.position, "the Jacobian is singular at the reference"};
+      return scan;
     }
     const InverseDynamicsResult ideal = inverse_dynamics(
         model, drives, mapping, ref.position, ref.velocity, ref.acceleration, disturbance.force(t));
@@ -445,30 +455,55 @@ std::optional<TrajectoryIssue> check_trajectory(const RobotModel& model, const D
     if (loops > 0) {
       const TensionFeasibility f =
           tension_feasibility(model, ideal.tensions - model.loop_basis() * model.pretension());
-      lo = lo.cwiseMax(f.lower);
-      hi = hi.cwiseMin(f.upper);
-      any_feasible_everywhere = any_feasible_everywhere && f.feasible;
+      scan.range.lower = scan.range.lower.cwiseMax(f.lower);
+      scan.range.upper = scan.range.upper.cwiseMin(f.upper);
+      scan.range.feasible_everywhere = scan.range.feasible_everywhere && f.feasible;
+    } else {
+      scan.range.feasible_everywhere = scan.range.feasible_everywhere && t_min >= 0.0;
     }
-    if (!slack && t_min < model.spec().min_tension) {
-      slack = TrajectoryIssue{t, ref.position,
-                              "following the reference needs a rope tension of " +
-                                  std::to_string(t_min) + " N, below the minimum " +
-                                  std::to_string(model.spec().min_tension) + " N (slack rope)"};
+    if (!scan.slack && t_min < model.spec().min_tension) {
+      scan.slack =
+          TrajectoryIssue{t, ref.position,
+                          "following the reference needs a rope tension of " +
+                              std::to_string(t_min) + " N, below the minimum " +
+                              std::to_string(model.spec().min_tension) + " N (slack rope)"};
     }
   }
-  if (slack && loops > 0) {
+  return scan;
+}
+
+}  // namespace
+
+PretensionRange reference_pretension_range(const RobotModel& model, const DriveTrains& drives,
+                                           MomentMapping mapping, const Trajectory& trajectory,
+                                           const Disturbance& disturbance, double period,
+                                           double duration) {
+  return scan_reference(model, drives, mapping, trajectory, disturbance, period, duration).range;
+}
+
+std::optional<TrajectoryIssue> check_trajectory(const RobotModel& model, const DriveTrains& drives,
+                                                MomentMapping mapping, const Trajectory& trajectory,
+                                                const Disturbance& disturbance, double period,
+                                                double duration) {
+  ReferenceScan scan =
+      scan_reference(model, drives, mapping, trajectory, disturbance, period, duration);
+  if (scan.issue) return scan.issue;
+  const int loops = model.num_loops();
+  if (scan.slack && loops > 0) {
+    const PretensionRange& r = scan.range;
     std::string advice;
     for (int j = 0; j < loops; ++j) {
       advice += (j ? "; " : "") + std::string("loop ") + std::to_string(j + 1) + " (now " +
                 std::to_string(model.pretension()(j)) + " N): ";
-      advice += lo(j) <= hi(j) ? "[" + std::to_string(lo(j)) + ", " + std::to_string(hi(j)) +
-                                     "] N keeps the whole reference taut"
-                               : "no constant value keeps the whole reference taut";
+      advice += r.lower(j) <= r.upper(j)
+                    ? "[" + std::to_string(r.lower(j)) + ", " + std::to_string(r.upper(j)) +
+                          "] N keeps the whole reference taut"
+                    : "no constant value keeps the whole reference taut";
     }
-    if (!any_feasible_everywhere) advice += "; at some instant no pretension keeps every rope taut";
-    slack->reason += " with the model's pretension; " + advice;
+    if (!r.feasible_everywhere) advice += "; at some instant no pretension keeps every rope taut";
+    scan.slack->reason += " with the model's pretension; " + advice;
   }
-  return slack;
+  return scan.slack;
 }
 
 SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,

@@ -28,7 +28,8 @@ Json finite_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr
 
 // The rig's loop tensions and, over the recorded samples, the constant ones that would have kept
 // every run taut (the other loops at the rig's values), and the least feasibility margin.
-Json pretension_json(const RobotModel& model, const SimulationResult& result) {
+Json pretension_json(const Scenario& scenario, const SimulationResult& result) {
+  const RobotModel& model = *scenario.model;
   const int loops = model.num_loops();
   Json value = Json::array(), interval = Json::array();
   double margin = std::numeric_limits<double>::infinity();
@@ -45,11 +46,7 @@ Json pretension_json(const RobotModel& model, const SimulationResult& result) {
   }
   return {{"loops", loops},
           {"value_N", value},
-          {"source", loops == 0 ? "no internal loop"
-                     : model.spec().pretension.empty()
-                         ? "default: the largest least-run-tension margin at the reference "
-                           "position"
-                         : "model file"},
+          {"source", scenario.pretension_source},
           {"feasible_interval_N", interval},
           {"tension_margin_min_N", finite_or_null(margin)}};
 }
@@ -271,7 +268,7 @@ Json summary_json(const Scenario& scenario, const SimulationResult& result,
   }
   const Json limits = limits_json(scenario, result, events);
   out["events"] = events;
-  out["pretension"] = pretension_json(model, result);
+  out["pretension"] = pretension_json(scenario, result);
   out["limits"] = limits;
   out["steps"] = result.integrator_steps;
   out["rhs_evaluations"] = result.rhs_evaluations;

@@ -312,6 +312,36 @@ void read_disturbance(ReadContext& context, const MapReader& root, const std::st
   }
 }
 
+// A model that gives no pretension gets the loop tension a rigger would set for this task: the
+// middle of the constant values that keep the whole reference taut (exact map, as the check
+// before a run). One loop only (for more, the per-loop intervals are slices, not the feasible
+// set) and a bounded scan; otherwise the model's own default stays.
+void choose_pretension(Scenario& scenario) {
+  const RobotModel& model = *scenario.model;
+  scenario.pretension_source = model.num_loops() == 0 ? "no internal loop"
+                               : model.spec().pretension.empty()
+                                   ? "model default: the largest least-run-tension margin "
+                                     "at the reference position"
+                                   : "model file";
+  if (model.num_loops() != 1 || !model.spec().pretension.empty()) return;
+  const SimulationSettings& s = scenario.settings;
+  const double period = s.controller.period > 0 ? s.controller.period : s.output_period;
+  constexpr double kMaxChecks = 2e5;
+  if (!(s.duration / period <= kMaxChecks)) return;
+  const PretensionRange range =
+      reference_pretension_range(model, scenario.drives, MomentMapping::kExact, scenario.trajectory,
+                                 scenario.disturbance, period, s.duration);
+  const double lo = range.lower(0), hi = range.upper(0);
+  if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) return;
+  ModelSpec spec = model.spec();
+  spec.pretension = {0.5 * (lo + hi)};
+  scenario.model.emplace(std::move(spec));
+  scenario.pretension_source = fmt::format(
+      "scenario default: the middle of [{:.6g}, {:.6g}] N, the constant loop tensions that keep "
+      "this reference taut",
+      lo, hi);
+}
+
 void read_settings(ReadContext& context, const MapReader& root, Scenario& scenario) {
   SimulationSettings& s = scenario.settings;
   if (const auto mode = root.string("moment_mapping", false)) {
@@ -446,6 +476,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
     }
   }
   context.throw_if_errors();
+  if (scenario.model) choose_pretension(scenario);
   return scenario;
 }
 

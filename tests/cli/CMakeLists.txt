@@ -105,7 +105,7 @@ check_run(simulate_limits --out ${OUT}/simulate_limits
   --contains timeseries.csv "blow_up,torque_limit,current_limit,speed_limit"
   -- $<TARGET_FILE:cdprsim> simulate cpr-a --out ${OUT}/simulate_limits)
 check_run(simulate_catalogue_exceeds --out ${OUT}/simulate_catalogue_exceeds
-  --match "events: [0-9]+ torque_limit"
+  --match "events: .*[0-9]+ torque_limit"
   --json-gt summary.json events.torque_limit 0
   --json-gt summary.json limits.torque_limit.peak_ratio 1.3
   --json-eq summary.json limits.torque_limit.winches.2.limit 22.0

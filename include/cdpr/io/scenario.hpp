@@ -27,6 +27,9 @@ struct Scenario {
   DriveTrains drives{};
   /// One line per winch saying where its drive data come from (catalogue `source` labels).
   std::vector<std::string> actuator_sources;
+  /// Where the model's loop tensions come from: the model file, the model's default, or the
+  /// scenario's choice for its reference (RobotModel::pretension(), docs/model-format.md).
+  std::string pretension_source;
   Trajectory trajectory;
   Disturbance disturbance;
   SimulationSettings settings;

@@ -162,6 +162,20 @@ struct TrajectoryIssue {
     const RobotModel& model, const DriveTrains& drives, MomentMapping mapping,
     const Trajectory& trajectory, const Disturbance& disturbance, double period, double duration);
 
+/// The constant loop tensions that keep a reference taut (RobotModel::pretension()).
+struct PretensionRange {
+  /// Per loop j: every alpha_j in [lower_j, upper_j] (the other loops at the model's pretension)
+  /// keeps every run >= min_tension at every check instant; lower > upper when none does [N].
+  LoopVector lower, upper;
+  bool feasible_everywhere{true};  ///< at every instant some pretension keeps every run taut
+};
+
+/// PretensionRange over the reference at the check instants (as check_trajectory()). Stops
+/// early with what it has when the reference leaves the box or meets a singularity.
+[[nodiscard]] PretensionRange reference_pretension_range(
+    const RobotModel& model, const DriveTrains& drives, MomentMapping mapping,
+    const Trajectory& trajectory, const Disturbance& disturbance, double period, double duration);
+
 /// Throws InvalidArgument naming the first bad setting (see simulate()).
 void validate_simulation_settings(const RobotModel& model, const DriveTrains& drives,
                                   const SimulationSettings& settings);
