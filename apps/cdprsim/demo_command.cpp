@@ -78,6 +78,7 @@ int run_demo(const std::string& out) {
   const std::string cwu_dir = (fs::path(out) / "cwu-seed-two-cylinder").string();
   const std::string single_dir = (fs::path(compare_dir) / "cpr-a").string();
   const std::string drum_dir = (fs::path(out) / "cpr-a-two-cylinder").string();
+  const std::string maxon_dir = (fs::path(out) / "cpr-a-maxon").string();
 
   RunOptions compare;
   compare.out = compare_dir;
@@ -99,9 +100,17 @@ int run_demo(const std::string& out) {
   drums.quiet = true;
   worst = std::max(worst, run_simulate(drums));
 
+  // Issue 9's real drives: CPR-A on motors and gearheads of the sourced catalogue, within their
+  // ratings (the paper's placeholder drives exceed the recalled HFUC-14-50 torque ratings).
+  RunOptions maxon;
+  maxon.scenario = "cpr-a-maxon";
+  maxon.out = maxon_dir;
+  maxon.quiet = true;
+  worst = std::max(worst, run_simulate(maxon));
+
   std::vector<IndexEntry> entries;
   {
-    Progress progress(4);
+    Progress progress(5);
     progress.step(1, "report compare");
     ReportOptions report;
     report.progress = false;
@@ -132,18 +141,47 @@ int run_demo(const std::string& out) {
          "capstans M1, M2 keep constant drums): the winding radius changes as the rope winds, "
          "so M3's angle and torque differ from a constant drum's; the summary holds the "
          "comparison with constant 0.1 m drums."});
+    progress.step(5, "report cpr-a-maxon");
+    report.dir = maxon_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(), "CPR-A on catalogue drives",
+         "The paper case on a maxon RE 65 motor and GP 81 A gearhead of the sourced catalogue "
+         "(data/actuator-catalogue.yaml) with a 2:1 belt: the actuator-limit table gives each "
+         "motor's current, speed and thermal load and each gearhead's torque against its "
+         "ratings."});
   }
   const std::string index = (fs::path(out) / "index.html").string();
   io::write_text_file(index, index_html(entries));
 
-  fmt::print("{:<8} {:<13} {:>18} {:>15} {:>15}\n", "config", "mapping", "max carrier [mm]",
-             "max |u| [V]", "min T [N]");
+  fmt::print("{:<8} {:<13} {:>17} {:>12} {:>10} {:>14} {:>14}\n", "config", "mapping",
+             "max carrier [mm]", "max |u| [V]", "min T [N]", "gear loss [J]", "torque/rating");
+  const auto nested = [](const Json& row, const char* a, const char* b, const char* c = nullptr) {
+    const Json* v = &row;
+    for (const char* key : {a, b, c}) {
+      if (key == nullptr) break;
+      if (!v->is_object() || !v->contains(key)) return std::nan("");
+      v = &(*v)[key];
+    }
+    return v->is_number() ? v->get<double>() : std::nan("");
+  };
   for (const auto& row : comparison.value("rows", Json::array())) {
-    fmt::print("{:<8} {:<13} {:>18.3f} {:>15.2f} {:>15.2f}\n",
+    fmt::print("{:<8} {:<13} {:>17.3f} {:>12.2f} {:>10.2f} {:>14.2f} {:>14.2f}\n",
                row.value("configuration", std::string("?")),
                row.value("moment_mapping", std::string("?")),
                1e3 * number_or_nan(row, "carrier_error_max"), number_or_nan(row, "voltage_max"),
-               number_or_nan(row, "tension_min"));
+               number_or_nan(row, "tension_min"), nested(row, "energy", "gear_loss_J"),
+               nested(row, "limits", "torque_limit", "peak_ratio"));
+  }
+  const Json maxon_summary = Json::parse(
+      io::read_text_file((fs::path(maxon_dir) / "summary.json").string()), nullptr, false);
+  if (maxon_summary.is_object()) {
+    fmt::print(
+        "cpr-a on catalogue drives (maxon RE 65 + GP 81 A): max carrier {:.3f} mm, gearbox torque "
+        "{:.2f} of its rating, thermal {:.2f}, speed {:.2f} of the maximum\n",
+        1e3 * nested(maxon_summary, "carrier_error_max", nullptr),
+        nested(maxon_summary, "limits", "torque_limit", "peak_ratio"),
+        nested(maxon_summary, "limits", "thermal_limit", "peak_ratio"),
+        nested(maxon_summary, "limits", "speed_limit", "peak_ratio"));
   }
   // the drum run against constant drums (its summary's constant_drum_comparison)
   const Json drum_summary = Json::parse(
