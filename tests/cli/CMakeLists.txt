@@ -265,8 +265,11 @@ add_test(NAME cli.report_png_no_gnuplot
 
 # demo: the comparison, the CWU seed case, their reports and an index linking them
 check_run(demo --out ${OUT}/demo
-  --match "^cpr-a +exact +[0-9.]+ +[0-9.]+ +[0-9.-]+$"
+  --match "^cpr-a +exact +[0-9.]+ +[0-9.]+ +[0-9.-]+ +[0-9.]+ +[0-9.]+$"
   --match "^open: /.*/demo/index\\.html$"
+  --match "^cpr-a on catalogue drives \\(maxon RE 65 \\+ GP 81 A\\): max carrier [0-9.]+ mm, gearbox torque 0\\.[0-9]+ of its rating"
+  --exists cpr-a-maxon/report.html
+  --contains index.html "href=\"cpr-a-maxon/report.html\""
   --exists compare/report.html --exists cwu-seed-two-cylinder/report.html
   --exists compare/cpr-a/report.html
   --contains index.html "href=\"compare/report.html\""
