@@ -377,3 +377,31 @@ TEST(CwuDynamics, CurrentLimit) {
 
 }  // namespace
 }  // namespace cdpr
+
+namespace cdpr {
+namespace {
+
+// The CWU loop checks the drive's ratings on every step: a gearbox rated below the seed case's
+// peak torque flags steps and reports the peak ratio; without ratings nothing is flagged.
+TEST(CwuDynamics, ActuatorLimitsOnEveryStep) {
+  io::CwuScenario s = io::load_cwu_scenario("seed-two-cylinder");
+  const CwuDynamicsResult free_run = io::run_cwu_scenario(s);
+  const CwuDynamicsSummary& f = free_run.summary;
+  EXPECT_FALSE(f.gear_torque.limit);
+  EXPECT_EQ(f.gear_torque.steps_over + f.motor_current.steps_over + f.motor_speed.steps_over, 0);
+  ASSERT_GT(f.gear_torque.peak, 0.0);
+  s.drive.limits.gear_torque_rated = 0.5 * f.gear_torque.peak;
+  s.drive.limits.current_peak = 2.0 * f.motor_current.peak;
+  const CwuDynamicsResult r = io::run_cwu_scenario(s);
+  EXPECT_GT(r.summary.gear_torque.steps_over, 0);
+  EXPECT_NEAR(r.summary.gear_torque.peak / *r.summary.gear_torque.limit, 2.0, 1e-12);
+  EXPECT_EQ(r.summary.motor_current.steps_over, 0);
+  bool flagged = false;
+  for (const auto& sample : r.samples) {
+    flagged = flagged || (sample.events & static_cast<unsigned>(CwuDynamicsEvent::kTorqueLimit));
+  }
+  EXPECT_TRUE(flagged);
+}
+
+}  // namespace
+}  // namespace cdpr

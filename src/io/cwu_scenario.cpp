@@ -258,7 +258,21 @@ nlohmann::ordered_json cwu_summary_json(const CwuScenario& scenario,
                    {"current_saturation", r.current_limited},
                    {"slack_rope", r.slack_steps},
                    {"out_of_range", r.out_of_range},
-                   {"jumps", r.jumps}};
+                   {"jumps", r.jumps},
+                   {"torque_limit", r.gear_torque.steps_over},
+                   {"current_limit", r.motor_current.steps_over},
+                   {"speed_limit", r.motor_speed.steps_over}};
+  const auto limit_json = [](const CwuLimitPeak& p, const char* unit) {
+    return Json{{"limit", p.limit ? Json(*p.limit) : Json(nullptr)},
+                {"peak", p.peak},
+                {"t_peak", p.t_peak},
+                {"peak_ratio", p.limit ? Json(p.peak / *p.limit) : Json(nullptr)},
+                {"steps_over", p.steps_over},
+                {"unit", unit}};
+  };
+  out["limits"] = {{"torque_limit", limit_json(r.gear_torque, "N m")},
+                   {"current_limit", limit_json(r.motor_current, "A")},
+                   {"speed_limit", limit_json(r.motor_speed, "rad/s")}};
   out["energy"] = {{"input_J", r.energy_input},        {"dissipated_J", r.energy_dissipated},
                    {"jump_J", r.jump_energy},          {"gear_loss_J", r.energy_gear_loss},
                    {"gear_loss_min", r.gear_loss_min}, {"residual_max_J", r.energy_residual_max}};

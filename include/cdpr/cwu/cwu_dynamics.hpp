@@ -86,6 +86,17 @@ enum class CwuDynamicsEvent : unsigned {
   kSlackRope = 1U << 1,
   kOutOfRange = 1U << 2,
   kCurrentSaturation = 1U << 3,
+  kTorqueLimit = 1U << 4,   ///< gearbox output torque over its repeated-peak (or rated) torque
+  kCurrentLimit = 1U << 5,  ///< motor current over its peak current
+  kSpeedLimit = 1U << 6,    ///< motor speed over the motor's or the gearbox input's maximum
+};
+
+/// The peak of one rated quantity of the CWU drive over every integrator step.
+struct CwuLimitPeak {
+  std::optional<double> limit;  ///< the rating checked (absent: the data give none)
+  double peak{0.0};             ///< max over the steps, in the rating's unit
+  double t_peak{0.0};           ///< [s]
+  int steps_over{0};            ///< integrator steps above the rating
 };
 
 enum class CwuDynamicsStatus { kCompleted, kOutOfRange };
@@ -115,6 +126,7 @@ struct CwuDynamicsSample {
   double current{0.0};           ///< i [A]
   double force{0.0};             ///< F [N]
   double energy_residual{0.0};   ///< [J]
+  double gear_torque{0.0};       ///< |gearbox output torque| = |I_d theta'' + F R_eff| / belt [N m]
   bool current_limited{false};   ///< the amplifier's current limit cut u at this instant
   WindingPhase phase;
   unsigned events{0};  ///< CwuDynamicsEvent bits seen since the previous sample
@@ -145,6 +157,9 @@ struct CwuDynamicsSummary {
   double energy_residual_max{0.0};  ///< max |residual| [J]
   long steps{0};                    ///< RK4 steps
   double wall_time_s{0.0};          ///< time spent in simulate_cwu [s]
+  CwuLimitPeak gear_torque;         ///< [N m] (DriveTrain::limits)
+  CwuLimitPeak motor_current;       ///< [A]
+  CwuLimitPeak motor_speed;         ///< [rad/s]
 };
 
 struct CwuDynamicsResult {

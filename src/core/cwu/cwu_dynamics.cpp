@@ -327,6 +327,16 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
   };
 
   CwuDynamicsSummary& sum = result.summary;
+  {
+    const DriveLimits& l = drive.limits;
+    sum.gear_torque.limit = l.gear_torque_peak ? l.gear_torque_peak : l.gear_torque_rated;
+    sum.motor_current.limit = l.current_peak;
+    sum.motor_speed.limit = l.motor_speed_max;
+    if (l.gear_input_speed_max &&
+        (!sum.motor_speed.limit || *l.gear_input_speed_max < *sum.motor_speed.limit)) {
+      sum.motor_speed.limit = l.gear_input_speed_max;
+    }
+  }
   double energy0 = 0.0;
   double jump_energy = 0.0;
   unsigned pending = 0;
@@ -357,6 +367,7 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
     const double y_ddot = l.re * a + l.dre * w * w;
     out.force = settings.load_mass * (settings.gravity + y_ddot);
     out.torque = -out.force * l.re;
+    out.gear_torque = std::abs(drive.drum_inertia * a + out.force * l.re) / drive.limits.belt_ratio;
     out.voltage = plant.applied(u, w);
     out.current_limited = out.voltage != u;
     out.current = i;
@@ -376,6 +387,20 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
       ++sum.slack_steps;
       pending |= bit(CwuDynamicsEvent::kSlackRope);
     }
+    const auto peak = [&](CwuLimitPeak& p, double value, CwuDynamicsEvent event) {
+      if (value > p.peak) {
+        p.peak = value;
+        p.t_peak = smp.t;
+      }
+      if (p.limit && value > *p.limit) {
+        ++p.steps_over;
+        pending |= bit(event);
+      }
+    };
+    peak(sum.gear_torque, smp.gear_torque, CwuDynamicsEvent::kTorqueLimit);
+    peak(sum.motor_current, std::abs(smp.current), CwuDynamicsEvent::kCurrentLimit);
+    peak(sum.motor_speed, std::abs(smp.theta_dot) * drive.limits.motor_ratio,
+         CwuDynamicsEvent::kSpeedLimit);
     if (smp.current_limited || (drive.inductance > 0.0 && drive.current_max > 0.0 &&
                                 std::abs(smp.current) > drive.current_max * (1 + 1e-9))) {
       ++sum.current_limited;
