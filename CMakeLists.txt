@@ -46,6 +46,7 @@ add_library(cdpr_core
   src/core/dynamics.cpp
   src/core/disturbance.cpp
   src/core/simulator.cpp
+  src/core/closed_loop.cpp
   src/core/cwu/winch_geometry.cpp
   src/core/cwu/cwu_kinematics.cpp
   src/core/cwu/cwu_dynamics.cpp)

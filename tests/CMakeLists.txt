@@ -15,6 +15,7 @@ add_executable(cdpr_tests
   report_io_test.cpp
   cpr_drum_test.cpp
   gear_mesh_test.cpp
+  closed_loop_test.cpp
   actuator_limits_test.cpp
   fuzz_regression_test.cpp)
 target_include_directories(cdpr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

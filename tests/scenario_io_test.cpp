@@ -1,6 +1,8 @@
 // Scenario files: the built-ins load and match their copies in scenarios/; every class of bad
 // input is rejected with the file, line, key path and a clear message; model, trajectory and
 // disturbance files are resolved against the scenario's folder.
+#include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -244,6 +246,24 @@ TEST(ScenarioIo, OptionalSettings) {
   EXPECT_DOUBLE_EQ(s.settings.integrator.abs_tol, 1e-9);
   ASSERT_TRUE(s.settings.initial_position.has_value());
   EXPECT_EQ(*s.settings.initial_position, Vec3(1.5, 1.2, -0.6));
+}
+
+// initial_state: equilibrium by default, rest_at_reference by name or implied by
+// initial_position; an unknown value and equilibrium with initial_position are errors.
+TEST(ScenarioIo, InitialState) {
+  EXPECT_EQ(io::parse_scenario(kValid, kFile, "").settings.initial_state,
+            InitialState::kEquilibrium);
+  const std::string rest = std::string(kValid) + "initial_state: rest_at_reference\n";
+  EXPECT_EQ(io::parse_scenario(rest, kFile, "").settings.initial_state,
+            InitialState::kRestAtReference);
+  const std::string placed = std::string(kValid) + "initial_position: [1.5, 1.2, -0.6]\n";
+  EXPECT_EQ(io::parse_scenario(placed, kFile, "").settings.initial_state,
+            InitialState::kRestAtReference);
+  const int next = static_cast<int>(std::count(kValid, kValid + std::strlen(kValid), '\n')) + 1;
+  expect_error(std::string(kValid) + "initial_state: resting\n", "initial_state", next,
+               "unknown initial state 'resting' (equilibrium, rest_at_reference)");
+  expect_error(placed + "initial_state: equilibrium\n", "initial_state", next + 1,
+               "drop initial_position");
 }
 
 TEST(ScenarioIo, EveryBuiltinLoads) {

@@ -27,6 +27,16 @@ const char* to_string(SimulationStatus status) {
   }
   return "unknown";
 }
+const char* to_string(InitialState state) noexcept {
+  return state == InitialState::kEquilibrium ? "equilibrium" : "rest_at_reference";
+}
+
+std::optional<InitialState> initial_state_from_string(std::string_view text) noexcept {
+  if (text == "equilibrium") return InitialState::kEquilibrium;
+  if (text == "rest_at_reference") return InitialState::kRestAtReference;
+  return std::nullopt;
+}
+
 namespace {
 
 // Integrated state: p (0-2), p' (3-5), i (6-8), input energy (9), dissipated energy (10), the
@@ -161,34 +171,13 @@ class ClosedLoop {
 
   // Voltage of the PD law (+ feedforward) at time t, saturated; sets Event bits in *flags.
   Vec3 control(double t, const DynamicsState& s, unsigned* flags) const {
-    const ControllerSettings& c = settings_.controller;
     const TrajectorySample ref = trajectory_.sample(t);
-    const InverseKinematicsResult ik_ref = inverse_kinematics(model_, ref.position);
-    const InverseKinematicsResult ik = inverse_kinematics(model_, s.position);
-    const Vec3 theta_rate = ik.jacobian * s.velocity;
-    // q = -theta: u = kp (q_ref - q) + kv (q_ref' - q') = -kp (theta_ref - theta) - ...
-    Vec3 u = -c.kp.cwiseProduct(ik_ref.winch_angles - ik.winch_angles) -
-             c.kv.cwiseProduct(ik_ref.jacobian * ref.velocity - theta_rate);
-    if (c.feedforward) u += feedforward(t, ref).voltage;
-    for (int i = 0; i < kNumWinches; ++i) {
-      const DriveTrain& d = drives_[static_cast<std::size_t>(i)];
-      if (std::abs(u(i)) > d.voltage_max) {
-        u(i) = std::copysign(d.voltage_max, u(i));
-        if (flags) *flags |= bit(Event::kVoltageSaturation);
-      }
-      if (d.current_max > 0.0 && d.inductance == 0.0) {
-        // a current-limited amplifier: keep |u + k_e theta'| / R <= i_max
-        const double emf = -d.back_emf * theta_rate(i);  // k_e q'
-        const double lo = emf - d.resistance * d.current_max;
-        const double hi = emf + d.resistance * d.current_max;
-        if (u(i) < lo || u(i) > hi) {
-          // the supply limit still wins when the back-EMF alone exceeds it
-          u(i) = std::clamp(std::clamp(u(i), lo, hi), -d.voltage_max, d.voltage_max);
-          if (flags) *flags |= bit(Event::kCurrentSaturation);
-        }
-      }
-    }
-    return u;
+    const Vec3 ff =
+        settings_.controller.feedforward ? feedforward(t, ref).voltage : Vec3::Zero().eval();
+    Vec3 theta_rate;
+    const Vec3 u =
+        pd_voltage(model_, settings_.controller, ref, s.position, s.velocity, ff, &theta_rate);
+    return amplifier_voltage(drives_, u, theta_rate, flags);
   }
 
   // Inverse dynamics of the reference; di/dt by central differences when a drive has inductance.
@@ -399,7 +388,47 @@ void validate_simulation_settings(const RobotModel& model, const DriveTrains& dr
   if (s.initial_position) {
     require(inside_box(model, *s.initial_position),
             [&] { return "initial position must lie inside the box"; });
+    require(s.initial_state == InitialState::kRestAtReference, [&] {
+      return "an initial position starts the carrier at rest there: it needs the initial state "
+             "rest_at_reference";
+    });
   }
+}
+
+Vec3 pd_voltage(const RobotModel& model, const ControllerSettings& c, const TrajectorySample& ref,
+                const Vec3& position, const Vec3& velocity, const Vec3& feedforward,
+                Vec3* theta_rate_out) {
+  const InverseKinematicsResult ik_ref = inverse_kinematics(model, ref.position);
+  const InverseKinematicsResult ik = inverse_kinematics(model, position);
+  const Vec3 theta_rate = ik.jacobian * velocity;
+  // q = -theta: u = kp (q_ref - q) + kv (q_ref' - q') = -kp (theta_ref - theta) - ...
+  Vec3 u = -c.kp.cwiseProduct(ik_ref.winch_angles - ik.winch_angles) -
+           c.kv.cwiseProduct(ik_ref.jacobian * ref.velocity - theta_rate);
+  if (c.feedforward) u += feedforward;
+  if (theta_rate_out) *theta_rate_out = theta_rate;
+  return u;
+}
+
+Vec3 amplifier_voltage(const DriveTrains& drives, Vec3 u, const Vec3& theta_rate, unsigned* flags) {
+  for (int i = 0; i < kNumWinches; ++i) {
+    const DriveTrain& d = drives[static_cast<std::size_t>(i)];
+    if (std::abs(u(i)) > d.voltage_max) {
+      u(i) = std::copysign(d.voltage_max, u(i));
+      if (flags) *flags |= bit(Event::kVoltageSaturation);
+    }
+    if (d.current_max > 0.0 && d.inductance == 0.0) {
+      // a current-limited amplifier: keep |u + k_e theta'| / R <= i_max
+      const double emf = -d.back_emf * theta_rate(i);  // k_e q'
+      const double lo = emf - d.resistance * d.current_max;
+      const double hi = emf + d.resistance * d.current_max;
+      if (u(i) < lo || u(i) > hi) {
+        // the supply limit still wins when the back-EMF alone exceeds it
+        u(i) = std::clamp(std::clamp(u(i), lo, hi), -d.voltage_max, d.voltage_max);
+        if (flags) *flags |= bit(Event::kCurrentSaturation);
+      }
+    }
+  }
+  return u;
 }
 
 const char* event_name(int k) noexcept {
@@ -481,18 +510,37 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
   const bool continuous = settings.controller.period == 0.0;
   loop.continuous_ = continuous;
 
-  // Initial state: at rest; inductive drives start with the current that holds the carrier.
+  // Initial state, at rest: at the closed loop's static equilibrium with the reference held at
+  // its start (its currents hold the carrier), or at the reference start, where inductive
+  // drives start with the current that holds the carrier and the PD error is still zero.
   const double t0 = trajectory.start_time();
   State x{};
-  const Vec3 p0 = settings.initial_position.value_or(trajectory.start_position());
-  for (int k = 0; k < 3; ++k) x[static_cast<std::size_t>(k)] = p0(k);
-  const Vec3 hold = statics(model, p0, disturbance.force(t0), settings.mapping).winch_torques;
-  for (int i = 0; i < kNumWinches; ++i) {
-    const DriveTrain& d = drives[static_cast<std::size_t>(i)];
-    if (d.inductance > 0.0) {
-      x[static_cast<std::size_t>(6 + i)] = hold(i) / d.at_rest().torque_constant;
+  Vec3 p0 = settings.initial_position.value_or(trajectory.start_position());
+  Vec3 i0 = Vec3::Zero();
+  bool at_equilibrium = false;
+  if (settings.initial_state == InitialState::kEquilibrium) {
+    const ClosedLoopEquilibrium eq = closed_loop_equilibrium(
+        model, drives, settings, trajectory.start_position(), disturbance.force(t0));
+    result.equilibrium_converged = eq.converged;
+    if (eq.converged) {
+      p0 = eq.position;
+      i0 = eq.current;
+      at_equilibrium = true;
     }
   }
+  if (!at_equilibrium) {
+    const Vec3 hold = statics(model, p0, disturbance.force(t0), settings.mapping).winch_torques;
+    for (int i = 0; i < kNumWinches; ++i) {
+      i0(i) = hold(i) / drives[static_cast<std::size_t>(i)].at_rest().torque_constant;
+    }
+  }
+  for (int k = 0; k < 3; ++k) x[static_cast<std::size_t>(k)] = p0(k);
+  for (int i = 0; i < kNumWinches; ++i) {
+    if (drives[static_cast<std::size_t>(i)].inductance > 0.0)
+      x[static_cast<std::size_t>(6 + i)] = i0(i);
+  }
+  result.initial_position = p0;
+  result.initial_droop = (p0 - trajectory.start_position()).norm();
   const double energy0 = stored_energy(model, drives, unpack(x));
   loop.start_limits(t0);
 

@@ -161,6 +161,51 @@ Json limits_json(const Scenario& scenario, const SimulationResult& result, Json&
   return out;
 }
 
+// Modes of the closed loop linearised at the equilibria at p_start and p_end (reference held,
+// F_ext at t0 and at the trajectory's end; continuous time, the zero-order hold ignored).
+Json modes_table(const ClosedLoopModes& modes) {
+  Json rows = Json::array();
+  for (const ClosedLoopMode& mode : modes.modes) {
+    rows.push_back({{"eigenvalue", Json::array({mode.eigenvalue.real(), mode.eigenvalue.imag()})},
+                    {"natural_frequency_rad_s", mode.natural_frequency},
+                    {"damping_ratio", finite_or_null(mode.damping_ratio)}});
+  }
+  return rows;
+}
+
+Json closed_loop_modes_json(const Scenario& scenario) {
+  const RobotModel& model = *scenario.model;
+  const Trajectory& tr = scenario.trajectory;
+  Json out = {{"linearisation",
+               "continuous-time closed loop (carrier + drives + PD law, reference held) by "
+               "central differences of forward_dynamics about its static equilibrium; the "
+               "zero-order hold of the control period is ignored"}};
+  // A passive mesh at rest (P = 0) has the slope de/dP = ln(eta) / P_0: a damping of order
+  // |ln eta| M^2 / P_0 that exists only inside the blend's band. The modes with every mesh held
+  // at eta (the motor driving, as in motion) are given beside them.
+  DriveTrains motoring = scenario.drives;
+  for (DriveTrain& d : motoring) {
+    if (d.gear_model == GearEfficiencyModel::kPassive)
+      d.gear_model = GearEfficiencyModel::kConstant;
+  }
+  Json held_at_eta = Json::object();
+  const auto point = [&](const char* key, const Vec3& reference, double t) {
+    const Vec3 force = scenario.disturbance.force(t);
+    const ClosedLoopModes m =
+        closed_loop_modes(model, scenario.drives, scenario.settings, reference, force);
+    out[key] = modes_table(m);
+    out[std::string(key) + "_equilibrium"] = {{"position", vec(m.equilibrium.position)},
+                                              {"droop_m", m.equilibrium.droop},
+                                              {"converged", m.equilibrium.converged}};
+    held_at_eta[key] =
+        modes_table(closed_loop_modes(model, motoring, scenario.settings, reference, force));
+  };
+  point("p_start", tr.start_position(), tr.start_time());
+  point("p_end", tr.end_position(), tr.end_time());
+  out["mesh_held_at_eta"] = std::move(held_at_eta);
+  return out;
+}
+
 }  // namespace
 
 std::string timeseries_header(const RobotModel& model) {
@@ -286,6 +331,11 @@ Json summary_json(const Scenario& scenario, const SimulationResult& result,
                    {"gear_energy_created_J", result.gear_energy_created},
                    {"residual_max_J", energy_max}};
   out["gear_efficiency"] = to_string(scenario.drives[0].gear_model);
+  out["initial_state"] = {{"mode", to_string(scenario.settings.initial_state)},
+                          {"position", vec(result.initial_position)},
+                          {"droop_m", result.initial_droop},
+                          {"equilibrium_converged", result.equilibrium_converged}};
+  out["closed_loop_modes"] = closed_loop_modes_json(scenario);
   Json sources = Json::array();
   for (const auto& s : scenario.actuator_sources) sources.push_back(s);
   out["actuators"] = sources;

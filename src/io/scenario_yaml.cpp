@@ -357,7 +357,24 @@ void read_settings(ReadContext& context, const MapReader& root, Scenario& scenar
     const MapReader o(context, root.get("output", false), "output", {"period"});
     s.output_period = o.number("period", false).value_or(s.output_period);
   }
-  if (const auto p = root.vec3("initial_position", false)) s.initial_position = *p;
+  if (const auto p = root.vec3("initial_position", false)) {
+    s.initial_position = *p;
+    s.initial_state = InitialState::kRestAtReference;  // at rest there, unless told otherwise
+  }
+  if (const auto text = root.string("initial_state", false)) {
+    if (const auto state = initial_state_from_string(*text)) {
+      if (*state == InitialState::kEquilibrium && s.initial_position) {
+        context.error(root.get("initial_state", false), "initial_state",
+                      "equilibrium finds the start position itself: drop initial_position, or "
+                      "use rest_at_reference to start at rest there");
+      } else {
+        s.initial_state = *state;
+      }
+    } else {
+      context.error(root.get("initial_state", false), "initial_state",
+                    "unknown initial state '" + *text + "' (equilibrium, rest_at_reference)");
+    }
+  }
 }
 
 }  // namespace
@@ -367,10 +384,11 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
   ReadContext context(file_name);
   const auto document = internal::parse_document(context, text);
   context.throw_if_errors();
-  const MapReader root(context, *document, "",
-                       {"schema_version", "name", "description", "model", "moment_mapping",
-                        "actuators", "trajectory", "disturbance", "controller", "integrator",
-                        "duration", "output", "initial_position", "compare_constant_drums"});
+  const MapReader root(
+      context, *document, "",
+      {"schema_version", "name", "description", "model", "moment_mapping", "actuators",
+       "trajectory", "disturbance", "controller", "integrator", "duration", "output",
+       "initial_state", "initial_position", "compare_constant_drums"});
   context.throw_if_errors();
   internal::check_schema_version(context, root, kScenarioSchemaVersion);
   Scenario scenario;

@@ -5,9 +5,13 @@
 #pragma once
 
 #include <array>
+#include <complex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "cdpr/dynamics/dynamics.hpp"
 #include "cdpr/sim/disturbance.hpp"
@@ -51,14 +55,29 @@ struct IntegratorSettings {
   double abs_tol{1e-10};  ///< Dormand-Prince absolute tolerance
 };
 
+/// How a run starts (docs/dynamics.md sec. 8).
+enum class InitialState {
+  /// At rest at the static equilibrium of the closed loop with the reference held at its start
+  /// (closed_loop_equilibrium()): the PD droop is there from t0 and nothing falls.
+  kEquilibrium,
+  /// At rest at the reference start (or initial_position): the carrier sags until the PD error
+  /// builds up the holding voltage (the behaviour before the equilibrium start).
+  kRestAtReference,
+};
+/// "equilibrium", "rest_at_reference".
+[[nodiscard]] const char* to_string(InitialState state) noexcept;
+[[nodiscard]] std::optional<InitialState> initial_state_from_string(std::string_view text) noexcept;
+
 struct SimulationSettings {
   MomentMapping mapping{MomentMapping::kExact};
   ControllerSettings controller;
   IntegratorSettings integrator;
-  double duration{0.0};                  ///< simulated time from the trajectory's start [s]
-  double output_period{1e-3};            ///< time between recorded samples [s]
-  std::optional<Vec3> initial_position;  ///< default: the trajectory's start, at rest
-  double blow_up_limit{1e6};             ///< |state| beyond this counts as a blow-up
+  double duration{0.0};        ///< simulated time from the trajectory's start [s]
+  double output_period{1e-3};  ///< time between recorded samples [s]
+  InitialState initial_state{InitialState::kEquilibrium};
+  /// Start at rest here; needs kRestAtReference. Default: the trajectory's start.
+  std::optional<Vec3> initial_position;
+  double blow_up_limit{1e6};  ///< |state| beyond this counts as a blow-up
 };
 
 /// One recorded instant.
@@ -141,6 +160,12 @@ struct SimulationResult {
   double gear_loss_min{0.0};
   /// Energy the meshes created: the integral of their negative loss powers [J].
   double gear_energy_created{0.0};
+  /// Where the carrier started (at rest) and its distance from the reference start, the droop
+  /// |p(t0) - p_ref(t0)| [m] (0 for kRestAtReference without initial_position).
+  Vec3 initial_position{Vec3::Zero()};
+  double initial_droop{0.0};
+  /// kEquilibrium: the Newton solve converged. Otherwise the run started at the reference start.
+  bool equilibrium_converged{false};
   std::optional<DynamicsState> blow_up_state;  ///< the last finite state before a blow-up
   double blow_up_time{0.0};
   double stop_time{0.0};    ///< kOutOfRope: start of the control tick that could not be taken
@@ -172,6 +197,78 @@ void validate_simulation_settings(const RobotModel& model, const DriveTrains& dr
                                         const Trajectory& trajectory,
                                         const Disturbance& disturbance,
                                         const SimulationSettings& settings);
+
+/// The PD law (eq. 22) + the feedforward voltage u_ff, before the amplifier: the carrier at
+/// (p, p') against the reference sample `ref` [V]. *theta_rate receives theta' = J p' [rad/s].
+[[nodiscard]] Vec3 pd_voltage(const RobotModel& model, const ControllerSettings& controller,
+                              const TrajectorySample& ref, const Vec3& position,
+                              const Vec3& velocity, const Vec3& feedforward = Vec3::Zero(),
+                              Vec3* theta_rate = nullptr);
+
+/// The amplifier: the supply limit and, for L = 0 drives with a current limit, the band
+/// k_e q' -+ R i_max around the back-EMF. Sets Event bits in *flags.
+/// @param[in] theta_rate winch rates theta' [rad/s]
+[[nodiscard]] Vec3 amplifier_voltage(const DriveTrains& drives, Vec3 voltage,
+                                     const Vec3& theta_rate, unsigned* flags = nullptr);
+
+/// The carrier at rest in the closed loop with the reference held at `reference`.
+struct ClosedLoopEquilibrium {
+  Vec3 position{Vec3::Zero()};  ///< [m]
+  Vec3 current{Vec3::Zero()};   ///< steady armature currents u / R [A]
+  Vec3 voltage{Vec3::Zero()};   ///< applied (after the amplifier) [V]
+  double droop{0.0};            ///< |position - reference| [m]
+  double residual{0.0};         ///< |p''| at the solution [m/s^2]
+  int iterations{0};
+  bool converged{false};
+};
+
+/// Static equilibrium of the closed loop: p with p'' = 0 at p' = 0, where the PD voltage of the
+/// error to the held reference (+ the feedforward's holding voltage when it is on) drives the
+/// steady currents u / R whose drum torques hold gravity + F_ext (forward_dynamics() with the
+/// mesh at rest, DriveTrain::at_rest()). Newton on the three coordinates of p with a
+/// central-difference Jacobian of p''; starts at the reference. Allocation-free.
+/// @param[in] reference held reference position [m]
+/// @param[in] external_force F_ext [N]
+[[nodiscard]] ClosedLoopEquilibrium closed_loop_equilibrium(const RobotModel& model,
+                                                            const DriveTrains& drives,
+                                                            const SimulationSettings& settings,
+                                                            const Vec3& reference,
+                                                            const Vec3& external_force);
+
+/// The continuous-time closed loop with the reference held at `reference` (no zero-order hold):
+/// x = (p, p', i of the drives with L > 0), dim 6 + their number; returns x'.
+[[nodiscard]] Eigen::VectorXd closed_loop_rhs(const RobotModel& model, const DriveTrains& drives,
+                                              const SimulationSettings& settings,
+                                              const Vec3& reference, const Vec3& external_force,
+                                              const Eigen::VectorXd& x);
+
+/// A = dx'/dx of closed_loop_rhs() by central differences with step h on every entry (m, m/s,
+/// A): truncation ~h^2, round-off ~1e-16 |x'| / h, both far below A's entries at h = 1e-6.
+[[nodiscard]] Eigen::MatrixXd closed_loop_jacobian(
+    const RobotModel& model, const DriveTrains& drives, const SimulationSettings& settings,
+    const Vec3& reference, const Vec3& external_force, const Eigen::VectorXd& x, double h = 1e-6);
+
+/// One mode of a linear system x' = A x.
+struct ClosedLoopMode {
+  std::complex<double> eigenvalue;  ///< lambda [1/s]
+  double natural_frequency{0.0};    ///< |lambda| [rad/s]
+  double damping_ratio{0.0};        ///< -Re(lambda) / |lambda| [-] (1 for a real stable root)
+};
+
+/// Eigenvalues of A (Eigen::EigenSolver): one entry per real eigenvalue and one per complex
+/// conjugate pair (the one with Im > 0), by rising natural frequency.
+[[nodiscard]] std::vector<ClosedLoopMode> modes_of(const Eigen::MatrixXd& A);
+
+/// The closed loop linearised about its static equilibrium at a held reference (continuous
+/// time: the zero-order hold of a control period T_c > 0 is ignored).
+struct ClosedLoopModes {
+  ClosedLoopEquilibrium equilibrium;
+  Eigen::MatrixXd system_matrix;      ///< A at the equilibrium
+  std::vector<ClosedLoopMode> modes;  ///< modes_of(A)
+};
+[[nodiscard]] ClosedLoopModes closed_loop_modes(const RobotModel& model, const DriveTrains& drives,
+                                                const SimulationSettings& settings,
+                                                const Vec3& reference, const Vec3& external_force);
 
 /// Hadamard ratio |det J| / prod(row norms) in [0, 1]: a cheap scale-free singularity measure.
 [[nodiscard]] double hadamard_ratio(const Mat3& J) noexcept;
