@@ -91,10 +91,14 @@ done
 
 # --- Python baseline ---------------------------------------------------------------------------
 "$cdprsim" show "$model" --json >"$work/model.json" || die "cdprsim show $model --json failed"
+# start where cdprsim started (the closed loop's equilibrium by default, issue 9 part 5)
+read -r -a start < <("$PY" -c 'import json, sys; print(*json.load(sys.stdin)["initial_state"]["position"])' \
+  <"$work/cpp1/summary.json") || die "no initial_state.position in $work/cpp1/summary.json"
 py_times=()
 for ((k = 1; k <= runs_py; ++k)); do
   "$PY" bench/baseline/cpr_sim.py --model "$work/model.json" --case "$case_file" \
-    --out "$work/py$k.csv" "$@" >"$work/py$k.json" 2>"$work/py$k.err" \
+    --out "$work/py$k.csv" \
+    --initial-position "${start[@]}" "$@" >"$work/py$k.json" 2>"$work/py$k.err" \
     || { cat "$work/py$k.err" "$work/py$k.json" >&2; die "cpr_sim.py failed (run $k)"; }
   w="$(tail -n 1 "$work/py$k.json" | json_get wall_time_s)" || die "cpr_sim.py printed no wall_time_s"
   py_times+=("$w")

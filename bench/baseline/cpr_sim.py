@@ -308,9 +308,11 @@ class ClosedLoop:
                     u[i] = min(max(min(max(u[i], lo), hi), -d.u_max[i]), d.u_max[i])
         return u
 
-    def initial_state(self, t0):
+    def initial_state(self, t0, position=None):
         r, d = self.robot, self.d
         p0, _, _ = self.traj.sample(t0)
+        if position is not None:
+            p0 = np.asarray(position, dtype=float)
         x = np.zeros(9)
         x[0:3] = p0
         if self.any_inductive:
@@ -335,13 +337,13 @@ def rk4_interval(loop, x, ta, tb, step, u):
     return x, sub
 
 
-def simulate(loop, duration, period, method, rtol, atol, rk4_step):
+def simulate(loop, duration, period, method, rtol, atol, rk4_step, initial_position=None):
     """Runs the ZOH loop; returns (times, positions, integrator steps, status)."""
     t0 = 0.0
     ticks = int(math.ceil(duration / period - 1e-9))
     times = np.empty(ticks + 1)
     positions = np.empty((ticks + 1, 3))
-    x = loop.initial_state(t0)
+    x = loop.initial_state(t0, initial_position)
     times[0], positions[0] = t0, x[0:3]
     steps = 0
     for k in range(ticks):
@@ -382,6 +384,10 @@ def main(argv=None):
     ap.add_argument("--kv", type=float, help="[V s/rad]")
     ap.add_argument("--v-max", type=float, help="trapezoid peak speed [m/s]")
     ap.add_argument("--accel-time", type=float, help="trapezoid accel time [s]")
+    # cdprsim starts at the closed loop's equilibrium (summary.json initial_state.position);
+    # the baseline starts at rest there, so both runs begin from the same state
+    ap.add_argument("--initial-position", type=float, nargs=3, metavar=("X", "Y", "Z"),
+                    help="start at rest here instead of the trajectory's start [m]")
     args = ap.parse_args(argv)
 
     case = BUILTIN_CASE
@@ -430,7 +436,8 @@ def main(argv=None):
     wall_start = time.perf_counter()
     times, positions, steps, status = simulate(
         loop, float(case["duration"]), float(ctl["period"]), integ["method"],
-        float(integ["rtol"]), float(integ["atol"]), float(integ["rk4_step"]))
+        float(integ["rtol"]), float(integ["atol"]), float(integ["rk4_step"]),
+        args.initial_position)
     wall = time.perf_counter() - wall_start
 
     with open(args.out, "w") as f:
