@@ -26,12 +26,15 @@
 #   gearbox ratio        -          motor angle / output angle; a belt stage is NOT included
 #   gearbox inertia      kg m^2     referred to the input (motor) shaft
 #   gearbox efficiency   (0, 1]     one constant value; real gearboxes vary with speed,
-#                                   load and temperature
+#                                   load and temperature. How it acts is the scenario's
+#                                   actuators.gear_efficiency: passive (default: eta while
+#                                   the motor drives, 1/eta while the load drives),
+#                                   constant (eta both ways, seed-literal) or ideal (1)
 #
 # In SI units the torque constant [N m/A] and the back-EMF constant [V s/rad] of a DC motor
 # are the same number. Each motor below gives both as read from its source and notes how
-# closely they agree. Energy is conserved in the simulation only when C_M = C_E and eta = 1
-# (docs/dynamics.md sec. 6).
+# closely they agree. The energy ledger closes for any of them: the gear loss and the
+# (k_e - k_t) i q' of constants that differ are booked as dissipation (docs/dynamics.md sec. 6).
 #
 # Status labels used in `source`:
 #   PLACEHOLDER   invented for tests; not data for any real product.
