@@ -16,6 +16,7 @@ add_executable(cdpr_tests
   cpr_drum_test.cpp
   gear_mesh_test.cpp
   pretension_test.cpp
+  closed_loop_test.cpp
   actuator_limits_test.cpp
   fuzz_regression_test.cpp)
 target_include_directories(cdpr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
