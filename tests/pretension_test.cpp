@@ -114,11 +114,7 @@ TEST(Pretension, EightKilogramCprAIsTautOnThePaperCase) {
                                 s.disturbance, period, s.settings.duration));
   const SimulationResult r = simulate(*s.model, s.drives, s.trajectory, s.disturbance, s.settings);
   ASSERT_EQ(r.status, SimulationStatus::kCompleted);
-  // the run starts at rest with zero PD voltage, so the carrier drops for ~12 ms before the
-  // loop holds it (issue 9 sec. 5): the ropes are taut from then on
-  for (const auto& sample : r.samples) {
-    if (sample.t > 0.02) ASSERT_EQ(sample.events & 1U, 0U) << "slack at t = " << sample.t;
-  }
+  EXPECT_EQ(r.event_counts[0], 0) << "slack samples";  // Event::kSlackRope is bit 0
   // with the minimum-norm split (alpha = 0) the same reference needs a slack rope
   ModelSpec spec = s.model->spec();
   spec.pretension = {0.0};

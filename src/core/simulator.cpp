@@ -466,9 +466,12 @@ ReferenceScan scan_reference(const RobotModel& model, const DriveTrains& drives,
   scan.range.upper = LoopVector::Constant(loops, std::numeric_limits<double>::infinity());
   const double t0 = trajectory.start_time();
   const long n = static_cast<long>(std::ceil(duration / period - 1e-9));
-  for (long k = 0; k <= n; ++k) {
-    const double t = t0 + std::min(static_cast<double>(k) * period, duration);
-    const TrajectorySample ref = trajectory.sample(t);
+  // k = -1: the carrier held at rest at the start, where every run begins, even when the
+  // reference starts with an acceleration step
+  for (long k = -1; k <= n; ++k) {
+    const double t = t0 + std::clamp(static_cast<double>(k) * period, 0.0, duration);
+    TrajectorySample ref = trajectory.sample(t);
+    if (k < 0) ref.velocity = ref.acceleration = Vec3::Zero();
     if (!inside_box(model, ref.position) || ref.position.z() >= model.anchor_plane_z()) {
       scan.issue = TrajectoryIssue{t, ref.position, "the reference leaves the workspace box"};
       return scan;
