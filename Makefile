@@ -32,7 +32,8 @@ bench: deps
 	./build-bench/bench/cdpr_bench
 
 asan: deps
-	cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCDPR_SANITIZE=ON
+	cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCDPR_SANITIZE=ON \
+	  -DCMAKE_CXX_FLAGS_DEBUG="-g -O1 -fno-omit-frame-pointer"
 	cmake --build build-asan -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build-asan --output-on-failure -j $(JOBS)
