@@ -33,11 +33,10 @@ std::optional<GearEfficiencyModel> gear_efficiency_model_from_string(
   return std::nullopt;
 }
 
-DriveLimits drive_limits(const Motor& motor, const Gearbox& gearbox, double drum_inertia) {
+DriveLimits drive_limits(const Motor& motor, const Gearbox& gearbox) {
   DriveLimits limits;
   limits.motor_ratio = gearbox.ratio;
   limits.belt_ratio = gearbox.ratio / gearbox.stage_ratio.value_or(gearbox.ratio);
-  limits.drum_inertia = drum_inertia;
   const auto current = [&](std::optional<double> amps, std::optional<double> torque) {
     if (amps || !torque || !(motor.torque_constant > 0)) return amps;
     return std::optional(*torque / motor.torque_constant);
@@ -79,7 +78,7 @@ DriveTrain make_drive_train(const Motor& motor, const Gearbox& gearbox, double d
   drive.efficiency = gearbox.efficiency;
   drive.gear_model = gear.model;
   drive.mesh_power_band = gear.power_band;
-  drive.limits = drive_limits(motor, gearbox, drum_inertia);
+  drive.limits = drive_limits(motor, gearbox);
   return drive;
 }
 

@@ -103,10 +103,12 @@ class ClosedLoop {
     const double dt = t - limit_time_;
     limit_time_ = t;
     for (int i = 0; i < kNumWinches; ++i) {
-      const DriveLimits& l = drives_[static_cast<std::size_t>(i)].limits;
+      const DriveTrain& drive = drives_[static_cast<std::size_t>(i)];
+      const DriveLimits& l = drive.limits;
       // gearbox output = drum drive torque M - J_d theta'', divided down by a belt after it
       const double values[kNumLimitKinds] = {
-          std::abs(scratch_.torques(i) - l.drum_inertia * scratch_.winch_accel(i)) / l.belt_ratio,
+          std::abs(scratch_.torques(i) - drive.drum_inertia * scratch_.winch_accel(i)) /
+              l.belt_ratio,
           std::abs(scratch_.current(i)), std::abs(scratch_.winch_rates(i)) * l.motor_ratio};
       for (int k = 0; k < kNumLimitKinds; ++k) {
         LimitTrace& tr = limits_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];

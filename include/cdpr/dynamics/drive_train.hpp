@@ -46,9 +46,8 @@ struct LumpedDrive {
 /// torque and input speed (docs/model-format.md sec. 5). Absent: the motor or gearbox data give
 /// none. Checked by simulate() at every integration step (Event::kTorqueLimit, ...).
 struct DriveLimits {
-  double motor_ratio{1.0};   ///< motor angle / drum angle, gearbox and belt [-]
-  double belt_ratio{1.0};    ///< gearbox output angle / drum angle (a belt after the gearbox) [-]
-  double drum_inertia{0.0};  ///< J_d, between the gearbox output and the ropes [kg m^2]
+  double motor_ratio{1.0};  ///< motor angle / drum angle, gearbox and belt [-]
+  double belt_ratio{1.0};   ///< gearbox output angle / drum angle (a belt after the gearbox) [-]
   std::optional<double> current_nominal;        ///< max. continuous motor current [A]
   std::optional<double> current_peak;           ///< peak (stall) motor current [A]
   std::optional<double> motor_speed_max;        ///< [rad/s] at the motor shaft
@@ -60,9 +59,7 @@ struct DriveLimits {
 
 /// Limits of a motor + gearbox. A torque rating of the motor becomes a current rating through
 /// C_M where no current is given.
-/// @param[in] drum_inertia [kg m^2]
-[[nodiscard]] DriveLimits drive_limits(const Motor& motor, const Gearbox& gearbox,
-                                       double drum_inertia);
+[[nodiscard]] DriveLimits drive_limits(const Motor& motor, const Gearbox& gearbox);
 
 /// One drive train referred to the drum angle q (winding-positive, q = -theta).
 ///
