@@ -9,12 +9,12 @@
 #include <string>
 
 #include <Eigen/Dense>
-#include <boost/numeric/odeint.hpp>
 
 #include "cdpr/error.hpp"
 #include "cdpr/kinematics/inverse_kinematics.hpp"
 #include "cdpr/kinematics/workspace.hpp"
 #include "cdpr/statics/statics.hpp"
+#include "closed_loop_kernel.hpp"
 #include "number_text.hpp"
 
 namespace cdpr {
@@ -58,13 +58,6 @@ DynamicsState unpack(const State& x) {
   return s;
 }
 
-bool finite_and_bounded(const State& x, double limit) {
-  for (double v : x) {
-    if (!std::isfinite(v) || std::abs(v) > limit) return false;
-  }
-  return true;
-}
-
 unsigned bit(Event e) { return static_cast<unsigned>(e); }
 
 // The message is built only on failure: validation runs on every simulate() call.
@@ -77,9 +70,14 @@ void require(bool ok, Message&& message) {
 // and fixed-size scratch, so the step loop does not allocate.
 class ClosedLoop {
  public:
+  using State = std::array<double, kStateSize>;
+
   ClosedLoop(const RobotModel& model, const DriveTrains& drives, const Trajectory& trajectory,
-             const Disturbance& disturbance, const SimulationSettings& settings)
-      : model_(model),
+             const Disturbance& disturbance, const SimulationSettings& settings,
+             SimulationResult& result, SampleSink* sink)
+      : result_(result),
+        sink_(sink),
+        model_(model),
         drives_(drives),
         trajectory_(trajectory),
         disturbance_(disturbance),
@@ -471,11 +469,69 @@ class ClosedLoop {
     sample_bits_ = 0;
   }
 
+  // The kernel's hooks (closed_loop_kernel.hpp).
+  void control_tick(double t, const State& x, bool /*last*/) {
+    unsigned flags = 0;
+    held_voltage = control(t, unpack(x), &flags);
+    add_tick_flags(flags, t);
+  }
+  void step_start(double t, const State& x) { observe(t, x); }  // the first stage evaluated x
+  static bool step_end(double, double, const State&, const State&) { return true; }
+  void accepted(const State& x, double t) { observe_at(x, t); }
+  void sample(double t, const State& x) {
+    record(t, x, continuous_ ? control(t, unpack(x), nullptr) : held_voltage, 0, sample_);
+    emit(sample_);
+  }
+  void stopped(internal::KernelStop why, double t, const State& x) {
+    if (why == internal::KernelStop::kBlowUp) {
+      flag(Event::kBlowUp, t);
+      record(t, x, held_voltage, bit(Event::kBlowUp), sample_);
+      result_.blow_up_current = sample_.current;
+    } else {
+      record(t, x, continuous_ ? control(t, unpack(x), nullptr) : held_voltage, 0, sample_);
+    }
+    emit(sample_);
+  }
+  // Only a drum's finite rope makes the kinematics refuse a finite state inside the loop
+  // (inverse_kinematics: "beyond what the ... holds"): the run stops, keeping the run so far.
+  [[nodiscard]] bool refuses(const InvalidArgument&) const { return model_.has_drums(); }
+
+  // Every recorded sample goes through emit(): counted, then kept or handed to the sink. The
+  // newest one is held back until the next arrives, so a stop at its very time (a blow-up found
+  // at the start of a tick) amends it instead of writing a second row with the same time.
+  void emit(const SimulationSample& s) {
+    if (holding_ && s.t <= held_.t) {
+      held_.events |= s.events;  // the same instant again: keep the first row, add its flags
+      return;
+    }
+    release();
+    held_ = s;
+    holding_ = true;
+  }
+  void release() {
+    if (!holding_) return;
+    holding_ = false;
+    for (int e = 0; e < kNumEventKinds; ++e) {
+      if (held_.events & (1U << e)) ++result_.event_counts[static_cast<std::size_t>(e)];
+    }
+    ++result_.samples_recorded;
+    if (sink_ != nullptr) {
+      sink_->write(held_);
+    } else {
+      result_.samples.push_back(held_);
+    }
+  }
+
   Vec3 held_voltage{Vec3::Zero()};
   long rhs_evaluations{0};
   bool continuous_{false};
 
  private:
+  SimulationResult& result_;
+  SampleSink* sink_;  ///< null: samples kept in result_
+  SimulationSample sample_;
+  SimulationSample held_;  ///< the newest sample, not yet released
+  bool holding_{false};
   const RobotModel& model_;
   const DriveTrains& drives_;
   const Trajectory& trajectory_;
@@ -519,21 +575,6 @@ class ClosedLoop {
   unsigned sample_bits_{0};    ///< events since the last recorded sample
   std::array<double, kNumEventKinds> last_margin_{};
 };
-
-void rk4_step(ClosedLoop& loop, State& x, double t, double h) {
-  State k1, k2, k3, k4, tmp;
-  loop.rhs(x, k1, t);
-  loop.observe(t, x);  // k1 is the dynamics at the step's start: scratch_ holds it
-  for (std::size_t j = 0; j < kStateSize; ++j) tmp[j] = x[j] + 0.5 * h * k1[j];
-  loop.rhs(tmp, k2, t + 0.5 * h);
-  for (std::size_t j = 0; j < kStateSize; ++j) tmp[j] = x[j] + 0.5 * h * k2[j];
-  loop.rhs(tmp, k3, t + 0.5 * h);
-  for (std::size_t j = 0; j < kStateSize; ++j) tmp[j] = x[j] + h * k3[j];
-  loop.rhs(tmp, k4, t + h);
-  for (std::size_t j = 0; j < kStateSize; ++j) {
-    x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-  }
-}
 
 }  // namespace
 
@@ -768,7 +809,7 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
   validate_simulation_settings(model, drives, settings);
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult result;
-  ClosedLoop loop(model, drives, trajectory, disturbance, settings);
+  ClosedLoop loop(model, drives, trajectory, disturbance, settings, result, hooks.sink);
   const bool continuous = settings.controller.period == 0.0;
   loop.continuous_ = continuous;
 
@@ -806,131 +847,46 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
   const double energy0 = stored_energy(model, drives, unpack(x));
   loop.start(t0, energy0);
 
-  // The outer loop runs once per control tick (or per output sample when control is continuous).
-  const double tick = continuous ? settings.output_period : settings.controller.period;
-  const long ticks = static_cast<long>(std::ceil(settings.duration / tick - 1e-9));
-  const long stride =
-      continuous ? 1 : std::lround(settings.output_period / settings.controller.period);
-  if (hooks.sink == nullptr) result.samples.reserve(static_cast<std::size_t>(ticks / stride + 2));
-  // Every recorded sample goes through emit(): counted, then kept or handed to the sink. The
-  // newest one is held back until the next arrives, so a stop at its very time (a blow-up found
-  // at the start of a tick) amends it instead of writing a second row with the same time.
-  SimulationSample sample;
-  SimulationSample held;
-  bool holding = false;
-  const auto release = [&] {
-    if (!holding) return;
-    holding = false;
-    for (int e = 0; e < kNumEventKinds; ++e) {
-      if (held.events & (1U << e)) ++result.event_counts[static_cast<std::size_t>(e)];
-    }
-    ++result.samples_recorded;
-    if (hooks.sink != nullptr) {
-      hooks.sink->write(held);
-    } else {
-      result.samples.push_back(held);
-    }
-  };
-  const auto emit = [&](const SimulationSample& s) {
-    if (holding && s.t <= held.t) {
-      held.events |= s.events;  // the same instant again: keep the first row, add its flags
-      return;
-    }
-    release();
-    held = s;
-    holding = true;
-  };
-
-  namespace odeint = boost::numeric::odeint;
-  auto dopri = odeint::make_controlled(settings.integrator.abs_tol, settings.integrator.rel_tol,
-                                       odeint::runge_kutta_dopri5<State>());
-  auto system = [&loop](const State& state, State& dxdt, double t) { loop.rhs(state, dxdt, t); };
-  double dopri_dt = settings.integrator.step;
-
-  State last_good = x;
-  unsigned tick_flags = 0;
-  Vec3 u = loop.control(t0, unpack(x), &tick_flags);
-  if (!continuous) {
-    loop.held_voltage = u;
-    loop.add_tick_flags(tick_flags, t0);
+  if (hooks.sink == nullptr) {
+    const double period = std::max(settings.output_period, settings.controller.period);
+    result.samples.reserve(static_cast<std::size_t>(settings.duration / period + 3));
   }
-  loop.record(t0, x, u, 0, sample);
-  emit(sample);
-
-  for (long k = 0; k < ticks; ++k) {
-    const double ta = t0 + static_cast<double>(k) * tick;
-    const double tb = t0 + std::min(static_cast<double>(k + 1) * tick, settings.duration);
-    const State before = x;
-    last_good = x;
-    bool integrated = false;  // the tick's integration is done (the rest evaluates at tb)
-    if (hooks.stop != nullptr && hooks.stop->load(std::memory_order_relaxed)) {
+  internal::KernelGrid grid;
+  grid.t0 = t0;
+  grid.duration = settings.duration;
+  grid.control_period = settings.controller.period;
+  grid.output_period = settings.output_period;
+  grid.integrator = settings.integrator;
+  grid.blow_up_limit = settings.blow_up_limit;
+  const internal::KernelOutcome run = internal::run_closed_loop(loop, x, grid, hooks.stop);
+  result.integrator_steps = run.steps;
+  switch (run.stop) {
+    case internal::KernelStop::kNone:
+      break;
+    case internal::KernelStop::kInterrupted:
       result.status = SimulationStatus::kInterrupted;
-      result.stop_time = ta;
-      loop.record(ta, x, continuous ? loop.control(ta, unpack(x), nullptr) : loop.held_voltage, 0,
-                  sample);
-      emit(sample);
+      result.stop_time = run.stop_time;
       break;
-    }
-    try {
-      if (settings.integrator.kind == IntegratorKind::kRk4) {
-        const long sub =
-            std::max(1L, static_cast<long>(std::ceil((tb - ta) / settings.integrator.step - 1e-9)));
-        const double h = (tb - ta) / static_cast<double>(sub);
-        for (long j = 0; j < sub; ++j) {
-          rk4_step(loop, x, ta + static_cast<double>(j) * h, h);
-        }
-        result.integrator_steps += sub;
-      } else {
-        // the observer sees every accepted step: every check is made there
-        const auto observe = [&loop](const State& state, double t) { loop.observe_at(state, t); };
-        result.integrator_steps += static_cast<long>(odeint::integrate_adaptive(
-            dopri, system, x, ta, tb, std::min(dopri_dt, tb - ta), observe));
-      }
-      if (!finite_and_bounded(x, settings.blow_up_limit)) {
-        result.status = SimulationStatus::kBlowUp;
-        result.blow_up_state = unpack(before);
-        result.blow_up_time = ta;
-        loop.flag(Event::kBlowUp, ta);
-        loop.record(ta, before, loop.held_voltage, bit(Event::kBlowUp), sample);
-        result.blow_up_current = sample.current;
-        emit(sample);
-        break;
-      }
-      integrated = true;
-      // The controller's output at tb holds over the next tick. It is the voltage of the step
-      // point tb, of the sample there and of the next step's start alike, so what is seen at tb
-      // does not depend on whether tb is recorded.
-      if (!continuous) {
-        tick_flags = 0;
-        loop.held_voltage = loop.control(tb, unpack(x), &tick_flags);
-        loop.add_tick_flags(tick_flags, tb);
-      }
-      if ((k + 1) % stride == 0 || k + 1 == ticks) {
-        if (continuous) u = loop.control(tb, unpack(x), nullptr);  // observe() flags it
-        loop.record(tb, x, continuous ? u : loop.held_voltage, 0, sample);
-        emit(sample);
-      }
-    } catch (const InvalidArgument& e) {
-      // Only a drum's finite rope makes the kinematics refuse a finite state inside the loop
-      // (inverse_kinematics: "beyond what the ... holds"): stop, keeping the run so far.
-      if (!model.has_drums()) throw;
+    case internal::KernelStop::kBlowUp:
+      result.status = SimulationStatus::kBlowUp;
+      result.blow_up_state = unpack(x);
+      result.blow_up_time = run.stop_time;
+      break;
+    case internal::KernelStop::kRefused:
       result.status = SimulationStatus::kOutOfRope;
-      result.stop_time = integrated ? tb : ta;
-      result.stop_reason = e.what();
-      if (!integrated) x = before;
+      result.stop_time = run.stop_time;
+      result.stop_reason = run.reason;
       break;
-    }
   }
 
-  release();
+  loop.release();
   loop.finish(t0, result);
   result.rhs_evaluations = loop.rhs_evaluations;
-  // after a blow-up x is not finite: report the totals of the last finite state
-  const State& last_finite = result.status == SimulationStatus::kCompleted ? x : last_good;
-  result.energy_input = last_finite[9];
-  result.energy_dissipated = last_finite[10];
-  result.energy_gear_loss = last_finite[11] + last_finite[12] + last_finite[13];
-  result.gear_energy_created = last_finite[14];
+  // x is the last finite state (after a blow-up, the start of the tick that blew up)
+  result.energy_input = x[9];
+  result.energy_dissipated = x[10];
+  result.energy_gear_loss = x[11] + x[12] + x[13];
+  result.gear_energy_created = x[14];
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
