@@ -379,13 +379,9 @@ class ClosedLoop {
     bool cut = false;
     for (int i = 0; i < kNumWinches; ++i) {
       const DriveTrain& d = drives_[static_cast<std::size_t>(i)];
-      if (d.inductance != 0.0 || !(d.current_max > 0.0)) continue;
-      if (std::abs(scratch_.current(i)) <= d.current_max) continue;
-      const double emf = u(i) - d.resistance * scratch_.current(i);
-      const double band = d.resistance * d.current_max;
-      applied(i) =
-          std::clamp(std::clamp(u(i), emf - band, emf + band), -d.voltage_max, d.voltage_max);
-      cut = true;
+      // k_e q' = u - R i from this evaluation
+      applied(i) = d.current_limited(u(i), u(i) - d.resistance * scratch_.current(i));
+      cut = cut || applied(i) != u(i);
     }
     if (cut) {
       evaluate(s, applied, force);
@@ -647,21 +643,12 @@ Vec3 pd_voltage(const RobotModel& model, const ControllerSettings& c, const Traj
 Vec3 amplifier_voltage(const DriveTrains& drives, Vec3 u, const Vec3& theta_rate, unsigned* flags) {
   for (int i = 0; i < kNumWinches; ++i) {
     const DriveTrain& d = drives[static_cast<std::size_t>(i)];
-    if (std::abs(u(i)) > d.voltage_max) {
-      u(i) = std::copysign(d.voltage_max, u(i));
-      if (flags) *flags |= bit(Event::kVoltageSaturation);
-    }
-    if (d.current_max > 0.0 && d.inductance == 0.0) {
-      // a current-limited amplifier: keep |u + k_e theta'| / R <= i_max
-      const double emf = -d.back_emf * theta_rate(i);  // k_e q'
-      const double lo = emf - d.resistance * d.current_max;
-      const double hi = emf + d.resistance * d.current_max;
-      if (u(i) < lo || u(i) > hi) {
-        // the supply limit still wins when the back-EMF alone exceeds it
-        u(i) = std::clamp(std::clamp(u(i), lo, hi), -d.voltage_max, d.voltage_max);
-        if (flags) *flags |= bit(Event::kCurrentSaturation);
-      }
-    }
+    bool saturated = false;
+    u(i) = d.supply_limited(u(i), &saturated);
+    if (saturated && flags) *flags |= bit(Event::kVoltageSaturation);
+    const double limited = d.current_limited(u(i), -d.back_emf * theta_rate(i));  // k_e q'
+    if (limited != u(i) && flags) *flags |= bit(Event::kCurrentSaturation);
+    u(i) = limited;
   }
   return u;
 }

@@ -138,6 +138,23 @@ struct DriveTrain {
     return mesh_power * (1.0 / e - 1.0);
   }
 
+  /// The amplifier (one for every loop): the controller's voltage cut to the supply
+  /// [-U_max, U_max]; sets *saturated when it cuts.
+  [[nodiscard]] double supply_limited(double u, bool* saturated = nullptr) const noexcept {
+    if (std::abs(u) <= voltage_max) return u;
+    if (saturated != nullptr) *saturated = true;
+    return std::copysign(voltage_max, u);
+  }
+  /// What an L = 0 amplifier with a current limit lets through: its current loop, far faster
+  /// than the control period, keeps |i| = |u - emf| / R <= i_max at every instant; the supply
+  /// still wins where the back-EMF alone exceeds it. emf = k_e q' [V]. Other drives pass u.
+  [[nodiscard]] double current_limited(double u, double emf) const noexcept {
+    if (!(current_max > 0.0 && inductance == 0.0)) return u;
+    const double band = resistance * current_max;
+    if (u >= emf - band && u <= emf + band) return u;
+    return std::clamp(std::clamp(u, emf - band, emf + band), -voltage_max, voltage_max);
+  }
+
   /// The seed's coefficients with L_a = 0 (eq. 5) while the motor drives (e = eta, or 1 for an
   /// ideal mesh): u = G_v q'' + L_v q' + S_v M.
   [[nodiscard]] double gv() const noexcept {

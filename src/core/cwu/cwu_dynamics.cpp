@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "../closed_loop_kernel.hpp"
 #include "cdpr/error.hpp"
 
 namespace cdpr {
@@ -80,15 +81,9 @@ class Plant {
     return out;
   }
 
-  // The voltage at the motor for the controller's u: an L = 0 amplifier with a current limit
-  // keeps |i| = |u - k_e theta'| / R <= i_max at all times (its current loop is much faster than
-  // the controller's period); the supply limit still wins when the back-EMF alone exceeds it.
+  // The voltage at the motor for the controller's u (the current-limited amplifier).
   [[nodiscard]] double applied(double u, double w) const {
-    if (!(d_.current_max > 0.0 && d_.inductance == 0.0)) return u;
-    const double emf = d_.back_emf * w;
-    const double band = d_.resistance * d_.current_max;
-    if (u >= emf - band && u <= emf + band) return u;
-    return std::clamp(std::clamp(u, emf - band, emf + band), -d_.voltage_max, d_.voltage_max);
+    return d_.current_limited(u, d_.back_emf * w);
   }
 
   // theta'' and the current for state x and controller voltage u (applied() to it), with the
@@ -217,6 +212,257 @@ class ReferenceModel {
   double guess_{0.0};
 };
 
+// The CWU run on the closed-loop kernel (closed_loop_kernel.hpp): the PD law on theta with
+// optional feedforward, the amplifier, the checks at the end of every step (boundary crossings,
+// the winch's range, the limits) and the samples.
+class CwuLoop {
+ public:
+  using State = std::array<double, kStateSize>;
+
+  CwuLoop(const Plant& plant, ReferenceModel& ref, const CwuDynamicsSettings& settings,
+          CwuDynamicsResult& result)
+      : plant_(plant),
+        ref_(ref),
+        settings_(settings),
+        c_(settings.controller),
+        drive_(plant.drive()),
+        bounds_(plant.kin().boundaries()),
+        result_(result),
+        sum_(result.summary),
+        continuous_(settings.controller.period <= 0.0) {
+    const DriveLimits& l = drive_.limits;
+    sum_.gear_torque.limit = l.gear_torque_peak ? l.gear_torque_peak : l.gear_torque_rated;
+    sum_.motor_current.limit = l.current_peak;
+    sum_.motor_speed.limit = l.motor_speed_max;
+    if (l.gear_input_speed_max &&
+        (!sum_.motor_speed.limit || *l.gear_input_speed_max < *sum_.motor_speed.limit)) {
+      sum_.motor_speed.limit = l.gear_input_speed_max;
+    }
+  }
+
+  // At rest at theta = 0; an inductive drive carries the current that holds the load.
+  [[nodiscard]] State initial_state() const {
+    State x{};
+    if (drive_.inductance > 0.0) {
+      const Local l = plant_.local(0.0);
+      x[2] = settings_.load_mass * l.re * settings_.gravity / drive_.at_rest().torque_constant;
+    }
+    return x;
+  }
+
+  // The kernel's hooks.
+  void rhs(const State& x, State& dx, double t) { plant_.rhs(x, u_at(t, x), dx); }
+  void control_tick(double t, const State& x, bool last) {
+    bool clipped = false;
+    held_ = control(t, x, &clipped);
+    if (!last) count_control(clipped);  // no period follows the last instant
+  }
+  void step_start(double t, const State& x) {
+    // continuous control: the controller's saturation is counted once a step
+    if (!continuous_ || !started_steps_) {
+      started_steps_ = true;
+      return;
+    }
+    bool clipped = false;
+    held_ = control(t, x, &clipped);
+    count_control(clipped);
+  }
+  bool step_end(double t, double h, const State& xa, const State& x) {
+    ++sum_.steps;
+    sum_.gear_loss_min = std::min(sum_.gear_loss_min, x[5]);
+    const double tb = t + h;
+    if (!std::isfinite(x[0]) || !plant_.in_range(x[0])) {
+      result_.status = CwuDynamicsStatus::kOutOfRange;
+      sum_.out_of_range = 1;
+      result_.message = "theta = " + num(x[0]) + " rad at t = " + num(tb) +
+                        " s is outside the winch range [" +
+                        num(plant_.kin().geometry().theta_min()) + ", " +
+                        num(plant_.kin().geometry().theta_max()) + "] rad";
+      pending_ |= bit(CwuDynamicsEvent::kOutOfRange);
+      if (!result_.samples.empty()) result_.samples.back().events |= pending_;
+      return false;
+    }
+    if (x[0] != xa[0]) cross_boundaries(t, h, xa[0], x);
+    observe(tb, x, u_at(tb, x), smp_);
+    track(smp_);
+    return true;
+  }
+  static void accepted(const State&, double) {}  // RK4 only
+  void sample(double t, const State& x) {
+    if (result_.samples.empty()) start(t, x);
+    smp_.events = pending_;
+    pending_ = 0;
+    result_.samples.push_back(smp_);
+  }
+  static void stopped(internal::KernelStop, double, const State&) {}
+  static bool refuses(const InvalidArgument&) { return false; }
+
+  // The summary's totals at the last state.
+  void finish(const State& x) {
+    const CwuDynamicsSample& last = result_.samples.back();
+    phase_.t_end = last.t;
+    phase_.theta_end = last.theta;
+    sum_.phases.push_back(phase_);
+    sum_.theta_total = last.theta - result_.samples.front().theta;
+    sum_.radius_final = last.radius;
+    sum_.energy_input = x[3];
+    sum_.energy_dissipated = x[4];
+    sum_.energy_gear_loss = x[5];
+    sum_.jump_energy = jump_energy_;
+  }
+
+ private:
+  // The first sample: the ledger's origin, the first phase.
+  void start(double t0, const State& x) {
+    if (continuous_) {
+      bool clipped = false;
+      held_ = control(t0, x, &clipped);
+      count_control(clipped);
+    }
+    {
+      const Local l = plant_.local(0.0);
+      double i = 0.0, a = 0.0, di = 0.0;
+      plant_.accel(x, held_, l, i, a, di);
+      energy0_ = plant_.stored(x, l, i);
+    }
+    observe(t0, x, held_, smp_);
+    track(smp_);
+    sum_.radius_initial = smp_.radius;
+    phase_ = CwuPhase{smp_.phase, t0, t0, 0.0, 0.0};
+  }
+
+  [[nodiscard]] double control(double t, const State& s, bool* clipped) {
+    const Reference r = ref_.at(t);
+    double u = c_.kp * (r.theta - s[0]) + c_.kv * (r.theta_dot - s[1]);
+    if (c_.feedforward) u += ref_.feedforward_voltage(t);
+    return drive_.supply_limited(u, clipped);
+  }
+  [[nodiscard]] double u_at(double t, const State& s) {
+    return continuous_ ? control(t, s, nullptr) : held_;
+  }
+  void count_control(bool clipped) {
+    if (clipped) {
+      ++sum_.saturated_periods;
+      pending_ |= bit(CwuDynamicsEvent::kVoltageSaturation);
+    }
+  }
+
+  // Phases and jumps of R crossed in the step from theta_a to x[0], in the order met.
+  void cross_boundaries(double t, double h, double theta_a, const State& x) {
+    if (bounds_.empty()) return;
+    const bool forward = x[0] > theta_a;
+    const double lo = forward ? theta_a : x[0];
+    const double hi = forward ? x[0] : theta_a;
+    const auto above = [](double v, const WindingBoundary& w) { return v < w.theta; };
+    const auto first = std::upper_bound(bounds_.begin(), bounds_.end(), lo, above);
+    const auto last = std::upper_bound(bounds_.begin(), bounds_.end(), hi, above);
+    const auto n = std::distance(first, last);
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      const WindingBoundary& w = forward ? *(first + k) : *(last - 1 - k);
+      const double tc = t + h * (w.theta - theta_a) / (x[0] - theta_a);
+      phase_.t_end = tc;
+      phase_.theta_end = w.theta;
+      sum_.phases.push_back(phase_);
+      phase_ = CwuPhase{forward ? w.after : w.before, tc, tc, w.theta, w.theta};
+      if (w.jump()) {
+        ++sum_.jumps;
+        const double re_before = plant_.kin().effective_radius(plant_.clamp(w.theta - 1e-9));
+        const double re_after = plant_.kin().effective_radius(plant_.clamp(w.theta));
+        const double re_old = forward ? re_before : re_after;
+        const double re_new = forward ? re_after : re_before;
+        jump_energy_ +=
+            0.5 * settings_.load_mass * x[1] * x[1] * (re_new * re_new - re_old * re_old);
+      }
+    }
+  }
+
+  // Everything at the end of a step (or the start), with the voltage held there.
+  void observe(double t, const State& s, double u, CwuDynamicsSample& out) {
+    const Local l = plant_.local(s[0]);
+    double i = 0.0, a = 0.0, di = 0.0;
+    plant_.accel(s, u, l, i, a, di);
+    const Reference r = ref_.at(t);
+    const double w = s[1];
+    const CwuKinematics& kin = plant_.kin();
+    out.t = t;
+    out.y = ref_.y0() + kin.load_rise(l.s);
+    out.y_ref = r.y;
+    out.y_dot = l.re * w;
+    out.theta = s[0];
+    out.theta_ref = r.theta;
+    out.theta_dot = w;
+    out.theta_dot_ref = r.theta_dot;
+    out.radius = l.s.radius;
+    out.radius_dot = l.s.dradius_dtheta * w;
+    out.effective_radius = l.re;
+    out.l_w = l.s.l_w;
+    out.l_w_dot = l.s.dl_w_dtheta * w;
+    out.gamma = l.s.gamma;
+    out.gamma_dot = l.s.dgamma_dtheta * w;
+    out.c_theta = l.s.c_theta;
+    const double y_ddot = l.re * a + l.dre * w * w;
+    out.force = settings_.load_mass * (settings_.gravity + y_ddot);
+    out.torque = -out.force * l.re;
+    out.gear_torque =
+        std::abs(drive_.drum_inertia * a + out.force * l.re) / drive_.limits.belt_ratio;
+    out.voltage = plant_.applied(u, w);
+    out.current_limited = out.voltage != u;
+    out.current = i;
+    out.phase = l.s.phase;
+    out.energy_residual = plant_.stored(s, l, i) - energy0_ - (s[3] - s[4]) - jump_energy_;
+  }
+
+  void track(const CwuDynamicsSample& smp) {
+    sum_.theta_dot_max = std::max(sum_.theta_dot_max, std::abs(smp.theta_dot));
+    sum_.torque_max = std::max(sum_.torque_max, std::abs(smp.torque));
+    sum_.voltage_max = std::max(sum_.voltage_max, std::abs(smp.voltage));
+    sum_.current_max = std::max(sum_.current_max, std::abs(smp.current));
+    sum_.load_error_max = std::max(sum_.load_error_max, std::abs(smp.y - smp.y_ref));
+    sum_.theta_error_max = std::max(sum_.theta_error_max, std::abs(smp.theta - smp.theta_ref));
+    sum_.energy_residual_max = std::max(sum_.energy_residual_max, std::abs(smp.energy_residual));
+    if (smp.force < 0.0) {
+      ++sum_.slack_steps;
+      pending_ |= bit(CwuDynamicsEvent::kSlackRope);
+    }
+    const auto peak = [&](CwuLimitPeak& p, double value, CwuDynamicsEvent event) {
+      if (value > p.peak) {
+        p.peak = value;
+        p.t_peak = smp.t;
+      }
+      if (p.limit && value > *p.limit) {
+        ++p.steps_over;
+        pending_ |= bit(event);
+      }
+    };
+    peak(sum_.gear_torque, smp.gear_torque, CwuDynamicsEvent::kTorqueLimit);
+    peak(sum_.motor_current, std::abs(smp.current), CwuDynamicsEvent::kCurrentLimit);
+    peak(sum_.motor_speed, std::abs(smp.theta_dot) * drive_.limits.motor_ratio,
+         CwuDynamicsEvent::kSpeedLimit);
+    if (smp.current_limited || (drive_.inductance > 0.0 && drive_.current_max > 0.0 &&
+                                std::abs(smp.current) > drive_.current_max * (1 + 1e-9))) {
+      ++sum_.current_limited;
+      pending_ |= bit(CwuDynamicsEvent::kCurrentSaturation);
+    }
+  }
+
+  const Plant& plant_;
+  ReferenceModel& ref_;
+  const CwuDynamicsSettings& settings_;
+  const CwuControllerSettings& c_;
+  const DriveTrain& drive_;
+  const std::vector<WindingBoundary>& bounds_;
+  CwuDynamicsResult& result_;
+  CwuDynamicsSummary& sum_;
+  bool continuous_;
+  bool started_steps_{false};
+  double held_{0.0};  ///< the controller's voltage over the current period [V]
+  double energy0_{0.0};
+  double jump_energy_{0.0};
+  unsigned pending_{0};  ///< events since the last sample
+  CwuDynamicsSample smp_;
+  CwuPhase phase_;
+};
+
 void validate(const DriveTrain& d, const CwuDynamicsSettings& s) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!positive(s.load_mass)) fail("load mass must be > 0 kg, got " + num(s.load_mass));
@@ -237,6 +483,13 @@ void validate(const DriveTrain& d, const CwuDynamicsSettings& s) {
          num(s.controller.period) + " s");
   }
   if (!positive(s.output_period)) fail("output period must be > 0 s, got " + num(s.output_period));
+  if (s.controller.period > 0.0) {
+    const double ratio = s.output_period / s.controller.period;
+    if (!(ratio >= 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) < 1e-9)) {
+      fail("output period " + num(s.output_period) +
+           " s must be a whole multiple of the control period " + num(s.controller.period) + " s");
+    }
+  }
   if (!std::isfinite(s.duration) || s.duration < 0.0) {
     fail("duration must be >= 0 s, got " + num(s.duration));
   }
@@ -292,233 +545,30 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
   const CwuKinematics kin(geometry, settings.form);
   const Plant plant(kin, drive, settings.load_mass, settings.gravity);
   ReferenceModel ref(plant, trajectory);
-  const CwuControllerSettings& c = settings.controller;
-
-  // Time grid: the step divides the control period; output every n_out steps.
+  CwuLoop loop(plant, ref, settings, result);
   const double t0 = trajectory.start_time();
-  const double span =
+  internal::KernelGrid grid;
+  grid.t0 = t0;
+  grid.duration =
       settings.duration > 0.0 ? settings.duration : trajectory.end_time() - trajectory.start_time();
-  long per_control = 1;
-  double h = settings.step;
-  if (c.period > 0.0) {
-    per_control = std::max(1L, static_cast<long>(std::ceil(c.period / settings.step - 1e-9)));
-    h = c.period / static_cast<double>(per_control);
+  grid.control_period = settings.controller.period;
+  grid.output_period = settings.output_period;
+  grid.integrator.kind = IntegratorKind::kRk4;
+  grid.integrator.step = settings.step;
+  const double samples =
+      grid.duration / std::max(settings.output_period, settings.controller.period);
+  result.samples.reserve(static_cast<std::size_t>(samples + 3));
+  State x = loop.initial_state();
+  const internal::KernelOutcome run = internal::run_closed_loop(loop, x, grid, nullptr);
+  if (run.stop == internal::KernelStop::kBlowUp) {
+    result.status = CwuDynamicsStatus::kOutOfRange;
+    result.summary.out_of_range = 1;
+    result.message =
+        "the state blew up (not finite, or beyond 1e6) in the control period after t = " +
+        num(run.stop_time) + " s";
   }
-  const long n_out = std::max(1L, std::lround(settings.output_period / h));
-  const long n_steps = std::max(1L, std::lround(span / h));
-  result.samples.reserve(static_cast<std::size_t>(n_steps / n_out + 2));
-
-  State x{};
-  {
-    const Local l = plant.local(0.0);
-    if (drive.inductance > 0.0) {
-      x[2] = settings.load_mass * l.re * settings.gravity / drive.at_rest().torque_constant;
-    }
-  }
-  const auto control = [&](double t, const State& s, bool* clipped) {
-    const Reference r = ref.at(t);
-    double u = c.kp * (r.theta - s[0]) + c.kv * (r.theta_dot - s[1]);
-    if (c.feedforward) u += ref.feedforward_voltage(t);
-    if (std::abs(u) > drive.voltage_max) {
-      u = std::copysign(drive.voltage_max, u);
-      if (clipped) *clipped = true;
-    }
-    return u;
-  };
-
-  CwuDynamicsSummary& sum = result.summary;
-  {
-    const DriveLimits& l = drive.limits;
-    sum.gear_torque.limit = l.gear_torque_peak ? l.gear_torque_peak : l.gear_torque_rated;
-    sum.motor_current.limit = l.current_peak;
-    sum.motor_speed.limit = l.motor_speed_max;
-    if (l.gear_input_speed_max &&
-        (!sum.motor_speed.limit || *l.gear_input_speed_max < *sum.motor_speed.limit)) {
-      sum.motor_speed.limit = l.gear_input_speed_max;
-    }
-  }
-  double energy0 = 0.0;
-  double jump_energy = 0.0;
-  unsigned pending = 0;
-
-  // Everything at the end of a step (or the start), with the voltage held there.
-  const auto observe = [&](double t, const State& s, double u, CwuDynamicsSample& out) {
-    const Local l = plant.local(s[0]);
-    double i = 0.0, a = 0.0, di = 0.0;
-    plant.accel(s, u, l, i, a, di);
-    const Reference r = ref.at(t);
-    const double w = s[1];
-    out.t = t;
-    out.y = ref.y0() + kin.load_rise(l.s);
-    out.y_ref = r.y;
-    out.y_dot = l.re * w;
-    out.theta = s[0];
-    out.theta_ref = r.theta;
-    out.theta_dot = w;
-    out.theta_dot_ref = r.theta_dot;
-    out.radius = l.s.radius;
-    out.radius_dot = l.s.dradius_dtheta * w;
-    out.effective_radius = l.re;
-    out.l_w = l.s.l_w;
-    out.l_w_dot = l.s.dl_w_dtheta * w;
-    out.gamma = l.s.gamma;
-    out.gamma_dot = l.s.dgamma_dtheta * w;
-    out.c_theta = l.s.c_theta;
-    const double y_ddot = l.re * a + l.dre * w * w;
-    out.force = settings.load_mass * (settings.gravity + y_ddot);
-    out.torque = -out.force * l.re;
-    out.gear_torque = std::abs(drive.drum_inertia * a + out.force * l.re) / drive.limits.belt_ratio;
-    out.voltage = plant.applied(u, w);
-    out.current_limited = out.voltage != u;
-    out.current = i;
-    out.phase = l.s.phase;
-    out.energy_residual = plant.stored(s, l, i) - energy0 - (s[3] - s[4]) - jump_energy;
-  };
-
-  const auto track = [&](const CwuDynamicsSample& smp) {
-    sum.theta_dot_max = std::max(sum.theta_dot_max, std::abs(smp.theta_dot));
-    sum.torque_max = std::max(sum.torque_max, std::abs(smp.torque));
-    sum.voltage_max = std::max(sum.voltage_max, std::abs(smp.voltage));
-    sum.current_max = std::max(sum.current_max, std::abs(smp.current));
-    sum.load_error_max = std::max(sum.load_error_max, std::abs(smp.y - smp.y_ref));
-    sum.theta_error_max = std::max(sum.theta_error_max, std::abs(smp.theta - smp.theta_ref));
-    sum.energy_residual_max = std::max(sum.energy_residual_max, std::abs(smp.energy_residual));
-    if (smp.force < 0.0) {
-      ++sum.slack_steps;
-      pending |= bit(CwuDynamicsEvent::kSlackRope);
-    }
-    const auto peak = [&](CwuLimitPeak& p, double value, CwuDynamicsEvent event) {
-      if (value > p.peak) {
-        p.peak = value;
-        p.t_peak = smp.t;
-      }
-      if (p.limit && value > *p.limit) {
-        ++p.steps_over;
-        pending |= bit(event);
-      }
-    };
-    peak(sum.gear_torque, smp.gear_torque, CwuDynamicsEvent::kTorqueLimit);
-    peak(sum.motor_current, std::abs(smp.current), CwuDynamicsEvent::kCurrentLimit);
-    peak(sum.motor_speed, std::abs(smp.theta_dot) * drive.limits.motor_ratio,
-         CwuDynamicsEvent::kSpeedLimit);
-    if (smp.current_limited || (drive.inductance > 0.0 && drive.current_max > 0.0 &&
-                                std::abs(smp.current) > drive.current_max * (1 + 1e-9))) {
-      ++sum.current_limited;
-      pending |= bit(CwuDynamicsEvent::kCurrentSaturation);
-    }
-  };
-  const auto count_control = [&](bool clip) {
-    if (clip) {
-      ++sum.saturated_periods;
-      pending |= bit(CwuDynamicsEvent::kVoltageSaturation);
-    }
-  };
-
-  bool clipped = false;
-  double held = control(t0, x, &clipped);
-  {
-    const Local l = plant.local(0.0);
-    double i = 0.0, a = 0.0, di = 0.0;
-    plant.accel(x, held, l, i, a, di);
-    energy0 = plant.stored(x, l, i);
-  }
-  count_control(clipped);
-  CwuDynamicsSample smp;
-  observe(t0, x, held, smp);
-  track(smp);
-  smp.events = pending;
-  pending = 0;
-  result.samples.push_back(smp);
-  sum.radius_initial = smp.radius;
-  CwuPhase phase{smp.phase, t0, t0, 0.0, 0.0};
-  const std::vector<WindingBoundary>& bounds = kin.boundaries();
-
-  const bool continuous = c.period <= 0.0;
-  const auto u_at = [&](double t, const State& s) {
-    if (!continuous) return held;
-    return control(t, s, nullptr);
-  };
-
-  State k1, k2, k3, k4, tmp;
-  for (long n = 0; n < n_steps; ++n) {
-    const double t = t0 + static_cast<double>(n) * h;
-    if (n > 0 && (continuous || n % per_control == 0)) {
-      clipped = false;
-      held = control(t, x, &clipped);
-      count_control(clipped);
-    }
-    const State xa = x;
-    plant.rhs(x, u_at(t, x), k1);
-    for (std::size_t j = 0; j < kStateSize; ++j) tmp[j] = x[j] + 0.5 * h * k1[j];
-    plant.rhs(tmp, u_at(t + 0.5 * h, tmp), k2);
-    for (std::size_t j = 0; j < kStateSize; ++j) tmp[j] = x[j] + 0.5 * h * k2[j];
-    plant.rhs(tmp, u_at(t + 0.5 * h, tmp), k3);
-    for (std::size_t j = 0; j < kStateSize; ++j) tmp[j] = x[j] + h * k3[j];
-    plant.rhs(tmp, u_at(t + h, tmp), k4);
-    for (std::size_t j = 0; j < kStateSize; ++j) {
-      x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-    }
-    ++sum.steps;
-    sum.gear_loss_min = std::min(sum.gear_loss_min, x[5]);
-    const double tb = t + h;
-    if (!std::isfinite(x[0]) || !plant.in_range(x[0])) {
-      result.status = CwuDynamicsStatus::kOutOfRange;
-      sum.out_of_range = 1;
-      result.message = "theta = " + num(x[0]) + " rad at t = " + num(tb) +
-                       " s is outside the winch range [" + num(geometry.theta_min()) + ", " +
-                       num(geometry.theta_max()) + "] rad";
-      pending |= bit(CwuDynamicsEvent::kOutOfRange);
-      if (!result.samples.empty()) result.samples.back().events |= pending;
-      break;
-    }
-    // Boundary crossings: phases and jumps.
-    if (x[0] != xa[0] && !bounds.empty()) {
-      const bool forward = x[0] > xa[0];
-      const double lo = forward ? xa[0] : x[0];
-      const double hi = forward ? x[0] : xa[0];
-      auto first = std::upper_bound(bounds.begin(), bounds.end(), lo,
-                                    [](double v, const WindingBoundary& w) { return v < w.theta; });
-      auto last = std::upper_bound(bounds.begin(), bounds.end(), hi,
-                                   [](double v, const WindingBoundary& w) { return v < w.theta; });
-      std::vector<const WindingBoundary*> crossed;
-      for (auto it = first; it != last; ++it) crossed.push_back(&*it);
-      if (!forward) std::reverse(crossed.begin(), crossed.end());
-      for (const WindingBoundary* w : crossed) {
-        const double tc = t + h * (w->theta - xa[0]) / (x[0] - xa[0]);
-        phase.t_end = tc;
-        phase.theta_end = w->theta;
-        sum.phases.push_back(phase);
-        phase = CwuPhase{forward ? w->after : w->before, tc, tc, w->theta, w->theta};
-        if (w->jump()) {
-          ++sum.jumps;
-          const double re_before = kin.effective_radius(plant.clamp(w->theta - 1e-9));
-          const double re_after = kin.effective_radius(plant.clamp(w->theta));
-          const double re_old = forward ? re_before : re_after;
-          const double re_new = forward ? re_after : re_before;
-          jump_energy +=
-              0.5 * settings.load_mass * x[1] * x[1] * (re_new * re_new - re_old * re_old);
-        }
-      }
-    }
-    observe(tb, x, continuous ? u_at(tb, x) : held, smp);
-    track(smp);
-    if ((n + 1) % n_out == 0 || n + 1 == n_steps) {
-      smp.events = pending;
-      pending = 0;
-      result.samples.push_back(smp);
-    }
-  }
-  const CwuDynamicsSample& last = result.samples.back();
-  phase.t_end = last.t;
-  phase.theta_end = last.theta;
-  sum.phases.push_back(phase);
-  sum.theta_total = last.theta - result.samples.front().theta;
-  sum.radius_final = last.radius;
-  sum.energy_input = x[3];
-  sum.energy_dissipated = x[4];
-  sum.energy_gear_loss = x[5];
-  sum.jump_energy = jump_energy;
-  sum.wall_time_s =
+  loop.finish(x);
+  result.summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }
