@@ -12,13 +12,20 @@
 /// acceleration bias (cable_geometry.hpp), M_A and b the carrier's Newton-Euler terms
 /// (rigid_body.hpp), I, k_t, b_m the drives' lumped coefficients at e. A 3-DOF carrier (point
 /// mass) uses the force rows and the translation only. Allocation-free.
+///
+/// plant_forward_dynamics() solves the mesh factors from the mesh powers they produce, and
+/// plant_inverse_dynamics() gives the winch torques, currents and voltages of a motion
+/// (docs/dynamics.md sec. 12.1).
 #pragma once
 
 #include <array>
+#include <span>
 
 #include "cdpr/dynamics/drive_train.hpp"
 #include "cdpr/dynamics/rigid_body.hpp"
 #include "cdpr/kinematics/cable_geometry.hpp"
+#include "cdpr/model/cable_robot.hpp"
+#include "cdpr/statics/tension_distribution.hpp"
 #include "cdpr/types.hpp"
 
 namespace cdpr {
@@ -60,13 +67,83 @@ struct PlantOutput {
   WinchJacobian jacobian;           ///< J [rad/m, rad/rad]
   CableState cables;                ///< lengths, directions, structure matrix at the pose
   Vec6 cable_wrench{Vec6::Zero()};  ///< -J^T M, the cables' wrench on the carrier about A
+  WinchVector mesh_factor;          ///< e of each mesh
+  WinchVector mesh_power;           ///< P = tau_out q' = -(M - I_d theta'') theta' [W]
+  WinchVector gear_loss_power;      ///< P (1/e - 1): >= 0 for a passive mesh at its own e [W]
+  double electrical_power{0.0};     ///< sum u i [W]
+  /// sum R i^2 + b_m q'^2 + gear losses + (k_e - k_t) i q' (as the seed's forward_dynamics) [W]
+  double dissipated_power{0.0};
+  double external_power{0.0};  ///< external_wrench . twist (gravity is in the stored energy) [W]
+  int mesh_evaluations{1};     ///< plant solves the mesh factors took (1: given or not passive)
 };
 
-/// Forward dynamics at mesh factors e (one per winch).
+/// Forward dynamics at mesh factors e (one per winch), given.
 /// @param[in] voltage motor voltages u [V], already limited by the amplifier
 /// @param[in] external_wrench disturbance wrench about A (gravity is added here)
 void plant_dynamics(const CablePlant& plant, const PlantState& state, const WinchVector& voltage,
                     const Vec6& external_wrench, const WinchVector& mesh_factors, PlantOutput& out);
+
+/// Forward dynamics with each mesh factor consistent with its mesh power, e_k = mesh_factor(P_k),
+/// P_k = tau_out q' of the solution (passive, constant and ideal meshes). A coupled Newton on e
+/// (exact_mesh_solve of dynamics.cpp for n winches), e kept in [eta, 1/eta], the plain pass
+/// e <- mesh_factor(P(e)) (a contraction) where a step does not shrink the residual; stops at
+/// max |mesh_factor(P(e)) - e| < 1e-14. Allocation-free.
+/// @param[in] mesh_start passive meshes start from these factors (e.g. the previous call's
+///   out.mesh_factor); null: from the mesh at rest
+void plant_forward_dynamics(const CablePlant& plant, const PlantState& state,
+                            const WinchVector& voltage, const Vec6& external_wrench,
+                            PlantOutput& out, const WinchVector* mesh_start = nullptr);
+
+/// The plant of a cable robot: its carrier, cables and routing, Theta = diag(1/R) S^+ B (the
+/// angle map of RobotModel for the seed models), reference lengths at reference_pose(), and one
+/// drive train per winch in winch order (constant drums of radius winch_radii()). Throws
+/// InvalidArgument when drives.size() != robot.num_winches(), there are more than kMaxWinches
+/// winches, or the angle map is undefined (rank S < winches, or B not in the span of S).
+[[nodiscard]] CablePlant make_cable_plant(const CableRobot& robot,
+                                          std::span<const DriveTrain> drives);
+
+/// What plant_inverse_dynamics() computes: the drive inputs of a motion.
+struct PlantInverse {
+  /// The cables' wrench the motion needs, w_c = M_A nu' + b - w_ext - w_gravity [N, N m].
+  Vec6 required_wrench{Vec6::Zero()};
+  /// -J^T M: equal to required_wrench on the rows the winches control.
+  Vec6 cable_wrench{Vec6::Zero()};
+  WinchVector torques;      ///< M, rope torque on each drum [N m]
+  CableVector tensions;     ///< cable forces Theta^T M (one cable per winch: the tensions) [N]
+  WinchVector current;      ///< [A]
+  WinchVector voltage;      ///< R i + L di/dt + k_e q' [V]
+  WinchVector mesh_factor;  ///< e = mesh_factor(P), the motion's own
+  WinchVector mesh_power;   ///< P [W]
+  WinchVector winch_angles, winch_rates, winch_accel;  ///< theta, theta', theta''
+  /// 6: every row of the wrench solved; 3: rank J < dof, the force rows only (a pendulum-like
+  /// carrier is fed forward as a point mass at A)
+  int controlled_rows{6};
+  /// true when the tensions lie in [t_min, t_max] (1e-10 relative) and the controlled rows hold
+  bool feasible{false};
+  /// |cable_wrench - required_wrench| on the controlled rows [N, N m mixed]
+  double residual{0.0};
+  /// |cable_wrench - required_wrench| on the moment rows when controlled_rows == 3: the moment
+  /// the cables cannot supply [N m]
+  double moment_residual{0.0};
+};
+
+/// Inverse dynamics: the torques, currents and voltages with which the plant follows (pose,
+/// twist, acceleration). The mesh power is fixed by the motion, so e is explicit. How the torques
+/// are found (docs/dynamics.md sec. 12.1):
+/// - dof 6, rank J = 6, one cable per winch (n == m): tensions by distribute_tensions(method,
+///   t_min, t_max), then M = Theta^-T t;
+/// - dof 3, n == 3 (the seed models): M = -J^-T w_c on the force rows (the seed's
+///   inverse_dynamics in exact mode);
+/// - rank J < dof (under-constrained rigid body): the force rows only, by the tension
+///   distribution (dof 3) when n == m, else the least-squares M; the moment the cables cannot
+///   supply is reported in moment_residual;
+/// - otherwise (several cables per winch, dof 6): the least-squares M of -J^T M = w_c.
+/// @param[in] current_rate di/dt for L di/dt; null: excluded
+[[nodiscard]] PlantInverse plant_inverse_dynamics(const CablePlant& plant, const Pose& pose,
+                                                  const Vec6& twist, const Vec6& acceleration,
+                                                  const Vec6& external_wrench, double t_min,
+                                                  double t_max, TensionMethod method,
+                                                  const WinchVector* current_rate = nullptr);
 
 /// Energy stored in the plant: the carrier's kinetic and potential energy, the drives' kinetic
 /// energy 1/2 (I_m + I_d) theta'^2 and the inductances' 1/2 L i^2 [J].
