@@ -2,6 +2,7 @@
 // 3-DOF forward and inverse dynamics with the scenarios' own gears, Theta of RobotModel, an
 // 8-cable ledger with passive gears, and inverse-then-forward giving back the motion.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -154,6 +155,62 @@ TEST(CablePlantMesh, ReproducesTheSeedWithTheScenariosGears) {
       "seed comparison: %d states, worst |de| %.2e, worst acc %.2e, evaluations <= %d "
       "(warm %d)\n",
       checked, worst_e, worst_acc, max_evaluations, max_warm);
+}
+
+// Meshes inside the passive blend (|P| < 20 P_0, a steep band too) from bad starts: the solve
+// stops on its own test (|mesh_factor(P) - e| < 1e-14) at the one root, whatever the start.
+TEST(CablePlantMesh, ConvergesInsideTheBlendFromAnyStart) {
+  int in_band = 0, max_evaluations = 0, states = 0;
+  double worst = 0.0;
+  for (const double band : {1.0, 0.05}) {
+    CablePlant plant = rigid_plant(GearEfficiencyModel::kPassive, 0.0);
+    const int n = plant.num_winches();
+    for (int j = 0; j < n; ++j) plant.drives[static_cast<std::size_t>(j)].mesh_power_band = band;
+    for (int k = 0; k < 40; ++k) {
+      const double speed = 0.002 * (1 + k);
+      PlantState s;
+      s.pose = integrate(
+          Pose{},
+          (Vec6() << 0.1 * std::sin(k), 0.05, -0.05 * std::cos(k), 0.1, 0.0, -0.1).finished(), 1.0);
+      s.twist =
+          speed * (Vec6() << std::sin(k), std::cos(2 * k), 0.5, std::sin(3 * k), 0.7, -std::cos(k))
+                      .finished();
+      s.current = WinchVector::Zero(n);
+      // near holding: the inverse at zero acceleration, then a few volts off
+      const PlantInverse hold =
+          plant_inverse_dynamics(plant, s.pose, s.twist, Vec6::Zero(), Vec6::Zero(), 10.0, 3000.0,
+                                 TensionMethod::kClosedForm);
+      WinchVector u = hold.voltage;
+      for (int j = 0; j < n; ++j) u(j) += 0.3 * std::sin(0.7 * k + 1.3 * j);
+      PlantOutput cold;
+      plant_forward_dynamics(plant, s, u, Vec6::Zero(), cold);
+      for (int j = 0; j < n; ++j) in_band += std::abs(cold.mesh_power(j)) < 20.0 * band ? 1 : 0;
+      WinchVector low(n), high(n), mixed(n);
+      for (int j = 0; j < n; ++j) {
+        low(j) = 0.7;
+        high(j) = 1.0 / 0.7;
+        mixed(j) = j % 2 == 0 ? 0.7 : 1.0 / 0.7;
+      }
+      const std::array<const WinchVector*, 4> starts{nullptr, &low, &high, &mixed};
+      for (const WinchVector* start : starts) {
+        PlantOutput out;
+        plant_forward_dynamics(plant, s, u, Vec6::Zero(), out, start);
+        max_evaluations = std::max(max_evaluations, out.mesh_evaluations);
+        for (int j = 0; j < n; ++j) {
+          const double e = plant.drives[static_cast<std::size_t>(j)].mesh_factor(out.mesh_power(j));
+          EXPECT_LT(std::abs(e - out.mesh_factor(j)), 1e-14) << "band " << band << " state " << k;
+        }
+        const double d = (out.mesh_factor - cold.mesh_factor).cwiseAbs().maxCoeff();
+        worst = std::max(worst, d);
+        EXPECT_LT(d, 1e-12) << "band " << band << " state " << k;
+        ++states;
+      }
+    }
+  }
+  EXPECT_GT(in_band, 100);
+  EXPECT_LT(max_evaluations, 60);
+  std::printf("blend: %d solves, %d meshes in the band, starts agree to %.2e, evaluations <= %d\n",
+              states, in_band, worst, max_evaluations);
 }
 
 // 8 cables, passive gears, RK4 at 0.2 ms: E(t) - E(0) = int (u.i + w.nu - dissipated) dt.
@@ -361,40 +418,60 @@ TEST(CablePlantInverse, ForwardGivesTheMotionBackOnEightCables) {
                    robot.max_tension(), "ipanema1");
 }
 
-// A rigid body hanging from three cables that meet at A: the winches control the translation
-// only. The inverse solves the force rows and reports the moment the cables cannot give.
-TEST(CablePlantInverse, UnderConstrainedCarrierIsFedForwardAsAPointMass) {
+// A rigid body hanging from ropes that meet at A: the winches control the translation only.
+// The inverse solves the force rows and reports the moment the cables cannot give. Three cables
+// on three winches (tension distribution) and four on three, one rope over two of them (the
+// least-squares torques).
+void check_hanging(const CableSet& cables, const WinchCableMatrix& angle_map, const Pose& pose,
+                   const char* label) {
   CablePlant p;
   p.dof = 6;
   p.body.mass = 12.0;
   p.body.inertia = Vec3(0.5, 0.7, 0.9).asDiagonal();  // c = 0: translation and rotation decouple
-  p.cables = test::point_mass_three();
-  p.angle_map = WinchCableMatrix::Zero(3, 3);
-  for (int j = 0; j < 3; ++j) p.angle_map(j, j) = 1.0 / 0.04;
-  Pose pose;
-  pose.position = Vec3(1.4, 0.8, 0.5);
-  pose.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3(0.2, 1.0, -0.4).normalized()));
+  p.cables = cables;
+  p.angle_map = angle_map;
   p.reference_lengths = cable_lengths(p.cables, pose);
-  for (int j = 0; j < 3; ++j)
+  for (int j = 0; j < p.num_winches(); ++j)
     p.drives[static_cast<std::size_t>(j)] = test_drive(GearEfficiencyModel::kPassive, 0.0);
   const Vec6 twist = (Vec6() << 0.2, -0.1, 0.05, 0.3, -0.2, 0.4).finished();
   const Vec6 acc = (Vec6() << 0.3, 0.2, -0.4, 1.0, 0.5, -0.8).finished();
   const PlantInverse inv = plant_inverse_dynamics(p, pose, twist, acc, Vec6::Zero(), 0.0, 1e4,
                                                   TensionMethod::kClosedForm);
-  EXPECT_EQ(inv.controlled_rows, 3);
-  EXPECT_TRUE(inv.feasible);
-  EXPECT_LT(inv.residual, 1e-9 * inv.required_wrench.norm());
+  EXPECT_EQ(inv.controlled_rows, 3) << label;
+  EXPECT_TRUE(inv.feasible) << label;
+  EXPECT_LT(inv.residual, 1e-9 * inv.required_wrench.norm()) << label;
   const Mat3 I_W = pose.rotation() * p.body.inertia * pose.rotation().transpose();
   const Vec3 omega = twist.tail<3>();
   const Vec3 moment = I_W * acc.tail<3>() + omega.cross(I_W * omega);
-  EXPECT_NEAR(inv.moment_residual, moment.norm(), 1e-12 * moment.norm());
+  EXPECT_NEAR(inv.moment_residual, moment.norm(), 1e-12 * moment.norm()) << label;
   PlantState s;
   s.pose = pose;
   s.twist = twist;
   s.current = inv.current;
   PlantOutput out;
   plant_forward_dynamics(p, s, inv.voltage, Vec6::Zero(), out);
-  EXPECT_LT((out.acceleration.head<3>() - acc.head<3>()).norm(), 1e-9 * (1.0 + acc.norm()));
+  const double err = (out.acceleration.head<3>() - acc.head<3>()).norm() / (1.0 + acc.norm());
+  EXPECT_LT(err, 1e-9) << label;
+  EXPECT_LT((out.torques - inv.torques).norm(), 1e-9 * inv.torques.norm()) << label;
+  std::printf("%s: inverse-forward on the force rows %.2e, moment residual %.4f N m\n", label, err,
+              inv.moment_residual);
+}
+
+TEST(CablePlantInverse, UnderConstrainedCarrierIsFedForwardAsAPointMass) {
+  Pose pose;
+  pose.position = Vec3(1.4, 0.8, 0.5);
+  pose.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3(0.2, 1.0, -0.4).normalized()));
+  WinchCableMatrix three = WinchCableMatrix::Zero(3, 3);
+  for (int j = 0; j < 3; ++j) three(j, j) = 1.0 / 0.04;
+  check_hanging(test::point_mass_three(), three, pose, "three cables");
+
+  CableSet four = test::suspended_four();
+  four.attachments.setZero();
+  WinchCableMatrix shared = WinchCableMatrix::Zero(3, 4);
+  shared(0, 0) = shared(0, 1) = 1.0 / 0.04;  // one rope over cables 0 and 1
+  shared(1, 2) = shared(2, 3) = 1.0 / 0.04;
+  pose.position = Vec3(0.05, 0.02, 0.4);
+  check_hanging(four, shared, pose, "four cables, three winches");
 }
 
 }  // namespace

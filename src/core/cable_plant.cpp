@@ -131,6 +131,24 @@ void finish(const CablePlant& plant, const Frame& f, const WinchVector& voltage,
   out.external_power = external_wrench.dot(f.twist);
 }
 
+// The least-squares M of minimum norm for the first `rows` rows of A M = b: M = A^T (A A^T)^+ b,
+// the pseudo-inverse of the small Gram matrix by its eigenvalues (fixed size: no heap, unlike
+// a decomposition of the 6 x n matrix). Unused rows get an identity block and a zero right side.
+WinchVector min_norm_solve(const TwistWinchMatrix& A, const Vec6& b, int rows) {
+  TwistWinchMatrix a = A;
+  Vec6 rhs = b;
+  a.bottomRows(6 - rows).setZero();
+  rhs.tail(6 - rows).setZero();
+  Mat6 gram = a * a.transpose();
+  for (int k = rows; k < 6; ++k) gram(k, k) = 1.0;
+  const Eigen::SelfAdjointEigenSolver<Mat6> eig(gram);
+  const Vec6& lambda = eig.eigenvalues();
+  const double floor = 1e-12 * lambda.cwiseAbs().maxCoeff();
+  Vec6 y = eig.eigenvectors().transpose() * rhs;
+  for (int k = 0; k < 6; ++k) y(k) = lambda(k) > floor ? y(k) / lambda(k) : 0.0;
+  return a.transpose() * (eig.eigenvectors() * y);
+}
+
 bool is_passive(const DriveTrain& d) { return d.gear_model == GearEfficiencyModel::kPassive; }
 
 }  // namespace
@@ -319,11 +337,7 @@ PlantInverse plant_inverse_dynamics(const CablePlant& plant, const Pose& pose, c
     const WinchMatrix theta_square = theta_t;
     r.torques = theta_square.partialPivLu().solve(dist.tensions);
   } else {
-    const TwistWinchMatrix Jt = -J.transpose();
-    using RowsWinchMatrix =
-        Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMaxWinches>;
-    const RowsWinchMatrix A = Jt.topRows(rows);
-    r.torques = A.completeOrthogonalDecomposition().solve(r.required_wrench.head(rows));
+    r.torques = min_norm_solve(-J.transpose(), r.required_wrench, rows);
   }
   r.tensions = theta_t * r.torques;
   r.cable_wrench = -J.transpose() * r.torques;
