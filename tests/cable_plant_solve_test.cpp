@@ -387,6 +387,7 @@ void check_round_trip(const CablePlant& plant, const Pose& centre, double t_min,
       const PlantInverse inv =
           plant_inverse_dynamics(plant, pose, twist, acc, w, t_min, t_max, method);
       EXPECT_EQ(inv.controlled_rows, 6) << label;
+      EXPECT_TRUE(inv.bounds_checked) << label;
       feasible += inv.feasible;
       EXPECT_LT(inv.residual, 1e-9 * (1.0 + inv.required_wrench.norm())) << label;
       PlantState s;
@@ -423,7 +424,7 @@ TEST(CablePlantInverse, ForwardGivesTheMotionBackOnEightCables) {
 // on three winches (tension distribution) and four on three, one rope over two of them (the
 // least-squares torques).
 void check_hanging(const CableSet& cables, const WinchCableMatrix& angle_map, const Pose& pose,
-                   const char* label) {
+                   bool own_winches, const char* label) {
   CablePlant p;
   p.dof = 6;
   p.body.mass = 12.0;
@@ -438,6 +439,7 @@ void check_hanging(const CableSet& cables, const WinchCableMatrix& angle_map, co
   const PlantInverse inv = plant_inverse_dynamics(p, pose, twist, acc, Vec6::Zero(), 0.0, 1e4,
                                                   TensionMethod::kClosedForm);
   EXPECT_EQ(inv.controlled_rows, 3) << label;
+  EXPECT_EQ(inv.bounds_checked, own_winches) << label;
   EXPECT_TRUE(inv.feasible) << label;
   EXPECT_LT(inv.residual, 1e-9 * inv.required_wrench.norm()) << label;
   const Mat3 I_W = pose.rotation() * p.body.inertia * pose.rotation().transpose();
@@ -463,7 +465,7 @@ TEST(CablePlantInverse, UnderConstrainedCarrierIsFedForwardAsAPointMass) {
   pose.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3(0.2, 1.0, -0.4).normalized()));
   WinchCableMatrix three = WinchCableMatrix::Zero(3, 3);
   for (int j = 0; j < 3; ++j) three(j, j) = 1.0 / 0.04;
-  check_hanging(test::point_mass_three(), three, pose, "three cables");
+  check_hanging(test::point_mass_three(), three, pose, true, "three cables");
 
   CableSet four = test::suspended_four();
   four.attachments.setZero();
@@ -471,7 +473,7 @@ TEST(CablePlantInverse, UnderConstrainedCarrierIsFedForwardAsAPointMass) {
   shared(0, 0) = shared(0, 1) = 1.0 / 0.04;  // one rope over cables 0 and 1
   shared(1, 2) = shared(2, 3) = 1.0 / 0.04;
   pose.position = Vec3(0.05, 0.02, 0.4);
-  check_hanging(four, shared, pose, "four cables, three winches");
+  check_hanging(four, shared, pose, false, "four cables, three winches");
 }
 
 }  // namespace

@@ -326,11 +326,18 @@ PlantInverse plant_inverse_dynamics(const CablePlant& plant, const Pose& pose, c
 
   // the torques: from bounded tensions where each cable has its winch, else least squares
   bool bounded = true;
-  const auto theta_t = plant.angle_map.transpose();  // tensions t = Theta^T M
+  const auto theta_t = plant.angle_map.transpose();  // cable forces t = Theta^T M
+  // each cable on a winch of its own (Theta a scaled permutation): the bounds are on t
+  bool own_winch = n == m;
+  for (int k = 0; k < n && own_winch; ++k) {
+    own_winch = (plant.angle_map.row(k).array() != 0.0).count() == 1 &&
+                (plant.angle_map.col(k).array() != 0.0).count() == 1;
+  }
+  r.bounds_checked = own_winch;
   if (dof == 3 && n == 3) {
     const Mat3 Jt = J.leftCols<3>().transpose();
     r.torques = -Jt.partialPivLu().solve(r.required_wrench.head<3>());
-  } else if (n == m) {
+  } else if (own_winch) {
     const TensionDistribution dist =
         distribute_tensions(cables.structure, -r.required_wrench, t_min, t_max, method, rows);
     bounded = dist.feasible;
@@ -366,8 +373,8 @@ PlantInverse plant_inverse_dynamics(const CablePlant& plant, const Pose& pose, c
     finite = finite && std::isfinite(r.voltage(k)) && std::isfinite(r.torques(k));
   }
   const double tol = 1e-10 * std::max({1.0, std::abs(t_min), std::abs(t_max)});
-  const bool in_bounds = r.tensions.size() == 0 || (r.tensions.minCoeff() >= t_min - tol &&
-                                                    r.tensions.maxCoeff() <= t_max + tol);
+  const bool in_bounds =
+      !own_winch || (r.tensions.minCoeff() >= t_min - tol && r.tensions.maxCoeff() <= t_max + tol);
   r.feasible = finite && bounded && in_bounds &&
                r.residual <= 1e-9 * std::max(1.0, r.required_wrench.head(rows).norm());
   return r;

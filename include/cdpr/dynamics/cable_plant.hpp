@@ -118,7 +118,11 @@ struct PlantInverse {
   /// 6: every row of the wrench solved; 3: rank J < dof, the force rows only (a pendulum-like
   /// carrier is fed forward as a point mass at A)
   int controlled_rows{6};
-  /// true when the tensions lie in [t_min, t_max] (1e-10 relative) and the controlled rows hold
+  /// true when every cable has a winch of its own (Theta a scaled permutation): only then are
+  /// the bounds checked; the run and loop tensions of other routings need the rig's data
+  bool bounds_checked{false};
+  /// finite, the controlled rows held, and (bounds_checked) the tensions in [t_min, t_max]
+  /// (1e-10 relative)
   bool feasible{false};
   /// |cable_wrench - required_wrench| on the controlled rows [N, N m mixed]
   double residual{0.0};
@@ -130,14 +134,14 @@ struct PlantInverse {
 /// Inverse dynamics: the torques, currents and voltages with which the plant follows (pose,
 /// twist, acceleration). The mesh power is fixed by the motion, so e is explicit. How the torques
 /// are found (docs/dynamics.md sec. 12.1):
-/// - dof 6, rank J = 6, one cable per winch (n == m): tensions by distribute_tensions(method,
-///   t_min, t_max), then M = Theta^-T t;
+/// - one cable per winch (bounds_checked), dof 6 and rank J = 6: tensions by
+///   distribute_tensions(method, t_min, t_max), then M = Theta^-T t;
 /// - dof 3, n == 3 (the seed models): M = -J^-T w_c on the force rows (the seed's
 ///   inverse_dynamics in exact mode);
 /// - rank J < dof (under-constrained rigid body): the force rows only, by the tension
-///   distribution (dof 3) when n == m, else the least-squares M; the moment the cables cannot
-///   supply is reported in moment_residual;
-/// - otherwise (several cables per winch, dof 6): the least-squares M of -J^T M = w_c.
+///   distribution (dof 3) with one cable per winch, else the least-squares M; the moment the
+///   cables cannot supply is reported in moment_residual;
+/// - otherwise (shared or doubled ropes, dof 6): the minimum-norm M of -J^T M = w_c.
 /// @param[in] current_rate di/dt for L di/dt; null: excluded
 [[nodiscard]] PlantInverse plant_inverse_dynamics(const CablePlant& plant, const Pose& pose,
                                                   const Vec6& twist, const Vec6& acceleration,
