@@ -72,7 +72,7 @@ cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_models.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinModels
   FILES models/rscpr.yaml models/rfcpr.yaml models/cpr-a.yaml models/cpr-b.yaml
         models/cpr-c.yaml models/cpr-d.yaml models/cpr-a-two-cylinder.yaml
-        models/ipanema1.yaml models/cogiro.yaml)
+        models/ipanema1.yaml models/cogiro.yaml models/greenhouse.yaml)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_data.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinData
   FILES data/motors.yaml data/actuator-catalogue.yaml)

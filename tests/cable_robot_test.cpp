@@ -4,6 +4,7 @@
 #include "cdpr/model/cable_robot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <regex>
 #include <string>
 #include <vector>
@@ -447,6 +448,80 @@ TEST(CableRobot, WinchCountTheModelCannotUse) {
   expect_error(five, "segments", line_of(five, "segments:"), "needs at least 6 cables");
   expect_error(five, "winches", line_of(five, "winches:"),
                "a 6-DOF rigid body needs at least 6 winches to control its pose, got 5");
+}
+
+// A hanging carrier (issue 11, the greenhouse case): an RSCPR-type robot whose rigid carrier has
+// every rope at A and its centre of mass below and beside A.
+constexpr const char* kHanging = R"(schema_version: 1
+name: hanging
+frame: {d: 2.6, s: 2.0, v: 1.5}
+carrier:
+  mass: 20.0
+  center_of_mass: [0.06, 0.0, -0.25]
+  inertia: {xx: 0.25, yy: 0.37, zz: 0.42}
+  attachments:
+    k: [0.0, 0.0, 0.0]
+    h: [0.0, 0.0, 0.0]
+    m: [0.0, 0.0, 0.0]
+    n: [0.0, 0.0, 0.0]
+segments: {k: {anchor: k}, h: {anchor: h}, m: {anchor: m}, n: {anchor: n}}
+runs: {r1: [n, k], r2: [h], r3: [m]}
+winches:
+  - {name: M1, drive: single, radius: 0.1, runs: {r1: +1}}
+  - {name: M2, drive: single, radius: 0.1, runs: {r2: +1}}
+  - {name: M3, drive: single, radius: 0.1, runs: {r3: +1}}
+reference_position: [1.6, 1.3, -0.5]
+)";
+
+TEST(CableRobot, HangingCarrierIsAccepted) {
+  // every cable at one point: 3 DOF held by the cables (rank 3), the tilt left to gravity
+  const CableRobot robot = io::parse_cable_robot(kHanging, "robot.yaml");
+  EXPECT_TRUE(robot.is_rigid_body());
+  EXPECT_EQ(robot.dof(), 6);
+  EXPECT_EQ(robot.num_cables(), 4);
+  EXPECT_EQ(robot.num_winches(), 3);
+  EXPECT_EQ(robot.cables().attachments, CablePoints::Zero(3, 4));
+  // the common point need not be A
+  EXPECT_NO_THROW((void)io::parse_cable_robot(
+      replace(replace(replace(replace(kHanging, "k: [0.0, 0.0, 0.0]", "k: [0.0, 0.0, 0.05]"),
+                              "h: [0.0, 0.0, 0.0]", "h: [0.0, 0.0, 0.05]"),
+                      "m: [0.0, 0.0, 0.0]", "m: [0.0, 0.0, 0.05]"),
+              "n: [0.0, 0.0, 0.0]", "n: [0.0, 0.0, 0.05]"),
+      "robot.yaml"));
+  // the built-in greenhouse carrier: cpr-a's routing, a 20 kg body hanging from A
+  const CableRobot greenhouse = io::load_cable_robot("greenhouse");
+  EXPECT_EQ(greenhouse.num_cables(), 4);
+  EXPECT_EQ(greenhouse.num_runs(), 4);
+  EXPECT_EQ(greenhouse.num_winches(), 3);
+  EXPECT_EQ(greenhouse.cables().attachments, CablePoints::Zero(3, 4));
+  EXPECT_EQ(greenhouse.run_cables(), io::load_cable_robot("cpr-a").run_cables());
+  EXPECT_EQ(greenhouse.cables().anchors, io::load_cable_robot("cpr-a").cables().anchors);
+  // its reference orientation is the rest pose: the centre of mass straight below A
+  const Vec3 c_W = greenhouse.reference_pose().rotation() * greenhouse.center_of_mass();
+  EXPECT_LT(std::hypot(c_W.x(), c_W.y()), 1e-10);
+  EXPECT_LT(c_W.z(), 0.0);
+}
+
+TEST(CableRobot, HangingCarrierWithItsCentreOfMassOnThePointIsRefused) {
+  // nothing exerts a moment about the point: the orientation is undetermined
+  const std::string text =
+      replace(kHanging, "center_of_mass: [0.06, 0.0, -0.25]", "center_of_mass: [0.0, 0.0, 0.0]");
+  expect_error(text, "carrier.center_of_mass", line_of(text, "center_of_mass"),
+               "the centre of mass lies on it: neither the cables nor gravity exert a moment "
+               "about it, so the carrier's orientation is undetermined");
+  expect_error(text, "carrier.center_of_mass", line_of(text, "center_of_mass"),
+               "make the carrier a point mass");
+  // no key: the default centre (A) is refused at the carrier
+  const std::string absent = replace(kHanging, "  center_of_mass: [0.06, 0.0, -0.25]\n", "");
+  expect_error(absent, "carrier.center_of_mass", line_of(absent, "carrier:"),
+               "orientation is undetermined");
+}
+
+TEST(CableRobot, PartlyCoincidentAttachmentsAreStillRefused) {
+  // three ropes at A, one elsewhere: not a hanging carrier, the coincidence check applies
+  const std::string text = replace(kHanging, "n: [0.0, 0.0, 0.0]", "n: [0.05, 0.0, 0.0]");
+  expect_error(text, "carrier.attachments.h", line_of(text, "h: [0.0"),
+               "coincides with the attachment point of segment 'k'");
 }
 
 TEST(CableRobot, TooManyWinches) {

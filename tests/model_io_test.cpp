@@ -86,7 +86,7 @@ TEST(ModelIo, ValidFixtureLoads) {
 TEST(ModelIo, EveryBuiltinLoadsAndRoundTripsThroughYamlAndJson) {
   ASSERT_EQ(io::builtin_model_names(),
             (std::vector<std::string>{"rscpr", "rfcpr", "cpr-a", "cpr-b", "cpr-c", "cpr-d",
-                                      "cpr-a-two-cylinder", "ipanema1", "cogiro"}));
+                                      "cpr-a-two-cylinder", "ipanema1", "cogiro", "greenhouse"}));
   // the 3-DOF core's models (the rigid bodies round-trip in cable_robot_test.cpp)
   const auto names = test::point_mass_builtin_names();
   ASSERT_EQ(names, (std::vector<std::string>{"rscpr", "rfcpr", "cpr-a", "cpr-b", "cpr-c", "cpr-d",

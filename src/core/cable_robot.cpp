@@ -27,8 +27,13 @@ CableRobot::CableRobot(ModelSpec spec) : spec_(std::move(spec)) {
   internal::validate_rigid_body(issues, spec_);
   if (!issues.empty()) throw ModelError(issues.take());
   if (spec_.inertia) inertia_ = *spec_.inertia;
-  const int dofs = dof();
-  const char* body = spec_.is_rigid_body() ? "a 6-DOF rigid body" : "a 3-DOF point mass";
+  // a hanging carrier (all cables at one point) has 3 DOF held by the cables; gravity sets its
+  // tilt and its yaw is neutral
+  const bool hanging = internal::hanging_point(spec_).has_value();
+  const int dofs = hanging ? 3 : dof();
+  const char* body = hanging                 ? "a rigid body hanging from one point (3 DOF held)"
+                     : spec_.is_rigid_body() ? "a 6-DOF rigid body"
+                                             : "a 3-DOF point mass";
 
   // cables: segments with the same anchor and attachment point are one geometric line
   const auto& segments = spec_.segments;

@@ -233,34 +233,21 @@ Mat3 rotation_from_rpy(const Vec3& rpy) {
 
 double attachment_tolerance(const Box& box) { return 1e-6 * std::max({box.d, box.s, box.v, 1.0}); }
 
-void validate_rigid_body(IssueList& issues, const ModelSpec& spec) {
-  if (!spec.inertia) return;
-  const Mat3& I = *spec.inertia;
-  if (!I.allFinite()) {
-    issues.add("carrier.inertia", "must have finite entries");
-  } else {
-    // principal moments: the eigenvalues of the symmetric tensor, ascending
-    const Eigen::SelfAdjointEigenSolver<Mat3> eigen(I, Eigen::EigenvaluesOnly);
-    const Vec3 m = eigen.eigenvalues();
-    const std::string moments = "principal moments " + fmt_number(m(0)) + ", " + fmt_number(m(1)) +
-                                ", " + fmt_number(m(2)) + " kg m^2";
-    const double scale = std::max(std::abs(m(2)), std::abs(m(0)));
-    if (!(m(0) > 1e-12 * scale) || !(m(0) > 0.0)) {
-      issues.add("carrier.inertia", "is not positive definite (" + moments +
-                                        "): every principal moment of inertia of a body is > 0");
-    } else if (m(2) > (m(0) + m(1)) * (1.0 + 1e-9)) {
-      // about the principal axes I1 + I2 - I3 = 2 * integral of z^2 dm >= 0, for every axis
-      issues.add("carrier.inertia",
-                 "is physically impossible: the " + moments +
-                     " violate the triangle inequality I_max <= I_1 + I_2 (" + fmt_number(m(2)) +
-                     " > " + fmt_number(m(0) + m(1)) +
-                     "), which every mass distribution satisfies (check units and the products "
-                     "xy, xz, yz)");
-    }
-  }
-
-  // one attachment point per cable: segments on the same anchor and point are one cable
+std::optional<Vec3> hanging_point(const ModelSpec& spec) {
+  if (!spec.is_rigid_body() || spec.segments.empty()) return std::nullopt;
+  const Vec3& first = spec.segments.front().p_AC;
   const double tol = attachment_tolerance(spec.box);
+  for (const auto& segment : spec.segments) {
+    if (!finite(segment.p_AC) || (segment.p_AC - first).norm() > tol) return std::nullopt;
+  }
+  return first;
+}
+
+namespace {
+
+// One attachment point per cable (segments on the same anchor and point are one cable), and
+// the points not all on one line.
+void validate_attachment_spread(IssueList& issues, const ModelSpec& spec, double tol) {
   std::vector<Vec3> points;
   for (std::size_t j = 0; j < spec.segments.size(); ++j) {
     const auto& sj = spec.segments[j];
@@ -310,6 +297,52 @@ void validate_rigid_body(IssueList& issues, const ModelSpec& spec) {
                      ")): no cable has a moment about that line, so the rotation of the rigid "
                      "body about it is uncontrolled; spread the points over a plane or a volume");
     }
+  }
+}
+
+}  // namespace
+
+void validate_rigid_body(IssueList& issues, const ModelSpec& spec) {
+  if (!spec.inertia) return;
+  const Mat3& I = *spec.inertia;
+  if (!I.allFinite()) {
+    issues.add("carrier.inertia", "must have finite entries");
+  } else {
+    // principal moments: the eigenvalues of the symmetric tensor, ascending
+    const Eigen::SelfAdjointEigenSolver<Mat3> eigen(I, Eigen::EigenvaluesOnly);
+    const Vec3 m = eigen.eigenvalues();
+    const std::string moments = "principal moments " + fmt_number(m(0)) + ", " + fmt_number(m(1)) +
+                                ", " + fmt_number(m(2)) + " kg m^2";
+    const double scale = std::max(std::abs(m(2)), std::abs(m(0)));
+    if (!(m(0) > 1e-12 * scale) || !(m(0) > 0.0)) {
+      issues.add("carrier.inertia", "is not positive definite (" + moments +
+                                        "): every principal moment of inertia of a body is > 0");
+    } else if (m(2) > (m(0) + m(1)) * (1.0 + 1e-9)) {
+      // about the principal axes I1 + I2 - I3 = 2 * integral of z^2 dm >= 0, for every axis
+      issues.add("carrier.inertia",
+                 "is physically impossible: the " + moments +
+                     " violate the triangle inequality I_max <= I_1 + I_2 (" + fmt_number(m(2)) +
+                     " > " + fmt_number(m(0) + m(1)) +
+                     "), which every mass distribution satisfies (check units and the products "
+                     "xy, xz, yz)");
+    }
+  }
+
+  const double tol = attachment_tolerance(spec.box);
+  if (const auto point = hanging_point(spec)) {
+    // every cable meets at one point: gravity alone sets the tilt, and only through the lever
+    // of the centre of mass about that point
+    if (finite(spec.center_of_mass) && (spec.center_of_mass - *point).norm() <= tol) {
+      issues.add("carrier.center_of_mass",
+                 "every cable attaches at one point (" + fmt_number(point->x()) + ", " +
+                     fmt_number(point->y()) + ", " + fmt_number(point->z()) +
+                     ") m and the centre of mass lies on it: neither the cables nor gravity "
+                     "exert a moment about it, so the carrier's orientation is undetermined; "
+                     "move the centre of mass off the hanging point, or make the carrier a "
+                     "point mass (remove carrier.inertia and carrier.center_of_mass)");
+    }
+  } else {
+    validate_attachment_spread(issues, spec, tol);
   }
 
   // every attachment point inside the box at the reference pose (A is checked with the

@@ -3,6 +3,7 @@
 // Internal to cdpr_core.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,15 @@ void validate_structure(IssueList& issues, const ModelSpec& spec);
 /// symmetric by construction, positive definite, principal moments satisfying the triangle
 /// inequality), distinct and not all collinear attachment points, and every attachment point
 /// inside the box at the reference pose. Uses spec.anchors as given (resolved beforehand).
+/// A hanging carrier (hanging_point()) is exempt from the distinct and collinear checks; its
+/// centre of mass must lie off the hanging point.
 void validate_rigid_body(IssueList& issues, const ModelSpec& spec);
+
+/// The point (carrier frame, relative to A) where every cable of a rigid body attaches, if they
+/// all meet at one point within attachment_tolerance(): a hanging carrier, a spherical pendulum
+/// about that point whose tilt gravity sets and whose yaw about the vertical is neutral. Its
+/// cables hold 3 DOF (the translation). nullopt for a point mass or spread attachments.
+[[nodiscard]] std::optional<Vec3> hanging_point(const ModelSpec& spec);
 
 /// R = Rz(rz) Ry(ry) Rx(rx): roll-pitch-yaw about the fixed world axes (pose.hpp) [rad].
 [[nodiscard]] Mat3 rotation_from_rpy(const Vec3& rpy);
