@@ -153,8 +153,8 @@ int run_validate(const std::string& file) {
                robot.num_winches());
   } else {
     fmt::print(
-        "{}: valid model '{}' ({}-DOF {}, {} cables, {} rope runs, {} winches; ik takes it, the "
-        "3-DOF dynamics of fk and simulate do not yet)\n",
+        "{}: valid model '{}' ({}-DOF {}, {} cables, {} rope runs, {} winches; ik and fk take "
+        "it, the 3-DOF dynamics of simulate do not yet)\n",
         io::escape_text(file), robot.name(), robot.dof(),
         robot.is_rigid_body() ? "rigid body" : "point mass", robot.num_cables(), robot.num_runs(),
         robot.num_winches());
@@ -184,7 +184,14 @@ int run_ik(const ModelOptions& options, const IkArguments& args) {
   }
   const io::AnyModel any = io::load_any_model(options.model);
   if (!any.point_mass) {
-    if (!position.empty()) {
+    const bool hanging = hanging_point(any.robot).has_value();
+    if (!position.empty() && (!hanging || !args.pose.empty())) {
+      if (hanging) {
+        fmt::print(stderr,
+                   "cdprsim ik: give either --position or --pose for the hanging carrier '{}'\n",
+                   any.robot.name());
+        return kExitUsage;
+      }
       fmt::print(stderr,
                  "cdprsim ik: '{}' is a {}-DOF rigid body: give its pose with --pose X Y Z RX RY "
                  "RZ [m, rad], not --position\n",
@@ -193,6 +200,7 @@ int run_ik(const ModelOptions& options, const IkArguments& args) {
     }
     GeneralIkOptions general;
     if (!args.pose.empty()) general.pose = Eigen::Map<const Vec6>(args.pose.data());
+    if (!position.empty()) general.position = Vec3(position[0], position[1], position[2]);
     if (!args.wrench.empty()) general.external_wrench = Eigen::Map<const Vec6>(args.wrench.data());
     if (!force.empty()) general.external_wrench.head<3>() += Vec3(force[0], force[1], force[2]);
     general.method =
@@ -311,16 +319,38 @@ int run_ik(const ModelOptions& options, const IkArguments& args) {
   return kExitOk;
 }
 
+// A point mass with three winches goes to the 3-DOF fk (winch angles); every other model to the
+// general cable robot's (general_ik.hpp: cable lengths or winch angles).
 int run_fk(const ModelOptions& options, const std::vector<double>& angles,
-           const std::vector<double>& guess) {
+           const std::vector<double>& lengths, const std::vector<double>& guess,
+           const std::optional<double>& tolerance) {
   for (const std::string& error : {check_numbers("fk", "--angles", angles, kMaxCliAngle, "rad"),
+                                   check_numbers("fk", "--lengths", lengths, kMaxCliLength, "m"),
                                    check_numbers("fk", "--guess", guess, kMaxCliLength, "m")}) {
     if (!error.empty()) {
       fmt::print(stderr, "{}\n", error);
       return kExitUsage;
     }
   }
-  const RobotModel model = io::load_model(options.model);
+  const io::AnyModel any = io::load_any_model(options.model);
+  if (!any.point_mass) {
+    GeneralFkOptions general;
+    general.lengths = lengths;
+    general.winch_angles = angles;
+    general.guess = guess;
+    general.json = options.json;
+    if (tolerance) general.fit_tolerance = *tolerance;
+    return run_general_fk(any.robot, general);
+  }
+  if (!lengths.empty() || tolerance || angles.size() != 3 ||
+      (!guess.empty() && guess.size() != 3)) {
+    fmt::print(stderr,
+               "cdprsim fk: '{}' is a point-mass carrier with 3 winches: give --angles T1 T2 T3 "
+               "[rad] (and --guess X Y Z [m])\n",
+               any.robot.name());
+    return kExitUsage;
+  }
+  const RobotModel& model = *any.point_mass;
   const Vec3 theta(angles[0], angles[1], angles[2]);
   Vec3 start = model.reference_position();
   if (!guess.empty()) start = Vec3(guess[0], guess[1], guess[2]);
@@ -369,7 +399,8 @@ std::function<int()> register_commands(CLI::App& app) {
     ModelOptions show, ik, fk;
     std::string validate_file, catalogue_file;
     bool catalogue_json{false};
-    std::vector<double> position, force, angles, guess;
+    std::vector<double> position, force, angles, lengths, guess;
+    double fk_tolerance{0.0};  // 0: not given
     IkArguments ik_args;
     RunOptions simulate, compare;
   };
@@ -383,14 +414,18 @@ std::function<int()> register_commands(CLI::App& app) {
   auto* validate = app.add_subcommand("validate", "Check a model file; exit 2 listing every error");
   validate->add_option("FILE", state->validate_file, "Model file")->required();
 
-  auto* ik = app.add_subcommand("ik", "Inverse kinematics, Jacobian and statics at a position");
+  auto* ik =
+      app.add_subcommand("ik", "Inverse kinematics, Jacobian and statics at a position or pose");
   ik->add_option("MODEL", state->ik.model, "Built-in model name or path")->required();
   ik->add_option("--position", state->ik_args.position,
-                 "Carrier position X Y Z [m] (point-mass models; required there)")
+                 "Carrier position X Y Z [m] (point-mass models; required there). A hanging "
+                 "rigid body (every cable at one point): point A, the orientation solved as the "
+                 "static hanging pose (centre of mass below the point, reference yaw)")
       ->expected(3);
   ik->add_option("--pose", state->ik_args.pose,
                  "Rigid-body pose X Y Z [m] RX RY RZ [rad], roll-pitch-yaw about fixed axes "
-                 "(default: the model's reference pose)")
+                 "(default: the model's reference pose). A hanging body keeps X Y Z and RZ; RX "
+                 "RY are solved so that gravity balances (the static hanging pose)")
       ->expected(6);
   ik->add_option("--force", state->ik_args.force, "External force on the carrier FX FY FZ [N]")
       ->expected(3);
@@ -403,11 +438,24 @@ std::function<int()> register_commands(CLI::App& app) {
   ik->add_flag("--json", state->ik.json, "Print JSON");
   add_mapping_option(ik, state->ik);
 
-  auto* fk = app.add_subcommand("fk", "Direct kinematics: winch angles to carrier position");
+  auto* fk = app.add_subcommand(
+      "fk", "Direct kinematics: winch angles or cable lengths to the carrier's pose");
   fk->add_option("MODEL", state->fk.model, "Built-in model name or path")->required();
-  fk->add_option("--angles", state->angles, "Winch angles T1 T2 T3 [rad]")->required()->expected(3);
-  fk->add_option("--guess", state->guess, "Starting position X Y Z [m] (default: reference)")
-      ->expected(3);
+  fk->add_option("--angles", state->angles,
+                 "Winch angles [rad], one per winch (T1 T2 T3 for a point-mass model)")
+      ->expected(1, kMaxWinches);
+  fk->add_option("--lengths", state->lengths,
+                 "Rigid body: cable lengths L1 .. Lm [m], one per cable (as ik prints them). An "
+                 "under-constrained (hanging) carrier gets its static equilibrium pose")
+      ->expected(1, kMaxCables);
+  fk->add_option("--guess", state->guess,
+                 "Starting position X Y Z [m], or pose X Y Z RX RY RZ for a rigid body "
+                 "(default: the reference pose)")
+      ->expected(3, 6);
+  fk->add_option("--tolerance", state->fk_tolerance,
+                 "Rigid body: accept the least-squares pose when it meets every length to this "
+                 "[m] (default 1e-6; lengths rounded in print are redundant)")
+      ->check(CLI::Range(1e-15, 1.0));
   fk->add_flag("--json", state->fk.json, "Print JSON");
 
   auto* simulate =
@@ -464,7 +512,11 @@ std::function<int()> register_commands(CLI::App& app) {
     if (show->parsed()) return run_show(state->show);
     if (validate->parsed()) return run_validate(state->validate_file);
     if (ik->parsed()) return run_ik(state->ik, state->ik_args);
-    if (fk->parsed()) return run_fk(state->fk, state->angles, state->guess);
+    if (fk->parsed()) {
+      std::optional<double> tolerance;
+      if (state->fk_tolerance > 0.0) tolerance = state->fk_tolerance;
+      return run_fk(state->fk, state->angles, state->lengths, state->guess, tolerance);
+    }
     fmt::print(stderr, "{}", app.help());
     return kExitUsage;
   };

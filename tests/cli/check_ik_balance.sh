@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # cdprsim ik of the 6-DOF models (issue 11 contract): structure_matrix * tensions + wrench = 0,
 # the tensions inside tension_bounds, 6 rows and one column per cable, at the reference pose and
-# at a tilted pose with an external wrench.
+# at a tilted pose with an external wrench, and for the hanging greenhouse carrier at its static
+# pose.
 # usage: check_ik_balance.sh CDPRSIM
 set -euo pipefail
 bin=$1
@@ -23,3 +24,6 @@ check ipanema1
 check ipanema1 --pose 2.1 1.4 -0.9 0.05 -0.04 0.1 --wrench 10 -5 0 1 0 -2
 check cogiro
 check cogiro --pose 7.0 5.0 -3.0 0.02 0.03 -0.05
+# the hanging carrier: its static pose (orientation solved), with a force at the hanging point
+check greenhouse
+check greenhouse --position 1.0 0.8 -0.9 --force 5 -3 0
