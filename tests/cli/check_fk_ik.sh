@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # cdprsim fk of the rigid-body models (issue 11): FK(IK(pose)) = pose to 1e-9 through the JSON,
-# and for the hanging greenhouse carrier the static pose: ik --position gives the pose with the
-# centre of mass straight below A, fk of its lengths gives it back.
+# and for the hanging carriers the static pose: ik --position gives the pose with the centre of
+# mass straight below the hanging point, fk of its lengths gives it back (greenhouse: 4 ropes at
+# A; data/hanging_offset.yaml: 3 ropes at a point off A, the 3-cable equilibrium).
 # usage: check_fk_ik.sh CDPRSIM
 set -euo pipefail
 bin=$1
+offset=$(dirname "$0")/data/hanging_offset.yaml
 roundtrip() {
   local model=$1
   shift
@@ -22,10 +24,10 @@ err = max(abs(a - b) for a, b in zip(ik["pose"], fk["pose"]))
 assert err < 1e-9, f"FK(IK(pose)) - pose = {err}"
 assert fk["residual"] < 1e-9, fk["residual"]
 if "hanging" in ik:
-    # the orientation balances gravity: R c straight below the hanging point
+    # the orientation balances gravity: R (c - b0) straight down
     assert fk["problem"] == "hanging" and abs(ik["wrench_residual"]) < 1e-9
     rx, ry, rz = ik["pose"][3:]
-    c = ik["hanging"]["center_of_mass"]
+    c = [a - b for a, b in zip(ik["hanging"]["center_of_mass"], ik["hanging"]["point"])]
     def rot(axis, a, v):
         i, j = [(1, 2), (2, 0), (0, 1)][axis]
         w = list(v)
@@ -48,3 +50,5 @@ roundtrip greenhouse
 roundtrip greenhouse --position 1.0 0.8 -0.9
 # the yaw is neutral: fk keeps the guess's, so the guess carries ik's yaw
 fk_extra="--guess 1.6 1.3 -0.5 0 0 0.4" roundtrip greenhouse --pose 2.0 1.5 -1.2 0.3 -0.2 0.4
+roundtrip "$offset" --position 1.2 0.4 -0.7
+fk_extra="--guess 0.8 0.6 -0.6 0 0 0.3" roundtrip "$offset" --pose 0.7 0.5 -0.8 0 0 0.3

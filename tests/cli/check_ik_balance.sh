@@ -27,3 +27,4 @@ check cogiro --pose 7.0 5.0 -3.0 0.02 0.03 -0.05
 # the hanging carrier: its static pose (orientation solved), with a force at the hanging point
 check greenhouse
 check greenhouse --position 1.0 0.8 -0.9 --force 5 -3 0
+check "$(dirname "$0")/data/hanging_offset.yaml" --pose 0.7 0.5 -0.8 0 0 0.3
