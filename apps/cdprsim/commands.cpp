@@ -441,7 +441,7 @@ std::function<int()> register_commands(CLI::App& app) {
   auto* fk = app.add_subcommand(
       "fk", "Direct kinematics: winch angles or cable lengths to the carrier's pose");
   fk->add_option("MODEL", state->fk.model, "Built-in model name or path")->required();
-  fk->add_option("--angles", state->angles,
+  fk->add_option("--angles,--winch-angles", state->angles,
                  "Winch angles [rad], one per winch (T1 T2 T3 for a point-mass model)")
       ->expected(1, kMaxWinches);
   fk->add_option("--lengths", state->lengths,

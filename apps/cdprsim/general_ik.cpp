@@ -248,32 +248,36 @@ std::optional<CableVector> lengths_from_angles(const CableRobot& robot, const Wi
   return CableVector(cable_lengths(robot.cables(), robot.reference_pose()) + change);
 }
 
-// A hanging point whose given lengths no point meets hangs on fewer cables, the others slack:
-// the lowest equilibrium on 1 to 3 of the cables at which every other cable's anchor is no
-// farther than its length (the least potential energy). Tensions of slack cables are 0.
+// Lengths no pose meets, because some cables are too long: the carrier hangs on a subset of
+// min_taut..max_taut cables, the others slack (no longer than their length at that pose). Of
+// the subsets whose pose converges with tensions in [0, t_max] (physics, not the control
+// floor t_min) the one with the lowest centre of mass is taken: the least potential energy.
+// Tensions of slack cables are 0.
 struct SlackHang {
   PoseSolveResult result;
   std::vector<int> slack;
 };
 
-std::optional<SlackHang> hang_on_fewer(const CableSet& at_point, const CableVector& lengths,
+std::optional<SlackHang> hang_on_fewer(const CableSet& cables, const CableVector& lengths,
                                        const Pose& start, const PoseSolveOptions& solve,
-                                       double tolerance) {
-  const int m = at_point.size();
+                                       double tolerance, int min_taut, int max_taut,
+                                       const CableRobot* rigid) {
+  const int m = cables.size();
   std::optional<SlackHang> best;
+  double best_height = 0.0;
   for (unsigned mask = 1; mask < (1U << static_cast<unsigned>(m)); ++mask) {
     const int k = std::popcount(mask);
-    if (k > 3 || k == m) continue;
+    if (k < min_taut || k > max_taut || k >= m) continue;
     CableSet subset;
     subset.anchors.resize(3, k);
-    subset.attachments.setZero(3, k);
+    subset.attachments.resize(3, k);
     CableVector sub_lengths(k);
-    std::vector<int> taut;
+    int t = 0;
     for (int j = 0; j < m; ++j) {
       if ((mask >> static_cast<unsigned>(j)) & 1U) {
-        subset.anchors.col(static_cast<Eigen::Index>(taut.size())) = at_point.anchors.col(j);
-        sub_lengths(static_cast<Eigen::Index>(taut.size())) = lengths(j);
-        taut.push_back(j);
+        subset.anchors.col(t) = cables.anchors.col(j);
+        subset.attachments.col(t) = cables.attachments.col(j);
+        sub_lengths(t++) = lengths(j);
       }
     }
     PoseSolveResult r;
@@ -283,20 +287,35 @@ std::optional<SlackHang> hang_on_fewer(const CableSet& at_point, const CableVect
       continue;  // the start lies on an anchor of the subset
     }
     if (r.status != PoseSolveStatus::kConverged) continue;
+    if (r.tensions.size() == 0) {
+      // geometric (a rigid body on >= 6 cables): the tensions that hold its weight there
+      const TensionDistribution td =
+          distribute_tensions(cable_state(subset, r.pose).structure, rigid->gravity_wrench(r.pose),
+                              0.0, rigid->max_tension(), TensionMethod::kExact);
+      if (!td.feasible) continue;
+      r.tensions = td.tensions;
+    }
+    const CableVector at_pose = cable_lengths(cables, r.pose);
     SlackHang hang{r, {}};
     hang.result.tensions = CableVector::Zero(m);
     bool slack_ok = true;
-    for (int j = 0, t = 0; j < m; ++j) {
+    for (int j = 0, q = 0; j < m; ++j) {
       if ((mask >> static_cast<unsigned>(j)) & 1U) {
-        hang.result.tensions(j) = r.tensions(t++);
-      } else if ((at_point.anchors.col(j) - r.pose.position).norm() > lengths(j) + tolerance) {
+        hang.result.tensions(j) = r.tensions(q++);
+      } else if (at_pose(j) > lengths(j) + tolerance) {
         slack_ok = false;  // this cable would be stretched beyond its length
       } else {
-        hang.slack.push_back(j);
+        hang.slack.push_back(j);  // dropped: shorter than its length, or just meeting it
       }
     }
     if (!slack_ok) continue;
-    if (!best || r.pose.position.z() < best->result.pose.position.z()) best = hang;
+    // at equal height the larger taut set (a dropped cable at exactly its length is taut)
+    const double height = (r.pose.position + r.pose.rotation() * solve.weight.com_offset).z();
+    if (!best || height < best_height - tolerance ||
+        (height <= best_height + tolerance && k > m - static_cast<int>(best->slack.size()))) {
+      best = hang;
+      best_height = height;
+    }
   }
   if (best) best->result.status = PoseSolveStatus::kSlackCable;
   return best;
@@ -377,7 +396,8 @@ int run_general_fk(const CableRobot& robot, const GeneralFkOptions& options) {
           result.status == PoseSolveStatus::kConverged ||
           (result.status == PoseSolveStatus::kStalled && result.residual <= options.fit_tolerance);
       if (!met) {
-        if (auto hang = hang_on_fewer(at_point, lengths, start, solve, options.fit_tolerance)) {
+        if (auto hang = hang_on_fewer(at_point, lengths, start, solve, options.fit_tolerance, 1, 3,
+                                      nullptr)) {
           result = hang->result;
           slack = hang->slack;
         }
@@ -389,6 +409,17 @@ int run_general_fk(const CableRobot& robot, const GeneralFkOptions& options) {
     } else {
       solve.weight.com_offset = robot.center_of_mass();
       result = pose_from_lengths(robot.cables(), lengths, guess, Vec6::Zero(), solve);
+      const bool met =
+          result.status == PoseSolveStatus::kConverged ||
+          (result.status == PoseSolveStatus::kStalled && result.residual <= options.fit_tolerance);
+      if (!met && robot.is_rigid_body()) {
+        // up to three cables slack, the body held by the others
+        if (auto hang = hang_on_fewer(robot.cables(), lengths, guess, solve, options.fit_tolerance,
+                                      std::max(1, m - 3), m - 1, &robot)) {
+          result = hang->result;
+          slack = hang->slack;
+        }
+      }
       // as pose_from_lengths chooses: the lengths alone fix the pose, or with the weight
       problem = m >= (robot.is_rigid_body() ? 6 : 4) ? "geometric" : "equilibrium";
     }
@@ -491,7 +522,7 @@ int run_general_fk(const CableRobot& robot, const GeneralFkOptions& options) {
         for (const int j : slack)
           slack_names += (slack_names.empty() ? "'" : ", '") + robot.cable_name(j) + "'";
         fmt::print(stderr,
-                   "cdprsim fk: slack cable: no point meets every length; the carrier hangs on "
+                   "cdprsim fk: slack cable: no pose meets every length; the carrier hangs on "
                    "the other cables, with cable(s) {} slack (longer than their anchor "
                    "distance); pose printed\n",
                    slack_names);

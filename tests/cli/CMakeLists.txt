@@ -59,6 +59,7 @@ cli_case(fk_rigid_body_negative 64 "the length of cable 'c3' must be > 0, got -1
 cli_case(fk_rigid_body_unreachable 4 "no pose has these cable lengths \\(stalled" fk ipanema1 --lengths 0.2 0.2 0.2 0.2 0.2 0.2 0.2 0.2)
 cli_case(fk_rigid_body_rounded 0 "least-squares pose: the lengths agree with it to" fk ipanema1 --lengths 2.471728 2.768457 2.869640 2.580209 2.385861 2.686289 2.797755 2.506228)
 cli_case(fk_rigid_body_rounded_strict 4 "best length residual 1.56e-07 m, --tolerance 1e-09 m" fk ipanema1 --tolerance 1e-9 --lengths 2.471728 2.768457 2.869640 2.580209 2.385861 2.686289 2.797755 2.506228)
+cli_case(fk_rigid_body_slack 3 "no pose meets every length. the carrier hangs on the other cables, with cable\\(s\\) 'c8' slack" fk ipanema1 --winch-angles 0 0 0 0 0 0 0 0.1)
 cli_case(fk_point_mass_lengths 64 "is a point-mass carrier with 3 winches: give --angles T1 T2 T3" fk cpr-a --lengths 1 1 1 1)
 add_test(NAME cli.fk_ik_roundtrip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_fk_ik.sh $<TARGET_FILE:cdprsim>)
 # the hanging greenhouse carrier: accepted (all ropes at A, centre of mass off A), its static pose
