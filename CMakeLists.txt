@@ -48,6 +48,7 @@ add_library(cdpr_core
   src/core/dynamics.cpp
   src/core/rigid_body.cpp
   src/core/cable_plant.cpp
+  src/core/robot_simulation.cpp
   src/core/disturbance.cpp
   src/core/simulator.cpp
   src/core/closed_loop.cpp
@@ -80,7 +81,7 @@ cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinScenarios
   FILES scenarios/rscpr.yaml scenarios/rfcpr.yaml scenarios/cpr-a.yaml scenarios/cpr-b.yaml
         scenarios/cpr-c.yaml scenarios/cpr-d.yaml scenarios/cpr-a-two-cylinder.yaml
-        scenarios/cpr-a-maxon.yaml)
+        scenarios/cpr-a-maxon.yaml scenarios/greenhouse.yaml)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_cwu_scenarios.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinCwuScenarios
   FILES scenarios/cwu/seed-two-cylinder.yaml scenarios/cwu/standard-drum.yaml
@@ -114,6 +115,7 @@ add_library(cdpr_io
   src/io/winch_yaml.cpp
   src/io/gear_yaml.cpp
   src/io/results.cpp
+  src/io/robot_results.cpp
   src/io/result_folder.cpp
   src/io/series_writer.cpp
   src/io/csv_table.cpp

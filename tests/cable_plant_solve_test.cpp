@@ -16,6 +16,7 @@
 #include "cdpr/io/scenario.hpp"
 #include "test_support/builtin_models.hpp"
 #include "test_support/general_robots.hpp"
+#include "test_support/seed_scenarios.hpp"
 
 namespace {
 
@@ -101,7 +102,7 @@ TEST(CablePlantBuilder, RejectsAWrongNumberOfDrives) {
 TEST(CablePlantMesh, ReproducesTheSeedWithTheScenariosGears) {
   int checked = 0, passive = 0, max_evaluations = 0, max_warm = 0;
   double worst_e = 0.0, worst_acc = 0.0;
-  for (const std::string& name : io::builtin_scenario_names()) {
+  for (const std::string& name : test::seed_scenario_names()) {
     const io::Scenario sc = io::load_scenario(name);
     const RobotModel& model = *sc.model;
     if (model.has_drums()) continue;  // the plant's drums are constant
@@ -316,7 +317,7 @@ TEST(CablePlantMesh, PassiveGearsWithInductanceCloseTheEnergyLedger) { check_pas
 TEST(CablePlantInverse, IsTheSeedsInverseOnTheSeedModels) {
   int checked = 0;
   double worst = 0.0, worst_round = 0.0;
-  for (const std::string& name : io::builtin_scenario_names()) {
+  for (const std::string& name : test::seed_scenario_names()) {
     const io::Scenario sc = io::load_scenario(name);
     const RobotModel& model = *sc.model;
     if (model.has_drums()) continue;

@@ -11,6 +11,7 @@
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/kinematics/inverse_kinematics.hpp"
 #include "test_support/general_robots.hpp"
+#include "test_support/seed_scenarios.hpp"
 
 namespace {
 
@@ -35,7 +36,7 @@ CablePlant plant_of(const RobotModel& model, const DriveTrains& drives) {
 
 TEST(CablePlant, ReproducesTheSeedForwardDynamics) {
   int checked = 0;
-  for (const std::string& name : io::builtin_scenario_names()) {
+  for (const std::string& name : test::seed_scenario_names()) {
     const io::Scenario sc = io::load_scenario(name);
     const RobotModel& model = *sc.model;
     if (model.has_drums()) continue;  // winding laws join the plant later

@@ -273,8 +273,8 @@ TEST(CableRobot, RobotModelRefusesARigidBodyWithOneMessage) {
     EXPECT_EQ(d.path, "carrier.inertia");
     EXPECT_THAT(d.message,
                 HasSubstr("model 'ipanema1' is a 6-DOF rigid-body robot with 8 winches; the "
-                          "3-DOF dynamics (fk, simulate) support point-mass carriers with 3 "
-                          "winches so far"));
+                          "3-DOF core (the seed's dynamics, compare, report) takes point-mass "
+                          "carriers with 3 winches"));
   }
   ModelSpec spec = io::load_cable_robot("cogiro").spec();
   EXPECT_THROW((void)RobotModel(spec), ModelError);

@@ -15,6 +15,7 @@
 #include "test_support/paper_case.hpp"
 #include "test_support/param_names.hpp"
 #include "test_support/poses.hpp"
+#include "test_support/seed_scenarios.hpp"
 
 namespace cdpr {
 namespace {
@@ -211,7 +212,7 @@ TEST_P(BuiltinRun, PassiveMeshesNeverCreateEnergy) {
   EXPECT_GT(c.gear_energy_created, 1.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, BuiltinRun, ::testing::ValuesIn(io::builtin_scenario_names()),
+INSTANTIATE_TEST_SUITE_P(Scenarios, BuiltinRun, ::testing::ValuesIn(test::seed_scenario_names()),
                          test::model_param_name);
 
 TEST(GearMesh, CwuRunsNeverCreateEnergy) {

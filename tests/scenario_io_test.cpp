@@ -269,9 +269,19 @@ TEST(ScenarioIo, InitialState) {
 TEST(ScenarioIo, EveryBuiltinLoads) {
   const auto names = io::builtin_scenario_names();
   ASSERT_EQ(names, (std::vector<std::string>{"rscpr", "rfcpr", "cpr-a", "cpr-b", "cpr-c", "cpr-d",
-                                             "cpr-a-two-cylinder", "cpr-a-maxon"}));
+                                             "cpr-a-two-cylinder", "cpr-a-maxon", "greenhouse"}));
   for (const auto& name : names) {
     const io::Scenario s = io::load_scenario(name);
+    if (name == "greenhouse") {
+      // the rigid carrier runs the general robot: its drives and gains, one per winch
+      ASSERT_TRUE(s.robot.has_value());
+      EXPECT_FALSE(s.model.has_value());
+      EXPECT_EQ(s.robot->name(), "greenhouse");
+      EXPECT_EQ(s.robot_drives.size(), 3U);
+      EXPECT_EQ(s.robot_settings.controller.kp, WinchVector::Constant(3, 400.0));
+      EXPECT_EQ(s.robot_settings.duration, 3.5);
+      continue;
+    }
     EXPECT_EQ(s.file, "builtin:" + name);
     EXPECT_EQ(s.name, "paper-" + name);
     ASSERT_TRUE(s.model.has_value()) << name;
@@ -294,6 +304,11 @@ TEST(ScenarioIo, ScenarioFilesInTheRepositoryMatchTheEmbeddedOnes) {
     EXPECT_EQ(file.text, read_file(path));
     EXPECT_EQ(file.name, builtin.name);
     EXPECT_EQ(file.description, builtin.description);
+    if (builtin.robot) {
+      ASSERT_TRUE(file.robot.has_value());
+      EXPECT_EQ(file.model_text, builtin.model_text) << name;
+      continue;
+    }
     ASSERT_TRUE(file.model && builtin.model);
     EXPECT_EQ(io::model_to_json(*file.model), io::model_to_json(*builtin.model)) << name;
     expect_same_settings(file.settings, builtin.settings);

@@ -2,6 +2,7 @@
 #include "simulate_command.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -139,6 +140,90 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
   return kExitOk;
 }
 
+// Forwards a general robot's samples to its folder and the progress line.
+class RobotRunSink final : public RobotSampleSink {
+ public:
+  RobotRunSink(RobotSampleSink& out, RunProgress& progress) : out_(out), progress_(progress) {}
+  void write(const RobotSample& sample) override {
+    out_.write(sample);
+    progress_.update(sample.t);
+  }
+
+ private:
+  RobotSampleSink& out_;
+  RunProgress& progress_;
+};
+
+// A general robot's run (a rigid-body carrier, or more than 3 winches) into its folder.
+int run_robot_scenario(const io::Scenario& scenario, const std::string& out_dir, bool force,
+                       Json* summary) {
+  for (const auto& warning : scenario.warnings) fmt::print(stderr, "{}\n", warning);
+  const CableRobot& robot = *scenario.robot;
+  const CablePlant plant = make_cable_plant(robot, scenario.robot_drives);
+  // the reference must stay inside the frame box: checked at every control instant
+  const RobotSimulationSettings& s = scenario.robot_settings;
+  const double period = s.controller.period > 0 ? s.controller.period : s.output_period;
+  const long n = static_cast<long>(std::ceil(s.duration / period - 1e-9));
+  const Box& box = robot.box();
+  for (long k = 0; k <= n; ++k) {
+    const double t =
+        scenario.trajectory.start_time() + std::min(static_cast<double>(k) * period, s.duration);
+    const Vec3 p = scenario.trajectory.sample(t).position;
+    if (p.x() < 0 || p.x() > box.d || p.y() < 0 || p.y() > box.s || p.z() < -box.v || p.z() > 0) {
+      fmt::print(stderr,
+                 "cdprsim: {}: trajectory refused before simulating: at t = {:.4f} s, p = "
+                 "({:.4f}, {:.4f}, {:.4f}) m, the reference leaves the workspace box\n",
+                 io::escape_text(scenario.file), t, p.x(), p.y(), p.z());
+      return kExitInfeasible;
+    }
+  }
+  io::RobotRunFolder folder(out_dir, scenario, force);
+  RobotSimulationResult result;
+  {
+    RunProgress progress(scenario.name, scenario.trajectory.start_time(), s.duration);
+    RobotRunSink sink(folder.sink(), progress);
+    result = simulate_robot(robot, plant, scenario.trajectory, scenario.disturbance, s, sink,
+                            &InterruptGuard::flag());
+  }
+  *summary = folder.finish(result);
+  if (result.status == SimulationStatus::kInterrupted) {
+    fmt::print(stderr,
+               "cdprsim: {}: interrupted at t = {:.6f} s; the rows up to it and summary.json "
+               "(status interrupted) in {}\n",
+               io::escape_text(scenario.file), result.stop_time, io::escape_text(out_dir));
+    return kExitInterrupted;
+  }
+  if (result.status == SimulationStatus::kBlowUp) {
+    fmt::print(stderr, "cdprsim: {}: numerical blow-up at t = {:.6f} s; partial results in {}\n",
+               io::escape_text(scenario.file), result.stop_time, io::escape_text(out_dir));
+    return kExitNumerical;
+  }
+  return kExitOk;
+}
+
+// The figures of a general robot's summary, on one screen.
+void print_robot_summary(const Json& summary, const std::string& out) {
+  fmt::print(
+      "{} ({}, {}-DOF, {} cables, {} winches): position error max {:.3e} m; orientation error "
+      "max {:.3e} rad; tilt max {:.4f} rad; camera point error max {:.3e} m; |u| max {:.2f} V; "
+      "tension {:.2f}..{:.2f} N\n",
+      summary["scenario"].get<std::string>(), summary["model"].get<std::string>(),
+      summary["dof"].get<int>(), summary["cables"].get<int>(), summary["winches"].get<int>(),
+      summary["position_error_max"].get<double>(), summary["orientation_error_max"].get<double>(),
+      summary["tilt_max"].get<double>(), summary["camera_error_max"].get<double>(),
+      summary["voltage_max"].get<double>(), summary_number(summary, "tension_min"),
+      summary_number(summary, "tension_max"));
+  std::string text;
+  for (const auto& [name, count] : summary["events"].items()) {
+    if (count.get<long>() > 0)
+      text += fmt::format("{}{} {}", text.empty() ? "" : ", ", count.get<long>(), name);
+  }
+  fmt::print("events: {}; {} steps, {:.3f} s wall ({:.0f}x real time)\n",
+             text.empty() ? "none" : text, summary["steps"].get<long>(),
+             summary["wall_time_s"].get<double>(), summary["realtime_factor"].get<double>());
+  fmt::print("results: {}/timeseries.csv, {}/summary.json\n", out, out);
+}
+
 // A run above the size thresholds needs --yes, or a "y" typed on a terminal.
 bool confirm_run(const io::Scenario& scenario, bool yes) {
   const io::RunEstimate e = io::estimate_run(scenario);
@@ -170,6 +255,29 @@ int run_simulate(const RunOptions& options) {
   if (!confirm_run(scenario, options.yes)) return kExitConfirm;
   const InterruptGuard interrupt;
   Json summary;
+  if (scenario.robot) {
+    if (!options.mapping.empty() || options.repeat != 1) {
+      fmt::print(stderr,
+                 "cdprsim simulate: --mapping and --repeat are for the 3-DOF point-mass models; "
+                 "'{}' runs the general robot\n",
+                 io::escape_text(scenario.robot->name()));
+      return kExitUsage;
+    }
+    const int code = run_robot_scenario(scenario, out, options.force, &summary);
+    if (summary.is_null()) return code;
+    if (options.json) {
+      fmt::print("{}\n", summary.dump(2));
+    } else if (!options.quiet) {
+      print_robot_summary(summary, out);
+    }
+    if (code != kExitOk) return code;
+    if (options.strict && summary_event_total(summary) > 0) {
+      fmt::print(stderr, "cdprsim simulate: --strict: events at {} step point(s)\n",
+                 summary_event_total(summary));
+      return kExitEvents;
+    }
+    return kExitOk;
+  }
   const int code = run_scenario(std::move(scenario), options.mapping, out, options.force, &summary,
                                 options.repeat);
   if (summary.is_null()) return code;

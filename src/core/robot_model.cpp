@@ -81,8 +81,9 @@ std::optional<ValidationIssue> RobotModel::unsupported_reason(const ModelSpec& s
       spec.is_rigid_body() ? "carrier.inertia" : "winches",
       "model '" + spec.name + "' is " + what + " with " + std::to_string(winches) + " winch" +
           (winches == 1 ? "" : "es") +
-          "; the 3-DOF dynamics (fk, simulate) support point-mass carriers with 3 winches "
-          "so far: use `cdprsim validate`, `cdprsim show` or `cdprsim ik`"};
+          "; the 3-DOF core (the seed's dynamics, compare, report) takes point-mass carriers "
+          "with 3 winches: validate, show, ik, fk, simulate and workspace run it as the "
+          "general cable robot"};
 }
 
 RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {

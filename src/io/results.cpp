@@ -433,7 +433,6 @@ bool RunEstimate::needs_confirmation() const noexcept {
 
 RunEstimate estimate_run(const Scenario& scenario) {
   const SimulationSettings& s = scenario.settings;
-  const RobotModel& model = *scenario.model;
   RunEstimate e;
   if (s.integrator.kind == IntegratorKind::kRk4) {
     e.steps = s.duration / s.integrator.step;
@@ -443,6 +442,14 @@ RunEstimate estimate_run(const Scenario& scenario) {
     e.steps = s.duration / std::min(tick, s.output_period);
   }
   e.rows = std::floor(s.duration / s.output_period) + 1.0;
+  if (scenario.robot) {
+    const CableRobot& robot = *scenario.robot;
+    const double numbers = 18.0 + 5.0 * robot.num_winches() + robot.num_cables() + 1.0;
+    const double row_bytes = numbers * kEstimatedCellBytes + 2.0 * kNumEventKinds + 1.0;
+    e.bytes = static_cast<double>(robot_timeseries_header(robot).size()) + e.rows * row_bytes;
+    return e;
+  }
+  const RobotModel& model = *scenario.model;
   const double row_bytes =
       timeseries_number_columns(model) * kEstimatedCellBytes + 2.0 * kNumEventKinds + 1.0;
   e.bytes = static_cast<double>(timeseries_header(model).size()) + e.rows * row_bytes;

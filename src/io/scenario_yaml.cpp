@@ -55,6 +55,31 @@ std::optional<Vec3> read_gain(ReadContext& context, const MapReader& map, std::s
   return internal::read_vec3(context, node, map.child_path(key));
 }
 
+// A gain for each of n winches: one number for all, or a list of n [V/rad, V s/rad].
+WinchVector read_gains(ReadContext& context, const MapReader& map, std::string_view key, int n) {
+  WinchVector gains = WinchVector::Zero(n);
+  const YAML::Node node = map.get(key, true);
+  if (!node.IsDefined()) return gains;
+  if (node.IsScalar()) {
+    if (const auto x = internal::read_number(context, node, map.child_path(key))) {
+      gains.setConstant(*x);
+    }
+    return gains;
+  }
+  if (!node.IsSequence() || static_cast<int>(node.size()) != n) {
+    context.error(
+        node, map.child_path(key),
+        fmt::format("give one number for every winch, or a list of {} (one per winch)", n));
+    return gains;
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::string path = fmt::format("{}[{}]", map.child_path(key), i);
+    gains(i) =
+        internal::read_number(context, node[static_cast<std::size_t>(i)], path).value_or(0.0);
+  }
+  return gains;
+}
+
 // The model: a built-in name or a path relative to the scenario.
 void read_model(ReadContext& context, const MapReader& root, const std::string& base_dir,
                 Scenario& scenario) {
@@ -62,15 +87,22 @@ void read_model(ReadContext& context, const MapReader& root, const std::string& 
   if (!reference) return;
   try {
     // the text is kept so a result folder carries the model it ran (model.yaml)
+    std::string text;
+    std::string name = *reference;
     if (const auto builtin = builtin_model_text(*reference); !builtin.empty()) {
-      scenario.model.emplace(load_model(*reference));
-      scenario.model_text = std::string(builtin);
+      text = std::string(builtin);
+      name = "builtin:" + *reference;
     } else {
-      const std::string path = resolve_path(base_dir, *reference);
-      std::string text = read_text_file(path);
-      scenario.model.emplace(parse_model(text, path));
-      scenario.model_text = std::move(text);
+      name = resolve_path(base_dir, *reference);
+      text = read_text_file(name);
     }
+    AnyModel any = parse_any_model(text, name);
+    if (any.point_mass) {
+      scenario.model.emplace(std::move(*any.point_mass));
+    } else {
+      scenario.robot.emplace(std::move(any.robot));
+    }
+    scenario.model_text = std::move(text);
   } catch (const FileError& e) {
     for (const auto& d : e.diagnostics()) {
       context.error(root.get("model", true), "model", "in " + d.str());
@@ -80,14 +112,31 @@ void read_model(ReadContext& context, const MapReader& root, const std::string& 
 
 // Drive trains: the actuators block for all winches, or each winch's own motor blocks.
 void read_actuators(ReadContext& context, const MapReader& root, Scenario& scenario) {
-  if (!scenario.model) return;
+  if (!scenario.model && !scenario.robot) return;
+  const ModelSpec& spec = scenario.model ? scenario.model->spec() : scenario.robot->spec();
+  const std::size_t winches = spec.winches.size();
+  // the drive trains found, into the 3-DOF core's array or the general robot's list
+  const auto assign = [&](const std::vector<DriveTrain>& drives) {
+    if (scenario.model) {
+      std::copy(drives.begin(), drives.end(), scenario.drives.begin());
+    } else {
+      scenario.robot_drives = drives;
+    }
+  };
   if (!root.has("actuators")) {
     try {
-      scenario.drives = model_drive_trains(*scenario.model);
-      for (const auto& w : scenario.model->spec().winches) {
+      std::vector<DriveTrain> drives;
+      for (std::size_t i = 0; i < winches; ++i) {
+        const Winch& w = spec.winches[i];
+        if (!w.motor) {
+          throw InvalidArgument("winches[" + std::to_string(i) + "] (" + w.name +
+                                ") declares no motor: the dynamics need one per winch");
+        }
+        drives.push_back(make_drive_train(*w.motor, w.gearbox.value_or(Gearbox{}), w.drum_inertia));
         scenario.actuator_sources.push_back(w.name + ": model file motor '" + w.motor->name +
                                             "' (" + w.motor->source + ")");
       }
+      assign(drives);
     } catch (const InvalidArgument& e) {
       context.error_at_path("model",
                             std::string(e.what()) + "; add an actuators block to the scenario");
@@ -113,8 +162,8 @@ void read_actuators(ReadContext& context, const MapReader& root, Scenario& scena
     if (gv && lv && sv && vmax) {
       try {
         const DriveTrain d = drive_train_from_coefficients(*gv, *lv, *sv, *vmax);
-        scenario.drives = {d, d, d};
-        scenario.actuator_sources.assign(3, "G_v, L_v, S_v given directly in the scenario");
+        assign(std::vector<DriveTrain>(winches, d));
+        scenario.actuator_sources.assign(winches, "G_v, L_v, S_v given directly in the scenario");
       } catch (const InvalidArgument& e) {
         context.error_at_path("actuators.coefficients", e.what());
       }
@@ -144,11 +193,13 @@ void read_actuators(ReadContext& context, const MapReader& root, Scenario& scena
   if (!motor) return;
   if (neglect) motor->armature_inductance = 0.0;
   try {
-    for (std::size_t i = 0; i < scenario.drives.size(); ++i) {
-      const double inertia = drum_inertia.value_or(scenario.model->spec().winches[i].drum_inertia);
-      scenario.drives[i] = make_drive_train(*motor, gearbox, inertia, gear);
+    std::vector<DriveTrain> drives;
+    for (std::size_t i = 0; i < winches; ++i) {
+      const double inertia = drum_inertia.value_or(spec.winches[i].drum_inertia);
+      drives.push_back(make_drive_train(*motor, gearbox, inertia, gear));
     }
-    scenario.actuator_sources.assign(3, motor_label + "; " + gearbox_label);
+    assign(drives);
+    scenario.actuator_sources.assign(winches, motor_label + "; " + gearbox_label);
   } catch (const InvalidArgument& e) {
     context.error_at_path("actuators", e.what());
   }
@@ -383,8 +434,14 @@ void read_settings(ReadContext& context, const MapReader& root, Scenario& scenar
   const MapReader c(context, root.get("controller", true), "controller",
                     {"kp", "kv", "feedforward", "period"});
   if (c.valid()) {
-    s.controller.kp = read_gain(context, c, "kp").value_or(Vec3::Zero());
-    s.controller.kv = read_gain(context, c, "kv").value_or(Vec3::Zero());
+    if (scenario.robot) {
+      const int n = scenario.robot->num_winches();
+      scenario.robot_settings.controller.kp = read_gains(context, c, "kp", n);
+      scenario.robot_settings.controller.kv = read_gains(context, c, "kv", n);
+    } else {
+      s.controller.kp = read_gain(context, c, "kp").value_or(Vec3::Zero());
+      s.controller.kv = read_gain(context, c, "kv").value_or(Vec3::Zero());
+    }
     if (c.has("feedforward")) {
       s.controller.feedforward =
           internal::read_bool(context, c.get("feedforward", false), "controller.feedforward")
@@ -477,21 +534,42 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
   context.throw_if_errors();
 
   // Settings the simulator would refuse, reported against the file.
-  if (scenario.model) {
+  if (scenario.robot) {
+    RobotSimulationSettings& r = scenario.robot_settings;
+    const SimulationSettings& s = scenario.settings;
+    r.controller.feedforward = s.controller.feedforward;
+    r.controller.period = s.controller.period;
+    r.integrator = s.integrator;
+    r.duration = s.duration;
+    r.output_period = s.output_period;
+    r.blow_up_limit = s.blow_up_limit;
+    if (s.initial_position) {
+      context.error_at_path("initial_position",
+                            "not taken by a rigid-body robot's run (it starts at rest at the "
+                            "reference's start)");
+    }
+  }
+  if (scenario.model || scenario.robot) {
     const SimulationSettings& s = scenario.settings;
     if (!(s.duration > 0)) {
       context.error_at_path("duration", fmt::format("must be > 0 s, got {}", s.duration));
     }
-    for (int i = 0; i < kNumWinches; ++i) {
-      if (!(s.controller.kp(i) > 0)) {
+    const Eigen::VectorXd kp = scenario.robot
+                                   ? Eigen::VectorXd(scenario.robot_settings.controller.kp)
+                                   : Eigen::VectorXd(s.controller.kp);
+    const Eigen::VectorXd kv = scenario.robot
+                                   ? Eigen::VectorXd(scenario.robot_settings.controller.kv)
+                                   : Eigen::VectorXd(s.controller.kv);
+    for (Eigen::Index i = 0; i < kp.size(); ++i) {
+      if (!(kp(i) > 0)) {
         context.error_at_path("controller.kp",
                               fmt::format("must be > 0 V/rad for every winch (winch {} has {}): a "
                                           "zero gain leaves its motor uncontrolled",
-                                          i + 1, s.controller.kp(i)));
+                                          i + 1, kp(i)));
         break;
       }
     }
-    if ((s.controller.kv.array() < 0).any()) {
+    if ((kv.array() < 0).any()) {
       context.error_at_path("controller.kv", "must be >= 0 V s/rad");
     }
     if (!(s.controller.period >= 0)) {
@@ -531,8 +609,8 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
     }
     context.throw_if_errors();
     try {
-      // the remaining cross-field rules (output period a multiple of the control period, ...)
-      validate_simulation_settings(*scenario.model, scenario.drives, s);
+      // the remaining cross-field rules of the 3-DOF core (simulate_robot checks its own)
+      if (scenario.model) validate_simulation_settings(*scenario.model, scenario.drives, s);
     } catch (const InvalidArgument& e) {
       context.error_at_path("", e.what());
     }

@@ -36,7 +36,7 @@ cli_case(validate_cogiro 0 "valid model 'cogiro' \\(6-DOF rigid body, 8 cables, 
 cli_case(show_rigid_body 0 "# carrier: rigid body, 6 DOF, mass 25.0 kg. 8 cables" show ipanema1)
 cli_case(show_rigid_body_cable 0 "#   c5: a5 \\(0.0000, 3.0000, -2.0000\\) -> \\(-0.0600, 0.0600, 0.0300\\)" show ipanema1)
 cli_case(show_rigid_body_json 0 "\"inertia\": \\{" show cogiro --json)
-set(RIGID_REFUSED "carrier.inertia: model '[a-z0-9]+' is a 6-DOF rigid-body robot with 8 winches. the 3-DOF dynamics \\(fk, simulate\\) support point-mass carriers with 3 winches so far")
+set(RIGID_REFUSED "carrier.inertia: model '[a-z0-9]+' is a 6-DOF rigid-body robot with 8 winches. the 3-DOF core \\(the seed's dynamics, compare, report\\) takes point-mass carriers with 3 winches")
 # ik of a rigid body: the general path (apps/cdprsim/general_ik.cpp), contract keys of issue 11
 cli_case(ik_rigid_body_position 64 "is a 6-DOF rigid body: give its pose with --pose" ik ipanema1 --position 2 1.5 -1)
 cli_case(ik_rigid_body_json 0 "\"structure_matrix\": \\[" ik ipanema1 --json)
@@ -76,8 +76,16 @@ cli_case(fk_hanging_slack 3 "the carrier hangs on the other cables, with cable\\
 cli_case(fk_hanging_unreachable 4 "no pose has these cable lengths" fk greenhouse --lengths 0.3 0.3 0.3 0.3)
 cli_case(fk_hanging_angles 64 "the winch angles of 'greenhouse' fix its 4 rope-run lengths but not its 4 cable lengths" fk greenhouse --angles 0 0 0)
 cli_case(ik_rigid_body_file 0 "\"model\": \"ipanema1\"" ik ${PROJECT_SOURCE_DIR}/models/ipanema1.yaml --json)
-cli_case(simulate_rigid_body 2 "scenario_rigid_body.yaml:12:8: model: in builtin:ipanema1:39:3: ${RIGID_REFUSED}"
-  simulate ${DATA}/scenario_rigid_body.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_rigid_body)
+# a rigid body runs the general robot (sim/robot_simulation.hpp): ipanema1 started at rest away
+# from its reference, with no feedforward, goes slack at once, which --strict turns into exit 5
+cli_case(simulate_rigid_body 5 "--strict: events at [0-9]+ step point"
+  simulate ${DATA}/scenario_rigid_body.yaml --strict --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_rigid_body)
+cli_case(simulate_rigid_body_summary 0 "paper-cpr-a \\(ipanema1, 6-DOF, 8 cables, 8 winches\\): position error max"
+  simulate ${DATA}/scenario_rigid_body.yaml --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_rigid_body_summary)
+cli_case(simulate_greenhouse 0 "\"orientation_error_max\": 0\\.1[0-9]+"
+  simulate greenhouse --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_greenhouse)
+cli_case(simulate_greenhouse_mapping 64 "--mapping and --repeat are for the 3-DOF point-mass models"
+  simulate greenhouse --mapping exact --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_greenhouse_mapping)
 cli_case(validate_inertia_not_spd 2 "rigid_inertia_not_spd.yaml:20:3: carrier.inertia: is not positive definite" validate ${DATA}/rigid_inertia_not_spd.yaml)
 cli_case(validate_inertia_triangle 2 "rigid_inertia_triangle.yaml:20:3: carrier.inertia: is physically impossible: the principal moments 0.1, 0.1, 0.3 kg m\\^2 violate the triangle inequality" validate ${DATA}/rigid_inertia_triangle.yaml)
 cli_case(validate_coincident_attachments 2 "rigid_coincident.yaml:29:9: carrier.attachments.c5: coincides with the attachment point of segment 'c1'" validate ${DATA}/rigid_coincident.yaml)

@@ -10,6 +10,7 @@
 #include "cdpr/io/cwu_scenario.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/sim/simulator.hpp"
+#include "test_support/seed_scenarios.hpp"
 
 namespace cdpr::regression {
 namespace {
@@ -81,7 +82,7 @@ Series run_cwu(const std::string& scenario_name) {
 }  // namespace
 
 std::vector<std::string> case_names() {
-  std::vector<std::string> names = io::builtin_scenario_names();
+  std::vector<std::string> names = test::seed_scenario_names();
   names.push_back(std::string(kSeedMap) + "cpr-a");
   names.push_back(std::string(kSeedMap) + "rfcpr");
   for (const std::string& c : io::builtin_cwu_scenario_names())

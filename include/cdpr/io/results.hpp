@@ -3,6 +3,7 @@
 /// reproduction file after a blow-up.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -49,6 +50,31 @@ class RunFolder {
 /// A whole run kept in memory (result.samples) written as RunFolder does.
 void write_run(const std::string& dir, const Scenario& scenario, const SimulationResult& result,
                const nlohmann::ordered_json& comparison = {});
+
+/// The result folder of a general robot's run (simulate_robot(), a scenario with
+/// Scenario::robot): timeseries.csv streamed as the samples arrive (header of
+/// robot_timeseries_header()), summary.json last and atomically (docs/scenario-format.md
+/// sec. 7.6).
+class RobotRunFolder {
+ public:
+  RobotRunFolder(std::string dir, const Scenario& scenario, bool force = false);
+  ~RobotRunFolder();
+  RobotRunFolder(const RobotRunFolder&) = delete;
+  RobotRunFolder& operator=(const RobotRunFolder&) = delete;
+  [[nodiscard]] RobotSampleSink& sink() noexcept;
+  /// Returns the summary as written.
+  nlohmann::ordered_json finish(const RobotSimulationResult& result);
+  [[nodiscard]] const std::string& dir() const noexcept { return dir_; }
+
+ private:
+  class Writer;
+  std::string dir_;
+  const Scenario& scenario_;
+  std::unique_ptr<Writer> writer_;
+};
+
+/// The CSV header of a general robot's timeseries.csv (SI units in the names).
+[[nodiscard]] std::string robot_timeseries_header(const CableRobot& robot);
 
 /// What a scenario's run will cost, from its settings alone (docs/scenario-format.md sec. 7.5).
 struct RunEstimate {

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "cdpr/dynamics/drive_train.hpp"
+#include "cdpr/model/cable_robot.hpp"
 #include "cdpr/model/robot_model.hpp"
+#include "cdpr/sim/robot_simulation.hpp"
 #include "cdpr/sim/simulator.hpp"
 
 namespace cdpr::io {
@@ -27,8 +29,13 @@ struct Scenario {
   std::string file;        ///< where it was read from ("builtin:NAME" for embedded ones)
   std::string text;        ///< the file's text, hashed into run summaries
   std::string model_text;  ///< the model file's text as loaded (built-in or file): model.yaml
-  std::optional<RobotModel> model;
+  std::optional<RobotModel> model;  ///< a 3-DOF point mass on 3 winches (the seed's core)
   DriveTrains drives{};
+  /// Any other model (a rigid body, or more winches): run by simulate_robot() on the general
+  /// plant; `model` is then empty and `drives`, `settings` hold no robot data.
+  std::optional<CableRobot> robot;
+  std::vector<DriveTrain> robot_drives;  ///< one per winch
+  RobotSimulationSettings robot_settings;
   /// One line per winch saying where its drive data come from (catalogue `source` labels).
   std::vector<std::string> actuator_sources;
   /// Where the model's loop tensions come from: the model file, the model's default, or the

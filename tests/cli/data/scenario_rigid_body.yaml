@@ -1,5 +1,6 @@
-# scenario_short.yaml on the 6-DOF rigid body ipanema1 (tests/cli/CMakeLists.txt): simulate must refuse
-# it with the model-error exit code, the 3-DOF dynamics take point-mass carriers only so far.
+# scenario_short.yaml on the 6-DOF rigid body ipanema1 (tests/cli/CMakeLists.txt): simulate runs
+# it on the general robot; started at rest away from the reference pose without feedforward, its
+# cables go slack, which the run reports (never clamps).
 # The rest is scenario_short.yaml's:
 # [S] stated in the seed: p_start, p_end, trapezoidal speed with v_max = 0.417 m/s, the wind-like
 #     disturbance, the Heinzmann SL100F motor and HFUC-14-50 gearbox.

@@ -1,0 +1,169 @@
+// The general robot's closed loop (sim/robot_simulation.hpp) on the one kernel: a point mass
+// reproduces the 3-DOF loop, the greenhouse pendulum closes its energy ledger and keeps its
+// quaternion unit, every figure is independent of the recording period, and a fully constrained
+// 8-cable robot follows a move with feedforward.
+#include "cdpr/sim/robot_simulation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cdpr/dynamics/cable_plant.hpp"
+#include "cdpr/io/model_io.hpp"
+#include "cdpr/io/scenario.hpp"
+
+namespace {
+
+using namespace cdpr;
+
+class KeepSamples final : public RobotSampleSink {
+ public:
+  void write(const RobotSample& s) override { samples.push_back(s); }
+  std::vector<RobotSample> samples;
+};
+
+RobotSimulationSettings general_settings(const io::Scenario& sc) {
+  const SimulationSettings& s = sc.settings;
+  RobotSimulationSettings r;
+  r.controller.kp = s.controller.kp;
+  r.controller.kv = s.controller.kv;
+  r.controller.feedforward = s.controller.feedforward;
+  r.controller.period = s.controller.period;
+  r.integrator = s.integrator;
+  r.duration = s.duration;
+  r.output_period = s.output_period;
+  return r;
+}
+
+TEST(RobotSimulation, PointMassRunsAsTheThreeDofLoop) {
+  for (const char* name : {"cpr-a", "rscpr"}) {
+    SCOPED_TRACE(name);
+    io::Scenario sc = io::load_scenario(name);
+    ASSERT_TRUE(sc.model.has_value());
+    sc.settings.initial_state = InitialState::kRestAtReference;  // as the general loop starts
+    const SimulationResult seed =
+        simulate(*sc.model, sc.drives, sc.trajectory, sc.disturbance, sc.settings);
+    const CableRobot robot = io::load_cable_robot(sc.model->name());
+    const CablePlant plant = make_cable_plant(robot, sc.drives);
+    KeepSamples keep;
+    const RobotSimulationResult general =
+        simulate_robot(robot, plant, sc.trajectory, sc.disturbance, general_settings(sc), keep);
+    ASSERT_EQ(keep.samples.size(), seed.samples.size());
+    double worst = 0.0, worst_u = 0.0;
+    for (std::size_t k = 0; k < seed.samples.size(); ++k) {
+      ASSERT_EQ(keep.samples[k].t, seed.samples[k].t);
+      worst = std::max(
+          worst, (keep.samples[k].pose.position - seed.samples[k].position).cwiseAbs().maxCoeff());
+      worst_u = std::max(worst_u,
+                         (keep.samples[k].voltage - seed.samples[k].voltage).cwiseAbs().maxCoeff());
+    }
+    std::printf("[ %s on the general loop: max |p - p_3dof| %.2e m, |u - u_3dof| %.2e V ]\n", name,
+                worst, worst_u);
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_LT(worst_u, 1e-6);
+    EXPECT_NEAR(general.position_error_max.value, seed.statistics.carrier_error_max, 1e-9);
+    EXPECT_EQ(general.orientation_error_max.value, 0.0);
+  }
+}
+
+TEST(RobotSimulation, GreenhousePendulumClosesItsLedger) {
+  const io::Scenario sc = io::load_scenario("greenhouse");
+  ASSERT_TRUE(sc.robot.has_value());
+  const CablePlant plant = make_cable_plant(*sc.robot, sc.robot_drives);
+  KeepSamples keep;
+  const RobotSimulationResult r =
+      simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, sc.robot_settings, keep);
+  ASSERT_EQ(r.status, SimulationStatus::kCompleted);
+  // at rest the centre of mass hangs below A: the tilt of c = (0.06, 0, -0.25) m
+  const double rest_tilt = std::atan2(0.06, 0.25);
+  EXPECT_NEAR(keep.samples.front().tilt, rest_tilt, 1e-12);
+  EXPECT_NEAR(keep.samples.front().orientation_error, 0.0, 1e-12);
+  std::printf(
+      "[ greenhouse: orientation error max %.4f rad at %.3f s, tilt max %.4f rad (rest %.4f), "
+      "camera point error max %.4f m, A error max %.4f m; ledger residual %.2e J of %.1f J; "
+      "|q| - 1 <= %.1e ]\n",
+      r.orientation_error_max.value, r.orientation_error_max.t, r.tilt_max.value, rest_tilt,
+      r.camera_error_max.value, r.position_error_max.value, r.energy_residual_max, r.energy_input,
+      r.quaternion_norm_error_max);
+  EXPECT_GT(r.orientation_error_max.value, 0.05);  // the motion swings the carrier
+  EXPECT_GT(r.tilt_max.value, rest_tilt + 0.05);
+  EXPECT_LT(r.energy_residual_max, 1e-7 * r.energy_input);
+  EXPECT_LT(r.quaternion_norm_error_max, 1e-12);
+  EXPECT_GT(r.energy_gear_loss, 0.0);
+  // the camera point moves more than A: the swing adds to the tracking error
+  EXPECT_GT(r.camera_error_max.value, r.position_error_max.value);
+}
+
+TEST(RobotSimulation, FiguresDoNotDependOnTheRecordingPeriod) {
+  const io::Scenario sc = io::load_scenario("greenhouse");
+  const CablePlant plant = make_cable_plant(*sc.robot, sc.robot_drives);
+  RobotSimulationSettings fine = sc.robot_settings, coarse = sc.robot_settings;
+  fine.output_period = 1e-3;
+  coarse.output_period = 0.25;
+  KeepSamples a, b;
+  const RobotSimulationResult ra =
+      simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, fine, a);
+  const RobotSimulationResult rb =
+      simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, coarse, b);
+  EXPECT_GT(a.samples.size(), 10 * b.samples.size());
+  EXPECT_EQ(ra.step_points, rb.step_points);
+  EXPECT_EQ(ra.orientation_error_max.value, rb.orientation_error_max.value);
+  EXPECT_EQ(ra.orientation_error_max.t, rb.orientation_error_max.t);
+  EXPECT_EQ(ra.tilt_max.value, rb.tilt_max.value);
+  EXPECT_EQ(ra.tension_min, rb.tension_min);
+  EXPECT_EQ(ra.energy_residual_max, rb.energy_residual_max);
+  EXPECT_EQ(a.samples.back().pose.position, b.samples.back().pose.position);
+}
+
+TEST(RobotSimulation, FullyConstrainedRobotFollowsAMove) {
+  const io::Scenario paper = io::load_scenario("cpr-a");  // its drive train, on all 8 winches
+  const CableRobot robot = io::load_cable_robot("ipanema1");
+  const std::vector<DriveTrain> drives(8, paper.drives[0]);
+  const CablePlant plant = make_cable_plant(robot, drives);
+  const Vec3 start = robot.reference_pose().position;
+  const Trajectory move = Trajectory::trapezoid_line(start, start + Vec3(0.3, 0.2, 0.1), 0.3,
+                                                     TrapezoidTiming{0.4, 0.0});
+  RobotSimulationSettings s;
+  s.controller.kp = WinchVector::Constant(8, 400.0);
+  s.controller.kv = WinchVector::Constant(8, 2.0);
+  s.controller.feedforward = true;
+  s.controller.period = 1e-3;
+  s.integrator.step = 5e-4;
+  s.duration = move.duration() + 0.5;
+  s.output_period = 1e-2;
+  KeepSamples keep;
+  const RobotSimulationResult r = simulate_robot(robot, plant, move, Disturbance{}, s, keep);
+  ASSERT_EQ(r.status, SimulationStatus::kCompleted);
+  std::printf(
+      "[ ipanema1, 0.37 m move with feedforward: position error max %.2e m, orientation error "
+      "max %.2e rad, tensions %.1f..%.1f N, ledger residual %.2e J of %.1f J ]\n",
+      r.position_error_max.value, r.orientation_error_max.value, r.tension_min, r.tension_max,
+      r.energy_residual_max, r.energy_input);
+  EXPECT_LT(r.position_error_max.value, 5e-3);
+  EXPECT_LT(r.orientation_error_max.value, 1e-2);
+  EXPECT_LT(r.energy_residual_max, 1e-7 * std::max(1.0, r.energy_input));
+  EXPECT_NEAR((keep.samples.back().pose.position - move.end_position()).norm(), 0.0, 1e-3);
+}
+
+TEST(RobotSimulation, BadSettingsAreRefusedByName) {
+  const io::Scenario sc = io::load_scenario("greenhouse");
+  const CablePlant plant = make_cable_plant(*sc.robot, sc.robot_drives);
+  KeepSamples keep;
+  RobotSimulationSettings s = sc.robot_settings;
+  s.controller.kp(1) = 0.0;
+  try {
+    (void)simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, s, keep);
+    FAIL() << "a zero gain was accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("kp of winch 2"), std::string::npos) << e.what();
+  }
+  s = sc.robot_settings;
+  s.output_period = 1.5e-3;
+  EXPECT_THROW((void)simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, s, keep),
+               InvalidArgument);
+  EXPECT_TRUE(keep.samples.empty());
+}
+
+}  // namespace

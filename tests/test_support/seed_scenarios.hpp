@@ -1,0 +1,20 @@
+// The built-in scenarios the 3-DOF core runs (a point-mass model on three winches): the seed's
+// cases. The others (e.g. greenhouse) run the general robot (Scenario::robot).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cdpr/io/scenario.hpp"
+
+namespace cdpr::test {
+
+inline std::vector<std::string> seed_scenario_names() {
+  std::vector<std::string> names;
+  for (const std::string& name : io::builtin_scenario_names()) {
+    if (io::load_scenario(name).model) names.push_back(name);
+  }
+  return names;
+}
+
+}  // namespace cdpr::test
