@@ -34,7 +34,7 @@ endif()
 
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/cdpr/version.hpp @ONLY)
 
-# cdpr::core: the model, kinematics and statics. Eigen only, no I/O.
+# cdpr::core: the model, kinematics and statics. Eigen (and TBB for the workspace grid), no I/O.
 add_library(cdpr_core
   src/core/robot_model.cpp
   src/core/model_checks.cpp
@@ -57,14 +57,15 @@ add_library(cdpr_core
   src/core/pose.cpp
   src/core/cable_geometry.cpp
   src/core/tension_distribution.cpp
-  src/core/pose_solver.cpp)
+  src/core/pose_solver.cpp
+  src/core/wrench_workspace.cpp)
 add_library(cdpr::core ALIAS cdpr_core)
 set_target_properties(cdpr_core PROPERTIES EXPORT_NAME core)
 target_compile_features(cdpr_core PUBLIC cxx_std_20)
 target_include_directories(cdpr_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
-target_link_libraries(cdpr_core PUBLIC Eigen3::Eigen PRIVATE cdpr_warnings)
+target_link_libraries(cdpr_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb cdpr_warnings)
 
 # Built-in model files, embedded so the binary works outside the repository.
 include(cmake/embed.cmake)

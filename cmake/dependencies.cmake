@@ -8,6 +8,7 @@ find_package(fmt 9 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(ZLIB REQUIRED)  # crc32 of the result series
 find_package(Threads REQUIRED)  # the result series is written on a thread of its own
+find_package(TBB REQUIRED)  # oneTBB (libtbb-dev): the workspace grid on all cores
 
 # yaml-cpp 0.7 exports the bare target `yaml-cpp`; 0.8 added the namespaced one.
 if(NOT TARGET yaml-cpp::yaml-cpp)

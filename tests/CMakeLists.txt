@@ -30,6 +30,7 @@ add_executable(cdpr_tests
   pose_solver_test.cpp
   series_writer_test.cpp
   cable_plant_test.cpp
+  wrench_workspace_test.cpp
   regression/series.cpp)
 # src/ for the io target's internal headers (io/shortest_double.hpp)
 target_include_directories(cdpr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
