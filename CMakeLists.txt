@@ -137,7 +137,8 @@ target_link_libraries(cdpr_io PUBLIC cdpr_core nlohmann_json::nlohmann_json
 add_executable(cdprsim apps/cdprsim/main.cpp apps/cdprsim/commands.cpp
   apps/cdprsim/general_ik.cpp
   apps/cdprsim/simulate_command.cpp apps/cdprsim/cwu_command.cpp apps/cdprsim/report_command.cpp
-  apps/cdprsim/demo_command.cpp apps/cdprsim/progress.cpp apps/cdprsim/interrupt.cpp)
+  apps/cdprsim/demo_command.cpp apps/cdprsim/progress.cpp apps/cdprsim/interrupt.cpp
+  apps/cdprsim/workspace_command.cpp)
 target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt cdpr_warnings)
 
 if(CDPR_BUILD_TESTS)

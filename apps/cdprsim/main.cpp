@@ -11,6 +11,7 @@
 #include "cdpr/version.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "workspace_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace cdpr::cli;
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     return cdpr::io::escape_text(e.what()) + "\nRun with --help for more information.\n";
   });
   const auto run = register_commands(app);
+  const WorkspaceCommand workspace = register_workspace_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -31,7 +33,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitUsage;
   }
   try {
-    return run();
+    return workspace.command->parsed() ? workspace.run() : run();
   } catch (const cdpr::io::FileError& e) {
     fmt::print(stderr, "{}\n", e.what());  // Diagnostic::str() escaped each line
     return kExitModelError;

@@ -479,3 +479,4 @@ add_test(NAME cli.compare_sigint
           $<TARGET_FILE:cdprsim> ${OUT}/compare_sigint)
 set_tests_properties(cli.compare_sigint PROPERTIES TIMEOUT 90)
 include(${CMAKE_CURRENT_SOURCE_DIR}/inputs.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/workspace.cmake)

@@ -1,0 +1,52 @@
+# `cdprsim workspace` (docs/workspace.md): files, summary keys, determinism across thread counts,
+# and refused input. Included from tests/cli/CMakeLists.txt (cli_case, check_run, DATA, OUT).
+set(WS_HEADER "x[m],y[m],z[m],kinematic,wrench_feasible,wrench_closure,binding")
+check_run(workspace_files --out ${OUT}/workspace_files
+  --header points.csv "${WS_HEADER}"
+  --lines points.csv 126
+  --exists .cdprsim
+  --json-keys summary.json "cdprsim_version,model,resolution,counts,volume_m3,fraction,inscribed_box,binding,status"
+  --json-eq summary.json status complete
+  --json-eq summary.json resolution 5
+  --json-eq summary.json points 125
+  --json-eq summary.json files.points points.csv
+  --match "^wrench_feasible +[0-9]+ "
+  --match "^results: .*/points\\.csv"
+  -- $<TARGET_FILE:cdprsim> workspace rscpr --resolution 5 --out ${OUT}/workspace_files)
+check_run(workspace_rigid_box --out ${OUT}/workspace_rigid_box
+  --json-eq summary.json wrench_box.vertices 64
+  --json-eq summary.json orientation_rpy_rad.2 0.1
+  --json-eq summary.json tension_bounds.1 720.0
+  --json-gt summary.json fraction.static 0.01
+  --json-gt summary.json inscribed_box.volume_m3 0
+  --match "\"actuator\": null"
+  -- $<TARGET_FILE:cdprsim> workspace ipanema1 --resolution 7 --wrench-box 10 10 10 1 1 1
+     --orientation 0 0 0.1 --out ${OUT}/workspace_rigid_box --json)
+cli_case(workspace_json 0 "\"status\": \"complete\"" workspace cpr-a --resolution 4 --json)
+cli_case(workspace_file_model 0 "\"model_source\": \".*models/cogiro.yaml\"" workspace ${PROJECT_SOURCE_DIR}/models/cogiro.yaml --resolution 3 --json)
+# the same points.csv and summary (less the timing) on 1 and 2 threads
+add_test(NAME cli.workspace_threads_identical
+  COMMAND bash -c "rm -rf \"$1\" \"$2\" && \"$0\" workspace ipanema1 --resolution 9 --wrench-box 5 5 5 0.5 0.5 0.5 --threads 1 --out \"$1\" >/dev/null && \"$0\" workspace ipanema1 --resolution 9 --wrench-box 5 5 5 0.5 0.5 0.5 --threads 2 --out \"$2\" >/dev/null && cmp \"$1/points.csv\" \"$2/points.csv\" && python3 -c \"import json,sys; a,b=(json.load(open(d+'/summary.json')) for d in sys.argv[1:]); [x.pop(k) for x in (a,b) for k in ('wall_time_s','points_per_s','threads')]; assert a == b\" \"$1\" \"$2\""
+          $<TARGET_FILE:cdprsim> ${OUT}/workspace_threads_1 ${OUT}/workspace_threads_2)
+# refused input: usage (64) and model errors (2)
+cli_case(workspace_resolution_low 64 "--resolution must be 2\\.\\.201 points per axis, got 1" workspace rscpr --resolution 1)
+cli_case(workspace_resolution_high 64 "--resolution must be 2\\.\\.201 points per axis, got 500" workspace rscpr --resolution 500)
+cli_case(workspace_resolution_text 64 "resolution" workspace rscpr --resolution many)
+cli_case(workspace_box_negative 64 "--wrench-box are half-widths and must be >= 0, got -1" workspace ipanema1 --wrench-box 1 1 -1 0 0 0)
+cli_case(workspace_box_nan 64 "--wrench-box must be finite numbers" workspace ipanema1 --wrench-box 1 nan 1 0 0 0)
+cli_case(workspace_box_count 64 "wrench-box" workspace ipanema1 --wrench-box 1 1 1)
+cli_case(workspace_box_huge 64 "is out of range" workspace ipanema1 --wrench-box 1e12 0 0 0 0 0)
+cli_case(workspace_point_mass_moment 64 "model 'rscpr' is a point-mass carrier, which takes no moment" workspace rscpr --wrench-box 1 1 1 0 0 1)
+cli_case(workspace_point_mass_orientation 64 "--orientation applies to rigid-body models only" workspace cpr-b --orientation 0 0 0.1)
+cli_case(workspace_threads_bad 64 "--threads must be 0\\.\\.1024" workspace rscpr --threads -2)
+cli_case(workspace_bad_model_file 2 "negative_radius.yaml:17:39" workspace ${DATA}/negative_radius.yaml)
+cli_case(workspace_unknown_builtin 2 "no built-in model" workspace cpr-z)
+cli_case(workspace_missing_model 64 "MODEL" workspace)
+# a non-empty folder that is not a cdprsim result is refused and left as it was; an earlier
+# result is replaced
+add_test(NAME cli.workspace_out_foreign_refused
+  COMMAND bash -c "rm -rf \"$1\" && mkdir -p \"$1\" && echo mine > \"$1/notes.txt\" && \"$0\" workspace rscpr --resolution 3 --out \"$1\"; test $? -eq 64 && test \"$(ls -A \"$1\")\" = notes.txt"
+          $<TARGET_FILE:cdprsim> ${OUT}/workspace_out_foreign)
+add_test(NAME cli.workspace_out_rerun
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" workspace rscpr --resolution 3 --out \"$1\" >/dev/null && \"$0\" workspace rscpr --resolution 4 --out \"$1\" >/dev/null && test $(wc -l < \"$1/points.csv\") -eq 65 && grep -q '\"resolution\": 4' \"$1/summary.json\""
+          $<TARGET_FILE:cdprsim> ${OUT}/workspace_out_rerun)
