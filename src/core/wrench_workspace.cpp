@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <tbb/blocked_range.h>
 #include <tbb/info.h>
@@ -153,6 +154,33 @@ StructureMatrix WrenchWorkspaceEvaluator::run_structure(const CableState& state)
   return M;
 }
 
+double WrenchWorkspaceEvaluator::condition_number(const StructureMatrix& M) const {
+  // sigma_max / sigma_min of the dof rows. The eigenvalues of the Gram matrix G = M M^T
+  // (sigma^2) are cheap but carry an absolute error of about eps lambda_max, so they are used
+  // only while lambda_min >= 1e-8 lambda_max (cond <= 1e4, relative error <= ~1e-8); above that
+  // the SVD of M^T decides, exactly as far as round-off allows.
+  constexpr double kGramCondition = 1e4;
+  double cond = std::numeric_limits<double>::infinity();
+  if (dof_ == 3) {
+    const Mat3 G = M.topRows(3).lazyProduct(M.topRows(3).transpose());
+    Eigen::SelfAdjointEigenSolver<Mat3> es;
+    es.computeDirect(G, Eigen::EigenvaluesOnly);
+    const Vec3& l = es.eigenvalues();  // ascending
+    if (l(0) > 0.0) cond = std::sqrt(l(2) / l(0));
+  } else {
+    const Mat6 G = M.lazyProduct(M.transpose());
+    const Eigen::SelfAdjointEigenSolver<Mat6> es(G, Eigen::EigenvaluesOnly);
+    const Vec6& l = es.eigenvalues();
+    if (l(0) > 0.0) cond = std::sqrt(l(5) / l(0));
+  }
+  if (cond <= kGramCondition) return cond;
+  using Tall = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRuns, 6>;
+  const Tall Mt = M.topRows(dof_).transpose();
+  const Eigen::JacobiSVD<Tall> svd(Mt);
+  const auto& sv = svd.singularValues();
+  return sv(0) / sv(dof_ - 1);
+}
+
 WrenchWorkspacePoint WrenchWorkspaceEvaluator::classify(const Vec3& position) const {
   WrenchWorkspacePoint out;
   const CableSet& cables = robot_.cables();
@@ -182,17 +210,11 @@ WrenchWorkspacePoint WrenchWorkspaceEvaluator::classify(const Vec3& position) co
   const StructureMatrix M = run_structure(state);
   const Eigen::Index runs = M.cols();
 
-  // cond(M) from the singular values of its dof rows (M^T is runs x dof, tall)
   if (runs < dof_) {
     out.binding = Binding::kSingular;
     return out;
   }
-  using Tall = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRuns, 6>;
-  const Tall Mt = M.topRows(dof_).transpose();
-  const Eigen::JacobiSVD<Tall> svd(Mt);
-  const auto& s = svd.singularValues();
-  const double condition = s(0) / s(dof_ - 1);
-  if (!(condition <= options_.max_condition)) {
+  if (!(condition_number(M) <= options_.max_condition)) {
     out.binding = Binding::kSingular;
     return out;
   }

@@ -148,6 +148,8 @@ class WrenchWorkspaceEvaluator {
   [[nodiscard]] int vertex_code(int k) const {
     return vertex_codes_.at(static_cast<std::size_t>(k));
   }
+  /// cond(M) of the `dof` rows of M (6 x runs, runs >= dof): +inf when rank-deficient.
+  [[nodiscard]] double condition_number(const StructureMatrix& M) const;
   /// M = A^T B^T at a pose (6 x runs) from a cable state.
   [[nodiscard]] StructureMatrix run_structure(const CableState& state) const;
 
