@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <new>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/series_writer.hpp"
+#include "cdpr/statics/wrench_workspace.hpp"
 #include "test_support/builtin_models.hpp"
 
 namespace cdpr {
@@ -559,6 +561,43 @@ TEST(SimulationAllocation, TrajectorySampleDoesNotAllocate) {
   const AllocCounts counts = disarm();
   EXPECT_EQ(counts.total(), 0);
   EXPECT_GT(sum, 0.0);
+}
+
+// The workspace grid's per-point classification (kinematic, closure LP, exact tension
+// distribution per wrench-box vertex) touches no heap, routed or not, bounded or not.
+TEST(WorkspaceAllocation, ClassifyDoesNotAllocate) {
+  for (const std::string name : {"ipanema1", "cpr-a", "rscpr"}) {
+    const CableRobot robot = io::load_cable_robot(name);
+    for (const bool bounded : {true, false}) {
+      WrenchWorkspaceOptions o;
+      if (robot.is_rigid_body()) {
+        o.wrench_half_widths << 20.0, 20.0, 20.0, 2.0, 2.0, 2.0;
+      } else {
+        o.wrench_half_widths << 20.0, 20.0, 20.0, 0.0, 0.0, 0.0;
+      }
+      if (!bounded) o.max_tension = std::numeric_limits<double>::infinity();
+      const WrenchWorkspaceEvaluator ev(robot, o);
+      std::vector<Vec3> points;
+      const Box& b = robot.box();
+      for (int k = 0; k < 200; ++k) {
+        const double t = 0.37 * k;
+        points.emplace_back(b.d * (0.5 + 0.45 * std::sin(t)),
+                            b.s * (0.5 + 0.45 * std::cos(1.3 * t)),
+                            -b.v * (0.5 + 0.45 * std::sin(0.7 * t)));
+      }
+      int feasible = 0, kinematic = 0;
+      arm();
+      for (const Vec3& p : points) {
+        const WrenchWorkspacePoint pt = ev.classify(p);
+        feasible += pt.wrench_feasible ? 1 : 0;
+        kinematic += pt.kinematic ? 1 : 0;
+      }
+      const AllocCounts counts = disarm();
+      EXPECT_EQ(counts.total(), 0) << name << ": " << counts.new_calls << " operator new and "
+                                   << counts.malloc_calls << " malloc calls for 200 points";
+      EXPECT_GT(kinematic, 0) << name;
+    }
+  }
 }
 
 }  // namespace
