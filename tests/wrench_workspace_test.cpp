@@ -422,6 +422,39 @@ TEST(WrenchWorkspace, NonnegativeSolution) {
   EXPECT_FALSE(nonnegative_solution_exists(L, c, 3));
 }
 
+// The condition number (Gram eigenvalues below 1e4, the SVD above) agrees with a dense SVD over
+// eight decades, for 3 and 6 rows; a rank-deficient matrix is +inf or beyond any bound.
+TEST(WrenchWorkspace, ConditionNumberMatchesSvd) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  for (const std::string name : {"rscpr", "ipanema1"}) {
+    const CableRobot robot = io::load_cable_robot(name);
+    const WrenchWorkspaceEvaluator ev(robot, WrenchWorkspaceOptions{});
+    const int dof = robot.dof();
+    for (const double target : {1.0, 30.0, 1e3, 2e4, 1e6, 1e9}) {
+      for (int trial = 0; trial < 5; ++trial) {
+        // U diag(s) V^T with singular values spread from 1 to 1/target
+        const int n = dof + 2;
+        const MatrixXd U =
+            MatrixXd::NullaryExpr(dof, dof, [&] { return g(rng); }).householderQr().householderQ();
+        const MatrixXd V =
+            MatrixXd::NullaryExpr(n, n, [&] { return g(rng); }).householderQr().householderQ();
+        VectorXd sv = VectorXd::LinSpaced(dof, 0.0, 1.0);
+        for (int i = 0; i < dof; ++i) sv(i) = std::pow(target, -sv(i));
+        const MatrixXd A = U * sv.asDiagonal() * V.leftCols(dof).transpose();
+        StructureMatrix M = StructureMatrix::Zero(6, n);
+        M.topRows(dof) = A;
+        const double expected = Eigen::JacobiSVD<MatrixXd>(A).singularValues()(0) /
+                                Eigen::JacobiSVD<MatrixXd>(A).singularValues()(dof - 1);
+        EXPECT_NEAR(ev.condition_number(M) / expected, 1.0, 1e-6) << name << " " << target;
+      }
+    }
+    StructureMatrix flat = StructureMatrix::Zero(6, dof + 1);
+    flat.topRows(dof - 1).setOnes();
+    EXPECT_GT(ev.condition_number(flat), 1e12) << name;
+  }
+}
+
 TEST(WrenchWorkspace, BindingTexts) {
   const CableRobot robot = io::load_cable_robot("ipanema1");
   Vec6 h = Vec6::Zero();
