@@ -109,9 +109,10 @@ void write_points(const std::string& path, const CableRobot& robot,
     }
     const Vec3 x = result.position(static_cast<int>(i % M), static_cast<int>((i / M) % M),
                                    static_cast<int>(i / (M * M)));
-    fmt::format_to(std::back_inserter(buffer), "{},{},{},{:d},{:d},{:d},{}\n", x.x(), x.y(), x.z(),
-                   p.kinematic ? 1 : 0, p.wrench_feasible ? 1 : 0, p.wrench_closure ? 1 : 0,
-                   it->second);
+    // 9 digits: far below any grid step, and half the bytes of round-trip digits
+    fmt::format_to(std::back_inserter(buffer), "{:.9g},{:.9g},{:.9g},{:d},{:d},{:d},{}\n", x.x(),
+                   x.y(), x.z(), p.kinematic ? 1 : 0, p.wrench_feasible ? 1 : 0,
+                   p.wrench_closure ? 1 : 0, it->second);
     if (buffer.size() > (1u << 20) || i + 1 == result.points.size()) {
       ok = std::fwrite(buffer.data(), 1, buffer.size(), f) == buffer.size();
       buffer.clear();
@@ -167,16 +168,20 @@ Json summary_json(const std::string& source, const CableRobot& robot,
   } else {
     s["inscribed_box"] = nullptr;
   }
-  std::map<std::string, std::size_t> binding;
+  // counts per limit (kind and run or cable) and, for tension limits, per wrench-box vertex
+  std::map<std::string, std::size_t> binding, vertices;
   std::map<int, std::string> texts;
   for (const WrenchWorkspacePoint& p : r.points) {
     if (p.binding == Binding::kNone) continue;
     const int key = (static_cast<int>(p.binding) << 16) | ((p.index + 1) << 8) | (p.vertex + 1);
     auto it = texts.find(key);
     if (it == texts.end()) it = texts.emplace(key, binding_text(robot, p, half_widths)).first;
-    ++binding[it->second];
+    const std::size_t at = it->second.find('@');
+    ++binding[it->second.substr(0, at)];
+    if (at != std::string::npos) ++vertices[it->second.substr(at + 1)];
   }
   s["binding"] = binding;
+  s["binding_vertices"] = vertices;
   s["threads"] = r.threads;
   s["wall_time_s"] = r.wall_time_s;
   s["points_per_s"] = r.wall_time_s > 0 ? Json(static_cast<double>(r.points.size()) / r.wall_time_s)

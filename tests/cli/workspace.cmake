@@ -5,7 +5,7 @@ check_run(workspace_files --out ${OUT}/workspace_files
   --header points.csv "${WS_HEADER}"
   --lines points.csv 126
   --exists .cdprsim
-  --json-keys summary.json "cdprsim_version,model,resolution,counts,volume_m3,fraction,inscribed_box,binding,status"
+  --json-keys summary.json "cdprsim_version,model,resolution,counts,volume_m3,fraction,inscribed_box,binding,binding_vertices,status"
   --json-eq summary.json status complete
   --json-eq summary.json resolution 5
   --json-eq summary.json points 125
