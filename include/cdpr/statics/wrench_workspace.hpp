@@ -125,7 +125,7 @@ struct WrenchWorkspaceResult {
 };
 
 /// The per-point classification, prepared once for a robot and options. classify() is const,
-/// thread-safe and allocation-free.
+/// thread-safe and allocation-free. Keeps a reference: the robot must outlive the evaluator.
 class WrenchWorkspaceEvaluator {
  public:
   /// Throws InvalidArgument on bad options (resolution out of bounds, non-finite or negative
