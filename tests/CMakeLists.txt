@@ -27,10 +27,10 @@ add_executable(cdpr_tests
   rigid_body_test.cpp
   cable_geometry_test.cpp
   tension_distribution_test.cpp
+  wrench_workspace_test.cpp
   pose_solver_test.cpp
   series_writer_test.cpp
   cable_plant_test.cpp
-  wrench_workspace_test.cpp
   regression/series.cpp)
 # src/ for the io target's internal headers (io/shortest_double.hpp)
 target_include_directories(cdpr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
