@@ -82,7 +82,7 @@ cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinScenarios
   FILES scenarios/rscpr.yaml scenarios/rfcpr.yaml scenarios/cpr-a.yaml scenarios/cpr-b.yaml
         scenarios/cpr-c.yaml scenarios/cpr-d.yaml scenarios/cpr-a-two-cylinder.yaml
-        scenarios/cpr-a-maxon.yaml scenarios/greenhouse.yaml)
+        scenarios/cpr-a-maxon.yaml scenarios/greenhouse.yaml scenarios/ipanema1.yaml)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_cwu_scenarios.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinCwuScenarios
   FILES scenarios/cwu/seed-two-cylinder.yaml scenarios/cwu/standard-drum.yaml

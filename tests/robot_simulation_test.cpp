@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "cdpr/dynamics/cable_plant.hpp"
@@ -147,6 +148,49 @@ TEST(RobotSimulation, FullyConstrainedRobotFollowsAMove) {
   EXPECT_NEAR((keep.samples.back().pose.position - move.end_position()).norm(), 0.0, 1e-3);
 }
 
+// The built-in ipanema1 scenario: computed torque in pose space with the exact tension
+// distribution, on catalogue drives; the same move under the winch PD law with feedforward.
+TEST(RobotSimulation, ComputedTorqueKeepsTheTensionsInsideTheirBounds) {
+  const io::Scenario sc = io::load_scenario("ipanema1");
+  ASSERT_EQ(sc.robot_settings.controller.law, RobotControlLaw::kComputedTorque);
+  const CablePlant plant = make_cable_plant(*sc.robot, sc.robot_drives);
+  KeepSamples keep;
+  const RobotSimulationResult r =
+      simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, sc.robot_settings, keep);
+  ASSERT_EQ(r.status, SimulationStatus::kCompleted);
+  RobotSimulationSettings pd = sc.robot_settings;
+  pd.controller.law = RobotControlLaw::kWinchPd;
+  pd.controller.kp = WinchVector::Constant(8, 400.0);
+  pd.controller.kv = WinchVector::Constant(8, 2.0);
+  pd.controller.feedforward = true;
+  KeepSamples keep_pd;
+  const RobotSimulationResult p =
+      simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, pd, keep_pd);
+  std::printf(
+      "[ ipanema1 computed torque: position error max %.2e m, orientation %.2e rad, tensions "
+      "%.1f..%.1f N in [%.0f, %.0f]; winch PD + feedforward: %.2e m, %.2e rad, %.1f..%.1f N ]\n",
+      r.position_error_max.value, r.orientation_error_max.value, r.tension_min, r.tension_max,
+      sc.robot->min_tension(), sc.robot->max_tension(), p.position_error_max.value,
+      p.orientation_error_max.value, p.tension_min, p.tension_max);
+  EXPECT_GE(r.tension_min, sc.robot->min_tension());
+  EXPECT_LE(r.tension_max, sc.robot->max_tension());
+  EXPECT_EQ(r.events[0].steps, 0);  // no slack step
+  EXPECT_LT(r.position_error_max.value, 2e-3);
+  EXPECT_LT(r.orientation_error_max.value, 1e-3);
+  EXPECT_LT(r.energy_residual_max, 2e-6 * r.energy_input);
+  // the pose loop holds the orientation the winch loop lets drift
+  EXPECT_LT(r.orientation_error_max.value, 0.1 * p.orientation_error_max.value);
+  // what is left of the ledger is RK4's error: halving the step divides it by about 2^4
+  RobotSimulationSettings half = sc.robot_settings;
+  half.integrator.step /= 2;
+  KeepSamples keep_half;
+  const RobotSimulationResult h =
+      simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, half, keep_half);
+  std::printf("[ ledger residual %.2e J at %.2g s, %.2e J at %.2g s ]\n", r.energy_residual_max,
+              sc.robot_settings.integrator.step, h.energy_residual_max, half.integrator.step);
+  EXPECT_LT(h.energy_residual_max, r.energy_residual_max / 12);
+}
+
 TEST(RobotSimulation, BadSettingsAreRefusedByName) {
   const io::Scenario sc = io::load_scenario("greenhouse");
   const CablePlant plant = make_cable_plant(*sc.robot, sc.robot_drives);
@@ -163,7 +207,44 @@ TEST(RobotSimulation, BadSettingsAreRefusedByName) {
   s.output_period = 1.5e-3;
   EXPECT_THROW((void)simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, s, keep),
                InvalidArgument);
+  s = sc.robot_settings;
+  s.controller.law = RobotControlLaw::kComputedTorque;  // pose_kp 0
+  EXPECT_THROW((void)simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, s, keep),
+               InvalidArgument);
   EXPECT_TRUE(keep.samples.empty());
+}
+
+// The controller block of a robot scenario: the law's own keys, located errors otherwise.
+TEST(RobotSimulation, ControlLawKeysAreCheckedAtTheirLine) {
+  const std::string base(io::builtin_scenario_text("ipanema1"));
+  const auto error_of = [](const std::string& text) -> std::string {
+    try {
+      (void)io::parse_scenario(text, "s.yaml", "");
+    } catch (const io::FileError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_of(base), "");
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = base;
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  EXPECT_THAT(error_of(replaced("law: computed_torque", "law: sliding_mode")),
+              ::testing::HasSubstr("controller.law: unknown control law 'sliding_mode'"));
+  EXPECT_THAT(error_of(replaced("  pose_kv: 100", "  pose_kv: 100\n  kp: 400")),
+              ::testing::HasSubstr("controller.kp: not used by computed_torque"));
+  EXPECT_THAT(error_of(replaced("  pose_kp: 2500", "  pose_kp: 0")),
+              ::testing::HasSubstr("controller.pose_kp: must be > 0"));
+  EXPECT_THAT(error_of(replaced("law: computed_torque", "law: winch_pd")),
+              ::testing::HasSubstr("controller.pose_kp: only with law: computed_torque"));
+  const std::string seed(io::builtin_scenario_text("cpr-a"));
+  std::string text = seed;
+  text.replace(text.find("  kp: 400"), 9, "  law: winch_pd\n  kp: 400");
+  EXPECT_THAT(error_of(text),
+              ::testing::HasSubstr("controller.law: for models run as the general"));
 }
 
 }  // namespace

@@ -269,9 +269,17 @@ TEST(ScenarioIo, InitialState) {
 TEST(ScenarioIo, EveryBuiltinLoads) {
   const auto names = io::builtin_scenario_names();
   ASSERT_EQ(names, (std::vector<std::string>{"rscpr", "rfcpr", "cpr-a", "cpr-b", "cpr-c", "cpr-d",
-                                             "cpr-a-two-cylinder", "cpr-a-maxon", "greenhouse"}));
+                                             "cpr-a-two-cylinder", "cpr-a-maxon", "greenhouse",
+                                             "ipanema1"}));
   for (const auto& name : names) {
     const io::Scenario s = io::load_scenario(name);
+    if (name == "ipanema1") {
+      ASSERT_TRUE(s.robot.has_value());
+      EXPECT_EQ(s.robot_drives.size(), 8U);
+      EXPECT_EQ(s.robot_settings.controller.law, RobotControlLaw::kComputedTorque);
+      EXPECT_EQ(s.robot_settings.controller.pose_kp, 2500.0);
+      continue;
+    }
     if (name == "greenhouse") {
       // the rigid carrier runs the general robot: its drives and gains, one per winch
       ASSERT_TRUE(s.robot.has_value());

@@ -182,9 +182,21 @@ class RobotLoop {
     if (plant_.dof == 3) twist.tail<3>().setZero();
     const WinchVector rate = -plant_.angle_map * (now_cables_.structure.transpose() * twist);
     const RobotControllerSettings& c = settings_.controller;
-    WinchVector u = -c.kp.head(n_).cwiseProduct(angles_ref_ - angles) -
-                    c.kv.head(n_).cwiseProduct(rate_ref - rate);
-    if (c.feedforward) {
+    WinchVector u(n_);
+    if (c.law == RobotControlLaw::kComputedTorque) {
+      Vec6 acc = Vec6::Zero();
+      acc.head<3>() = ref.acceleration;
+      const Vec6 e = difference(s.pose, pose_ref);  // from the carrier to the reference
+      acc += c.pose_kv * (twist_ref - twist) + c.pose_kp * e;
+      if (plant_.dof == 3) acc.tail<3>().setZero();
+      u = plant_inverse_dynamics(plant_, s.pose, twist, acc, Vec6::Zero(), robot_.min_tension(),
+                                 robot_.max_tension(), TensionMethod::kExact)
+              .voltage;
+    } else {
+      u = -c.kp.head(n_).cwiseProduct(angles_ref_ - angles) -
+          c.kv.head(n_).cwiseProduct(rate_ref - rate);
+    }
+    if (c.law == RobotControlLaw::kWinchPd && c.feedforward) {
       Vec6 acc_ref = Vec6::Zero();
       acc_ref.head<3>() = ref.acceleration;
       u += plant_inverse_dynamics(plant_, pose_ref, twist_ref, acc_ref, Vec6::Zero(),
@@ -373,10 +385,16 @@ void validate(const CableRobot& robot, const CablePlant& plant, const RobotSimul
   require(std::isfinite(s.output_period) && s.output_period > 0,
           [&] { return "output period must be > 0 s, got " + std::to_string(s.output_period); });
   const RobotControllerSettings& c = s.controller;
-  require(c.kp.size() >= n && c.kv.size() >= n, [&] {
+  if (c.law == RobotControlLaw::kComputedTorque) {
+    require(std::isfinite(c.pose_kp) && c.pose_kp > 0,
+            [&] { return "computed torque needs pose_kp > 0 1/s^2"; });
+    require(std::isfinite(c.pose_kv) && c.pose_kv >= 0,
+            [&] { return "computed torque needs pose_kv >= 0 1/s"; });
+  }
+  require(c.law == RobotControlLaw::kComputedTorque || (c.kp.size() >= n && c.kv.size() >= n), [&] {
     return "the controller needs a gain for each of the " + std::to_string(n) + " winches";
   });
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; c.law == RobotControlLaw::kWinchPd && i < n; ++i) {
     require(std::isfinite(c.kp(i)) && c.kp(i) > 0, [&] {
       return "controller kp of winch " + std::to_string(i + 1) +
              " must be > 0 V/rad: a zero gain leaves the motor uncontrolled";
@@ -409,6 +427,10 @@ void validate(const CableRobot& robot, const CablePlant& plant, const RobotSimul
 }
 
 }  // namespace
+
+const char* to_string(RobotControlLaw law) noexcept {
+  return law == RobotControlLaw::kComputedTorque ? "computed_torque" : "winch_pd";
+}
 
 RobotSimulationResult simulate_robot(const CableRobot& robot, const CablePlant& plant,
                                      const Trajectory& trajectory, const Disturbance& disturbance,

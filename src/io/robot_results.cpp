@@ -125,6 +125,7 @@ Json RobotRunFolder::finish(const RobotSimulationResult& result) {
   out["cables"] = robot.num_cables();
   out["winches"] = robot.num_winches();
   out["status"] = to_string(result.status);
+  out["control_law"] = to_string(scenario_.robot_settings.controller.law);
   // every figure below is over every step point, not over the recorded samples
   out["position_error_max"] = result.position_error_max.value;
   out["t_position_error_max"] = result.position_error_max.t;

@@ -432,9 +432,43 @@ void read_settings(ReadContext& context, const MapReader& root, Scenario& scenar
     s.mapping = scenario.model->spec().mapping;
   }
   const MapReader c(context, root.get("controller", true), "controller",
-                    {"kp", "kv", "feedforward", "period"});
+                    {"kp", "kv", "feedforward", "period", "law", "pose_kp", "pose_kv"});
   if (c.valid()) {
-    if (scenario.robot) {
+    const std::string law = c.string("law", false).value_or("winch_pd");
+    if (law != "winch_pd" && law != "computed_torque") {
+      context.error(c.get("law", false), "controller.law",
+                    "unknown control law '" + excerpt(law) + "' (winch_pd, computed_torque)");
+    }
+    if (!scenario.robot) {
+      for (const char* key : {"law", "pose_kp", "pose_kv"}) {
+        if (c.has(key)) {
+          context.error(c.get(key, false), c.child_path(key),
+                        "for models run as the general cable robot (a rigid body); the 3-DOF "
+                        "core runs the seed's winch PD law");
+        }
+      }
+    }
+    if (scenario.robot && law == "computed_torque") {
+      RobotControllerSettings& rc = scenario.robot_settings.controller;
+      rc.law = RobotControlLaw::kComputedTorque;
+      for (const char* key : {"kp", "kv", "feedforward"}) {
+        if (c.has(key)) {
+          context.error(c.get(key, false), c.child_path(key),
+                        "not used by computed_torque (its gains are pose_kp and pose_kv, its "
+                        "feedforward the inverse dynamics)");
+        }
+      }
+      rc.pose_kp = c.number("pose_kp", true).value_or(0.0);
+      rc.pose_kv = c.number("pose_kv", true).value_or(0.0);
+      if (!(rc.pose_kp > 0)) context.error_at_path("controller.pose_kp", "must be > 0 1/s^2");
+      if (!(rc.pose_kv >= 0)) context.error_at_path("controller.pose_kv", "must be >= 0 1/s");
+    } else if (scenario.robot) {
+      for (const char* key : {"pose_kp", "pose_kv"}) {
+        if (c.has(key)) {
+          context.error(c.get(key, false), c.child_path(key),
+                        "only with law: computed_torque (the winch PD law takes kp and kv)");
+        }
+      }
       const int n = scenario.robot->num_winches();
       scenario.robot_settings.controller.kp = read_gains(context, c, "kp", n);
       scenario.robot_settings.controller.kv = read_gains(context, c, "kv", n);

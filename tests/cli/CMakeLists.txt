@@ -84,6 +84,8 @@ cli_case(simulate_rigid_body_summary 0 "paper-cpr-a \\(ipanema1, 6-DOF, 8 cables
   simulate ${DATA}/scenario_rigid_body.yaml --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_rigid_body_summary)
 cli_case(simulate_greenhouse 0 "\"orientation_error_max\": 0\\.1[0-9]+"
   simulate greenhouse --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_greenhouse)
+cli_case(simulate_ipanema1 0 "\"control_law\": \"computed_torque\""
+  simulate ipanema1 --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_ipanema1)
 cli_case(simulate_greenhouse_mapping 64 "--mapping and --repeat are for the 3-DOF point-mass models"
   simulate greenhouse --mapping exact --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_greenhouse_mapping)
 cli_case(validate_inertia_not_spd 2 "rigid_inertia_not_spd.yaml:20:3: carrier.inertia: is not positive definite" validate ${DATA}/rigid_inertia_not_spd.yaml)

@@ -19,12 +19,28 @@
 
 namespace cdpr {
 
-/// The local PD law of the seed (eq. 22) on each of the n winches, on winding-positive angles:
-/// u_i = K_p,i (q_i_ref - q_i) + K_v,i (q_i_ref' - q_i') [+ u_ff,i], q = -theta.
+/// Which control law drives the winches.
+enum class RobotControlLaw {
+  /// The seed's local PD law (eq. 22) on each of the n winches, on winding-positive angles:
+  /// u_i = K_p,i (q_i_ref - q_i) + K_v,i (q_i_ref' - q_i') [+ u_ff,i], q = -theta.
+  kWinchPd,
+  /// Computed torque in pose space (the CASPR-style reference): the commanded acceleration
+  /// nu'_cmd = nu'_ref + K_v (nu_ref - nu) + K_p e, e = difference(pose, pose_ref) (position
+  /// error and rotation vector), turned into voltages by plant_inverse_dynamics() at the measured
+  /// state, with the tension distribution of a redundant robot. An under-constrained carrier is
+  /// controlled on its force rows only.
+  kComputedTorque,
+};
+/// "winch_pd", "computed_torque".
+[[nodiscard]] const char* to_string(RobotControlLaw law) noexcept;
+
 struct RobotControllerSettings {
-  WinchVector kp;  ///< [V/rad], one per winch, > 0
-  WinchVector kv;  ///< [V s/rad], >= 0
-  /// Add the voltages of plant_inverse_dynamics() at the reference (the feedforward).
+  RobotControlLaw law{RobotControlLaw::kWinchPd};
+  WinchVector kp;       ///< [V/rad], one per winch, > 0 (winch PD)
+  WinchVector kv;       ///< [V s/rad], >= 0 (winch PD)
+  double pose_kp{0.0};  ///< K_p [1/s^2], > 0 (computed torque)
+  double pose_kv{0.0};  ///< K_v [1/s], >= 0 (computed torque)
+  /// Winch PD: add the voltages of plant_inverse_dynamics() at the reference (the feedforward).
   bool feedforward{false};
   double period{1e-3};  ///< [s]; 0: continuous
 };
