@@ -110,8 +110,9 @@ struct SeriesClaim {
 };
 
 // Refuses a summary without a required key or with a malformed series block.
-SeriesClaim check_summary(const Json& summary, const std::string& path, bool cwu) {
-  for (const std::string_view key : required_summary_keys(cwu)) {
+SeriesClaim check_summary(const Json& summary, const std::string& path, SummaryKind kind) {
+  const bool cwu = kind == SummaryKind::kCwu;
+  for (const std::string_view key : required_summary_keys(kind)) {
     if (!summary.contains(key)) {
       throw FileError({{path, 1, 1, std::string(key),
                         "missing required key: not a complete cdprsim result (re-run the case "
@@ -349,6 +350,45 @@ Json geometry_json(const RobotModel& model) {
           {"min_tension", spec.min_tension}};
 }
 
+Json vec3_json(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+// A general robot: one segment per cable (its attachment b_j in the carrier frame, its force
+// column F_<cable>[N]) and the body: the carrier's points in its frame, placed at each sample by
+// the pose columns (R = Rz(yaw) Ry(pitch) Rx(roll), docs/conventions.md sec. 7).
+Json robot_geometry_json(const CableRobot& robot) {
+  Json anchors = Json::array();
+  for (const auto& a : robot.anchors())
+    anchors.push_back({{"name", a.name}, {"p", vec3_json(a.p_W)}});
+  Json segments = Json::array();
+  const CableSet& cables = robot.cables();
+  for (int c = 0; c < robot.num_cables(); ++c) {
+    const std::string& name = robot.cable_name(c);
+    segments.push_back({{"name", name},
+                        {"anchor", robot.cable_anchor(c)},
+                        {"attachment", vec3_json(cables.attachments.col(c))},
+                        {"run", name},
+                        {"tension_column", "F_" + name + "[N]"}});
+  }
+  const Vec6 reference = xyz_rpy_from_pose(robot.reference_pose());
+  Json body = {
+      {"rigid", robot.is_rigid_body()},
+      {"dof", robot.dof()},
+      {"mass", robot.mass()},
+      {"center_of_mass", vec3_json(robot.center_of_mass())},
+      {"reference_orientation", {reference(3), reference(4), reference(5)}},
+      {"orientation_columns", {"roll[rad]", "pitch[rad]", "yaw[rad]"}},
+      {"camera_columns", {"camera_x[m]", "camera_y[m]", "camera_z[m]"}},
+      {"camera_reference_columns", {"camera_x_ref[m]", "camera_y_ref[m]", "camera_z_ref[m]"}}};
+  return {{"box", {{"d", robot.box().d}, {"s", robot.box().s}, {"v", robot.box().v}}},
+          {"anchors", anchors},
+          {"segments", segments},
+          {"carrier_columns", {"x[m]", "y[m]", "z[m]"}},
+          {"reference_columns", {"x_ref[m]", "y_ref[m]", "z_ref[m]"}},
+          {"min_tension", robot.min_tension()},
+          {"max_tension", robot.max_tension()},
+          {"body", body}};
+}
+
 Json winch_json(const std::string& scenario_text, const std::string& file) {
   const YAML::Node root = load_yaml(scenario_text, file);
   const YAML::Node winch = root.IsMap() ? root["winch"] : YAML::Node();
@@ -369,7 +409,10 @@ Json run_json(const std::string& dir, ReportKind kind, const ReportOptions& opti
   const std::string summary_path = path_in(dir, "summary.json");
   Json summary = read_json_object(summary_path);
   const bool cwu = kind == ReportKind::kCwu;
-  const SeriesClaim claim = check_summary(summary, summary_path, cwu);
+  const SummaryKind summary_kind = cwu                          ? SummaryKind::kCwu
+                                   : kind == ReportKind::kRobot ? SummaryKind::kRobot
+                                                                : SummaryKind::kSimulate;
+  const SeriesClaim claim = check_summary(summary, summary_path, summary_kind);
 
   Json run;
   run["name"] = fs::path(dir).lexically_normal().filename().string();
@@ -387,6 +430,19 @@ Json run_json(const std::string& dir, ReportKind kind, const ReportOptions& opti
     run["winch"] = winch_json(scenario.text, scenario.file);
     check.header = cwu_csv_header();
     check.text_columns = {"phase"};
+  } else if (kind == ReportKind::kRobot) {
+    const std::string scenario_name = strip_builtin(string_or(summary, "scenario_file"));
+    const std::string model_name = string_or(summary, "model");
+    const SourceText scenario = source_text(dir, "scenario.yaml", scenario_name,
+                                            builtin_scenario_text(scenario_name), "scenario");
+    const SourceText model =
+        source_text(dir, "model.yaml", model_name, builtin_model_text(model_name), "model");
+    const CableRobot robot = parse_cable_robot(model.text, model.file);
+    run["model_yaml"] = model.text;
+    run["scenario_yaml"] = scenario.text;
+    run["geometry"] = robot_geometry_json(robot);
+    run["winch"] = nullptr;
+    check.header = robot_timeseries_header(robot);
   } else {
     const std::string scenario_name = strip_builtin(string_or(summary, "scenario_file"));
     const std::string model_name = string_or(summary, "model");
@@ -485,6 +541,15 @@ std::string title_of(ReportKind kind, const Json& runs) {
                        fmt::join(mappings, ", "));
   }
   const Json& s = runs.at(0).at("summary");
+  if (kind == ReportKind::kRobot) {
+    const auto count = [&](const char* key) {
+      const auto it = s.find(key);
+      return it != s.end() && it->is_number_integer() ? it->dump() : std::string("?");
+    };
+    return fmt::format("cdprsim simulate: {} ({}, {}-DOF, {} cables, {} winches)",
+                       string_or(s, "scenario", "?"), string_or(s, "model", "?"), count("dof"),
+                       count("cables"), count("winches"));
+  }
   if (kind == ReportKind::kCwu) {
     return fmt::format("cdprsim cwu: {} ({} winch)", string_or(s, "scenario", "?"),
                        string_or(s, "winch_type", "?"));
@@ -503,6 +568,8 @@ std::string_view to_string(ReportKind kind) noexcept {
       return "compare";
     case ReportKind::kCwu:
       return "cwu";
+    case ReportKind::kRobot:
+      return "robot";
   }
   return "simulate";
 }
@@ -520,8 +587,15 @@ ReportKind detect_report_kind(const std::string& dir) {
                       "missing file: not a result folder of simulate, compare or cwu (it holds "
                       "neither summary.json nor comparison.json)"}});
   }
-  return read_json_object(summary).contains("winch_type") ? ReportKind::kCwu
-                                                          : ReportKind::kSimulate;
+  const Json object = read_json_object(summary);
+  if (const auto it = object.find("kind"); it != object.end()) {
+    if (*it == "robot") return ReportKind::kRobot;
+    throw FileError({{summary, 1, 1, "kind",
+                      fmt::format("unknown result kind {}: this cdprsim reports \"robot\" "
+                                  "folders (and folders without a kind: simulate, cwu)",
+                                  it->dump())}});
+  }
+  return object.contains("winch_type") ? ReportKind::kCwu : ReportKind::kSimulate;
 }
 
 Json report_data(const std::string& dir, const ReportOptions& options) {

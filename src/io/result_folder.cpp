@@ -122,7 +122,7 @@ std::string safe_path_component(std::string_view name) {
   return out;
 }
 
-std::span<const std::string_view> required_summary_keys(bool cwu) {
+std::span<const std::string_view> required_summary_keys(SummaryKind kind) {
   static constexpr std::array<std::string_view, 17> kSimulate = {
       "cdprsim_version", "scenario",    "scenario_file",     "model",
       "moment_mapping",  "status",      "carrier_error_max", "carrier_error_rms",
@@ -132,8 +132,44 @@ std::span<const std::string_view> required_summary_keys(bool cwu) {
   static constexpr std::array<std::string_view, 10> kCwu = {
       "cdprsim_version", "scenario", "status",      "winch_type", "theta_total",
       "theta_dot_max",   "phases",   "voltage_max", "events",     "series"};
-  if (cwu) return kCwu;
+  static constexpr std::array<std::string_view, 25> kRobot = {"cdprsim_version",
+                                                              "kind",
+                                                              "scenario",
+                                                              "scenario_file",
+                                                              "model",
+                                                              "dof",
+                                                              "cables",
+                                                              "winches",
+                                                              "status",
+                                                              "position_error_max",
+                                                              "orientation_error_max",
+                                                              "tilt_max",
+                                                              "camera_error_max",
+                                                              "center_of_mass",
+                                                              "voltage_max",
+                                                              "current_max",
+                                                              "tension_min",
+                                                              "tension_max",
+                                                              "tension_bounds",
+                                                              "events",
+                                                              "energy",
+                                                              "steps",
+                                                              "samples",
+                                                              "simulated_time_s",
+                                                              "series"};
+  switch (kind) {
+    case SummaryKind::kCwu:
+      return kCwu;
+    case SummaryKind::kRobot:
+      return kRobot;
+    case SummaryKind::kSimulate:
+      break;
+  }
   return kSimulate;
+}
+
+std::span<const std::string_view> required_summary_keys(bool cwu) {
+  return required_summary_keys(cwu ? SummaryKind::kCwu : SummaryKind::kSimulate);
 }
 
 std::span<const std::string_view> required_comparison_keys() {

@@ -11,7 +11,9 @@
 
 namespace cdpr::io {
 
-enum class ReportKind { kSimulate, kCompare, kCwu };
+/// simulate: a 3-DOF point-mass run; robot: a general robot's run (a rigid-body carrier, or more
+/// winches; summary.json `"kind": "robot"`).
+enum class ReportKind { kSimulate, kCompare, kCwu, kRobot };
 
 [[nodiscard]] std::string_view to_string(ReportKind kind) noexcept;
 
@@ -22,12 +24,15 @@ struct ReportOptions {
   int max_samples{kDefaultReportSamples};  ///< decimation limit per run (>= 2)
 };
 
-/// What the folder holds: comparison.json => compare; summary.json with winch_type => cwu; else
-/// simulate. Throws FileError for a missing folder or one without summary.json/comparison.json.
+/// What the folder holds: comparison.json => compare; summary.json with `"kind": "robot"` =>
+/// robot; with winch_type => cwu; else simulate. Throws FileError for a missing folder, one
+/// without summary.json/comparison.json, or a summary whose `kind` is not "robot".
 [[nodiscard]] ReportKind detect_report_kind(const std::string& dir);
 
 /// The DATA JSON of the folder. Throws FileError naming the file (and CSV line) for a missing or
-/// malformed summary.json, comparison.json, timeseries.csv, model.yaml or scenario.yaml.
+/// malformed summary.json, comparison.json, timeseries.csv, model.yaml or scenario.yaml. A robot
+/// run's geometry holds `body` (docs/report-format.md): the carrier's points in its own frame and
+/// the pose columns that place them.
 [[nodiscard]] nlohmann::ordered_json report_data(const std::string& dir,
                                                  const ReportOptions& options = {});
 

@@ -44,8 +44,14 @@ void write_file_atomic(const std::string& path, std::string_view text);
 /// becomes "_", Windows device names (CON, NUL, COM1, ...) get a '_' prefix, at most 100 bytes.
 [[nodiscard]] std::string safe_path_component(std::string_view name);
 
+/// The kinds of run folder a summary.json describes: a 3-DOF `simulate` run, a `cwu` run, or a
+/// general robot's run (`"kind": "robot"`, a rigid body or more winches).
+enum class SummaryKind { kSimulate, kCwu, kRobot };
+
 /// The top-level keys a summary.json must hold, by folder kind (report refuses a summary
 /// without one of them).
+[[nodiscard]] std::span<const std::string_view> required_summary_keys(SummaryKind kind);
+/// The same, for a simulate (false) or cwu (true) folder.
 [[nodiscard]] std::span<const std::string_view> required_summary_keys(bool cwu);
 /// The top-level keys of a compare folder's comparison.json.
 [[nodiscard]] std::span<const std::string_view> required_comparison_keys();
