@@ -13,12 +13,14 @@ import { createRequire } from "node:module";
 
 const USAGE =
   "usage: node tests/report/report_test.mjs --chromium PATH --screenshots DIR " +
-  "[--expect-kind simulate|compare|cwu] [--expect-events KIND]... [--node-modules DIR] " +
+  "[--expect-kind simulate|compare|cwu|robot] [--expect-events KIND]... [--node-modules DIR] " +
   "[--timeout MS] FILE.html...";
 
 // Minimum chart counts per kind: six panels a-f; compare adds three q overlays; cwu has
 // Figs. 24-29 as twelve charts.
-const MIN_PLOTS = { simulate: 6, compare: 9, cwu: 12 };
+// robot (a general robot's run) has eleven: position, errors, orientation, tilt, camera point,
+// cable forces, winch angles, voltages, currents, torques, energy residual.
+const MIN_PLOTS = { simulate: 6, compare: 9, cwu: 12, robot: 11 };
 // Chromium flags that keep it from reaching for the network on this closed machine.
 const CHROMIUM_ARGS = [
   "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -53,7 +55,7 @@ function parseArgs(argv) {
   if (!opts.chromium) usage("--chromium is required");
   if (!opts.screenshots) usage("--screenshots is required");
   if (!opts.files.length) usage("no FILE.html given");
-  if (opts.kind && !(opts.kind in MIN_PLOTS)) usage("--expect-kind must be simulate, compare or cwu");
+  if (opts.kind && !(opts.kind in MIN_PLOTS)) usage("--expect-kind must be simulate, compare, cwu or robot");
   if (!(opts.timeout > 0)) usage("--timeout must be a positive number of milliseconds");
   if (!existsSync(opts.chromium)) usage("no Chromium at " + opts.chromium);
   for (const f of opts.files) if (!existsSync(f)) usage("no such file " + f);

@@ -4,7 +4,7 @@
   "use strict";
 
   const FORMAT = "cdprsim-report/1";
-  const KINDS = ["simulate", "compare", "cwu"];
+  const KINDS = ["simulate", "compare", "cwu", "robot"];
   // Curve colours, one per axis / motor / configuration (colour-blind friendly set).
   const PALETTE = ["#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9", "#8c564b", "#555555"];
   // Shading of event intervals on the time axes (docs/scenario-format.md sec. 7).
@@ -115,6 +115,11 @@
         const g = run.geometry;
         need(g && g.box && Array.isArray(g.anchors) && Array.isArray(g.segments), `${where}: geometry (box, anchors, segments) missing`);
         for (const c of g.carrier_columns || []) need(run.columns.includes(c), `${where}: geometry.carrier_columns names ${c}, not a column`);
+        if (data.kind === "robot") {
+          const b = g.body;
+          need(b && Array.isArray(b.center_of_mass) && Array.isArray(b.orientation_columns), `${where}: geometry.body (center_of_mass, orientation_columns) missing (robot report)`);
+          for (const c of b.orientation_columns.concat(b.camera_columns || [])) need(run.columns.includes(c), `${where}: geometry.body names ${c}, not a column`);
+        }
       } else {
         need(run.winch && run.winch.parameters, `${where}: winch block missing (cwu report)`);
       }
@@ -194,6 +199,36 @@
     };
   }
 
+  // Horizontal levels (the tension bounds) over the curves: a dashed line with its label where
+  // the level is on the scale, else the label at the edge it lies beyond.
+  function levelPainter(levels) {
+    return (u) => {
+      if (!levels.length) return;
+      const ctx = u.ctx, b = u.bbox, dpr = devicePixelRatio;
+      const { min, max } = u.scales.y;
+      ctx.save();
+      ctx.font = `${10 * dpr}px sans-serif`;
+      for (const lv of levels) {
+        ctx.strokeStyle = ctx.fillStyle = lv.colour || "#b2182b";
+        const text = lv.label;
+        const tw = ctx.measureText(text + " ↑").width;
+        if (lv.y >= min && lv.y <= max) {
+          const y = u.valToPos(lv.y, "y", true);
+          ctx.lineWidth = 1.4 * dpr;
+          ctx.setLineDash([7 * dpr, 4 * dpr]);
+          ctx.beginPath(); ctx.moveTo(b.left, y); ctx.lineTo(b.left + b.width, y); ctx.stroke();
+          ctx.setLineDash([]);
+          ctx.fillText(text, b.left + b.width - tw - 4 * dpr, y - 3 * dpr);
+        } else {
+          const above = lv.y > max;
+          ctx.fillText(`${text} ${above ? "↑" : "↓"}`, b.left + b.width - tw - 4 * dpr,
+                       above ? b.top + 12 * dpr : b.top + b.height - 4 * dpr);
+        }
+      }
+      ctx.restore();
+    };
+  }
+
   // y range: uPlot's own padding, except that a flat curve (R' = 0 on a standard drum) gets a
   // small symmetric range around its value instead of uPlot's 0..100.
   function yRange(u, min, max) {
@@ -228,7 +263,7 @@
     const opts = {
       width,
       height: spec.height || 230,
-      scales: { x: { time: false }, y: { range: yRange } },
+      scales: { x: { time: false }, y: { range: spec.range || yRange } },
       legend: { live: true },
       cursor: { sync: { key: spec.syncKey || "cdpr" }, drag: { x: true, y: false } },
       series,
@@ -237,7 +272,7 @@
         { label: spec.yLabel, labelSize: 18, size: 62, grid: { stroke: "#ececec" }, ticks: { stroke: "#ccc" },
           values: (u, vals) => ticks(vals) },
       ],
-      hooks: { drawClear: [bandPainter(spec.bands || [])] },
+      hooks: { drawClear: [bandPainter(spec.bands || [])], draw: [levelPainter(spec.levels || [])] },
     };
     const u = new uPlot(opts, values, holder);
     // Time marker of the linked animation (a DOM line: moving it needs no redraw).
@@ -351,10 +386,11 @@
   }
 
   // A key-figure card: label, value, unit; `bad` marks a figure worth a look (events, slack).
-  function figure(label, value, unit, bad) {
+  function figure(label, value, unit, bad, note) {
     return el("div", { class: "cdpr-fig" + (bad ? " cdpr-bad" : "") },
       el("div", { class: "cdpr-fig-label" }, label),
-      el("div", { class: "cdpr-fig-value" }, typeof value === "number" ? fmt(value) : value, el("span", { class: "cdpr-unit" }, unit ? ` ${unit}` : "")));
+      el("div", { class: "cdpr-fig-value" }, typeof value === "number" ? fmt(value) : value, el("span", { class: "cdpr-unit" }, unit ? ` ${unit}` : "")),
+      note ? el("div", { class: "cdpr-fig-note" }, note) : null);
   }
 
   function simulateSummary(run, title) {
@@ -611,6 +647,84 @@
   // 3-D view of one CPR run: own perspective projection on a 2-D canvas (no WebGL in headless
   // test browsers). World frame of docs/conventions.md: x along d, y along s, z up, anchors at
   // z = 0, carrier below.
+  //
+  // A robot run's geometry has a `body`: the carrier is then drawn as a body, its points (the
+  // reference point A, the attachments b_j and the centre of mass c, carrier frame) placed at each
+  // sample by p + R b with R = Rz(yaw) Ry(pitch) Rx(roll) from the pose columns
+  // (docs/conventions.md sec. 7): the convex hull of the points, A joined to each of them, the
+  // carrier's axes at A, and a close-up of the carrier in the lower left corner.
+
+  const IDENTITY = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+  function rpyMatrix(roll, pitch, yaw) {
+    const cr = Math.cos(roll), sr = Math.sin(roll), cp = Math.cos(pitch), sp = Math.sin(pitch);
+    const cy = Math.cos(yaw), sy = Math.sin(yaw);
+    return [[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr]];
+  }
+  const mulv = (R, b) => [R[0][0] * b[0] + R[0][1] * b[1] + R[0][2] * b[2],
+                          R[1][0] * b[0] + R[1][1] * b[1] + R[1][2] * b[2],
+                          R[2][0] * b[0] + R[2][1] * b[1] + R[2][2] * b[2]];
+  const placed = (R, p, b) => { const q = mulv(R, b); return [p[0] + q[0], p[1] + q[1], p[2] + q[2]]; };
+
+  function uniquePoints(pts) {
+    const out = [];
+    for (const p of pts) if (!out.some((q) => Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]) < 1e-9)) out.push(p);
+    return out;
+  }
+
+  // The points idx (all in the plane with unit normal n) as a convex polygon, counter-clockwise
+  // seen from the side n points to (monotone chain in a basis u, v of the plane, u x v = n).
+  function planarHull(pts, idx, n) {
+    const a = Math.abs(n[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];
+    const u = norm(cross(a, n)), v = cross(n, u);
+    const q = idx.map((i) => ({ i, x: dot(pts[i], u), y: dot(pts[i], v) })).sort((p, r) => p.x - r.x || p.y - r.y);
+    if (q.length < 3) return q.map((p) => p.i);
+    const turn = (o, a2, b) => (a2.x - o.x) * (b.y - o.y) - (a2.y - o.y) * (b.x - o.x);
+    const chain = (list) => {
+      const out = [];
+      for (const p of list) {
+        while (out.length >= 2 && turn(out[out.length - 2], out[out.length - 1], p) <= 1e-14) out.pop();
+        out.push(p);
+      }
+      return out;
+    };
+    const lower = chain(q), upper = chain(q.slice().reverse());
+    return lower.slice(0, -1).concat(upper.slice(0, -1)).map((p) => p.i);
+  }
+
+  // Faces of the convex hull of a few points (at most 18: A, 16 attachments, c): every plane
+  // through three of them with no point on its outer side, its points as one polygon. Fewer than
+  // four points off one plane give one flat face, or none (two points: the body is a rod).
+  function hullFaces(pts) {
+    const n = pts.length;
+    const size = Math.max(1e-6, ...pts.map((p) => Math.hypot(p[0], p[1], p[2])));
+    const eps = 1e-9 * size;
+    const faces = [], seen = new Set();
+    let flat = null;
+    for (let i = 0; i < n; i++) for (let j = i + 1; j < n; j++) for (let k = j + 1; k < n; k++) {
+      const c = cross(sub(pts[j], pts[i]), sub(pts[k], pts[i]));
+      const len = Math.hypot(c[0], c[1], c[2]);
+      if (len < 1e-12 * size * size) continue;
+      let m = [c[0] / len, c[1] / len, c[2] / len];
+      const d = dot(m, pts[i]);
+      let pos = 0, neg = 0;
+      const on = [];
+      for (let q = 0; q < n; q++) {
+        const sd = dot(m, pts[q]) - d;
+        if (sd > eps) pos++; else if (sd < -eps) neg++; else on.push(q);
+      }
+      if (pos && neg) continue;
+      if (!pos && !neg) { flat = flat || { m, on }; continue; }
+      if (pos) m = [-m[0], -m[1], -m[2]];   // outward: every other point behind the face
+      const key = on.join(",");
+      if (seen.has(key)) continue;
+      seen.add(key);
+      faces.push({ idx: planarHull(pts, on, m), n: m });
+    }
+    if (!faces.length && flat) faces.push({ idx: planarHull(pts, flat.on, flat.m), n: flat.m });
+    return faces.filter((f) => f.idx.length >= 3);
+  }
 
   function view3d(parent, run, onTime) {
     const g = run.geometry;
@@ -621,6 +735,19 @@
     const hasRef = ref.length === 3 && ref.every(Boolean);
     const segs = g.segments.map((sg) => ({ ...sg, T: col(run, sg.tension_column), a: g.anchors[sg.anchor] }));
     const minT = Number(g.min_tension) || 0;
+    // the carrier as a body (robot runs): its points in the carrier frame, the pose columns
+    const body = g.body || null;
+    const cols3 = (names) => { const c = (names || []).map((n) => col(run, n)); return c.length === 3 && c.every(Boolean) ? c : null; };
+    const rpy = body ? cols3(body.orientation_columns) : null;
+    const camPath = body ? cols3(body.camera_columns) : null;
+    const camRef = body ? cols3(body.camera_reference_columns) : null;
+    const com = body && Array.isArray(body.center_of_mass) ? body.center_of_mass : [0, 0, 0];
+    const attachments = uniquePoints(segs.map((sg) => sg.attachment || [0, 0, 0]));
+    const bodyPts = body ? uniquePoints([[0, 0, 0], ...attachments, com]) : [];
+    const faces = body ? hullFaces(bodyPts) : [];
+    const drawsBody = !!(body && (body.rigid || bodyPts.length > 1));
+    const bodyExtent = Math.max(0.02, ...bodyPts.map((p) => Math.hypot(p[0], p[1], p[2])));
+    const rotation = (i) => (rpy ? rpyMatrix(rpy[0][i], rpy[1][i], rpy[2][i]) : IDENTITY);
     // Colour scale over every rope tension of the run (slack values are drawn red anyway).
     let tLo = Infinity, tHi = -Infinity;
     for (const sg of segs) if (sg.T) for (const x of sg.T) { if (x < tLo) tLo = x; if (x > tHi) tHi = x; }
@@ -643,7 +770,12 @@
       const sw = el("span", { class: "cdpr-swatch" }), val = el("span", { class: "cdpr-num" });
       return { T: sg.T, sw, val, row: el("tr", {}, el("td", {}, sw, `${r} (${where})`), el("td", {}, val)) };
     });
-    const ropes = el("table", { class: "cdpr-ropes" }, el("thead", {}, el("tr", {}, el("th", {}, "rope run"), el("th", {}, "T [N]"))), el("tbody", {}, ropeRows.map((r) => r.row)));
+    const ropes = el("table", { class: "cdpr-ropes" }, el("thead", {}, el("tr", {}, el("th", {}, body ? "cable" : "rope run"), el("th", {}, body ? "F [N]" : "T [N]"))), el("tbody", {}, ropeRows.map((r) => r.row)));
+    if (body) {
+      box.dataset.body = body.rigid ? "rigid" : "point";
+      box.dataset.bodyPoints = String(bodyPts.length);
+      box.dataset.bodyFaces = String(faces.length);
+    }
     box.append(el("div", { class: "cdpr-canvas-wrap" }, canvas, readout, ropes));
     parent.append(box);
 
@@ -704,16 +836,20 @@
       // reference path (dashed) and travelled path up to now
       if (hasRef) { ctx.strokeStyle = "#888"; ctx.lineWidth = 1.3; ctx.setLineDash([5, 4]); path(ctx, P, ref[0], ref[1], ref[2], t.length - 1); ctx.setLineDash([]); }
       ctx.strokeStyle = "#0072b2"; ctx.lineWidth = 2; path(ctx, P, cx, cy, cz, index);
+      // the camera point (centre of mass): its reference path (dashed) and its path up to now
+      if (camRef) { ctx.strokeStyle = "rgba(213, 94, 0, 0.55)"; ctx.lineWidth = 1.2; ctx.setLineDash([3, 4]); path(ctx, P, camRef[0], camRef[1], camRef[2], t.length - 1); ctx.setLineDash([]); }
+      if (camPath) { ctx.strokeStyle = "#d55e00"; ctx.lineWidth = 1.8; path(ctx, P, camPath[0], camPath[1], camPath[2], index); }
       // shadow of the carrier on the floor and its plumb line
       const pc = [cx[index], cy[index], cz[index]];
+      const R = rotation(index);
+      const endOf = (att) => (body ? placed(R, pc, att) : [pc[0] + att[0], pc[1] + att[1], pc[2] + att[2]]);
       ctx.strokeStyle = "rgba(0,0,0,0.25)"; ctx.lineWidth = 1; ctx.setLineDash([2, 3]);
       line(ctx, P, pc, [pc[0], pc[1], -v]); ctx.setLineDash([]);
       const sh = P([pc[0], pc[1], -v]); ctx.fillStyle = "rgba(0,0,0,0.18)"; ctx.beginPath(); ctx.ellipse(sh[0], sh[1], 7, 3.5, 0, 0, 2 * Math.PI); ctx.fill();
       // ropes: anchor -> carrier + attachment, coloured by tension, slack dashed red
       let slackNow = 0;
       for (const sg of segs) {
-        const att = sg.attachment || [0, 0, 0];
-        const a = P(sg.a.p), b = P([pc[0] + att[0], pc[1] + att[1], pc[2] + att[2]]);
+        const a = P(sg.a.p), b = P(endOf(sg.attachment || [0, 0, 0]));
         const T = sg.T ? sg.T[index] : null;
         const slack = T != null && T < minT;
         if (slack) slackNow++;
@@ -733,9 +869,14 @@
       }
       // carrier, with the reference point for this sample
       if (hasRef) { const r = P([ref[0][index], ref[1][index], ref[2][index]]); ctx.strokeStyle = "#555"; ctx.lineWidth = 1.2; ctx.beginPath(); ctx.arc(r[0], r[1], 7, 0, 2 * Math.PI); ctx.stroke(); }
-      const pp = P(pc);
-      ctx.fillStyle = "#0b3d91"; ctx.strokeStyle = "#fff"; ctx.lineWidth = 1.5;
-      ctx.beginPath(); ctx.rect(pp[0] - 6, pp[1] - 6, 12, 12); ctx.fill(); ctx.stroke();
+      if (drawsBody) {
+        drawBody(ctx, P, R, pc, Math.max(0.12, 0.05 * Math.max(d, s, v)), false);
+        closeUp(ctx, w, h, R, pc, index);
+      } else {
+        const pp = P(pc);
+        ctx.fillStyle = "#0b3d91"; ctx.strokeStyle = "#fff"; ctx.lineWidth = 1.5;
+        ctx.beginPath(); ctx.rect(pp[0] - 6, pp[1] - 6, 12, 12); ctx.fill(); ctx.stroke();
+      }
       legend3d(ctx, w, h);
       for (const r of ropeRows) {
         const T = r.T ? r.T[index] : null;
@@ -743,15 +884,100 @@
         r.sw.style.background = T == null ? "#999" : T < minT ? SLACK_COLOUR : rampColour((T - tLo) / (tHi - tLo));
         r.row.classList.toggle("cdpr-slack", T != null && T < minT);
       }
-      readout.textContent = `p = (${pc.map((x) => x.toFixed(3)).join(", ")}) m` +
+      const at = (c) => (c ? [c[0][index], c[1][index], c[2][index]] : null);
+      const cNow = at(camPath), cRef = at(camRef);
+      readout.textContent = `${body ? "A" : "p"} = (${pc.map((x) => x.toFixed(3)).join(", ")}) m` +
         (hasRef ? `   |p − p°| = ${(1e3 * Math.hypot(pc[0] - ref[0][index], pc[1] - ref[1][index], pc[2] - ref[2][index])).toFixed(2)} mm` : "") +
-        `   slack ropes: ${slackNow}`;
+        (rpy ? `   roll, pitch, yaw = (${rpy.map((c) => c[index].toFixed(4)).join(", ")}) rad` : "") +
+        (cNow && cRef ? `   |c − c°| = ${(1e3 * Math.hypot(cNow[0] - cRef[0], cNow[1] - cRef[1], cNow[2] - cRef[2])).toFixed(2)} mm` : "") +
+        `   slack ${body ? "cables" : "ropes"}: ${slackNow}`;
+    }
+
+    // The body at pose (R, pc) through the projector P (returns [x, y, depth]): hull faces far to
+    // near, A joined to every point, the centre of mass c, the carrier's axes (length L) at A.
+    function drawBody(ctx, P, R, pc, L, large) {
+      const W = bodyPts.map((b) => placed(R, pc, b));
+      const S = W.map((p) => P(p));
+      const order = faces.map((f) => ({ f, z: f.idx.reduce((a, i) => a + S[i][2], 0) / f.idx.length }))
+        .sort((a, b) => b.z - a.z);
+      const light = norm([0.3, -0.4, 0.85]);
+      for (const { f } of order) {
+        const shade = 0.45 + 0.55 * Math.abs(dot(mulv(R, f.n), light));
+        ctx.fillStyle = `rgba(${Math.round(40 + 60 * shade)}, ${Math.round(90 + 80 * shade)}, ${Math.round(170 + 60 * shade)}, 0.38)`;
+        ctx.strokeStyle = "rgba(11, 61, 145, 0.75)"; ctx.lineWidth = large ? 1.4 : 1;
+        ctx.beginPath();
+        f.idx.forEach((i, k) => (k ? ctx.lineTo(S[i][0], S[i][1]) : ctx.moveTo(S[i][0], S[i][1])));
+        ctx.closePath(); ctx.fill(); ctx.stroke();
+      }
+      const A = P(pc);
+      // A joined to the attachments (thin) and to the centre of mass (the rod that carries it)
+      ctx.strokeStyle = "#0b3d91"; ctx.lineWidth = large ? 1.5 : 1.2;
+      for (const b of attachments) {
+        const q = P(placed(R, pc, b));
+        ctx.beginPath(); ctx.moveTo(A[0], A[1]); ctx.lineTo(q[0], q[1]); ctx.stroke();
+        ctx.fillStyle = "#0b3d91"; ctx.beginPath(); ctx.arc(q[0], q[1], large ? 3.5 : 2.5, 0, 2 * Math.PI); ctx.fill();
+      }
+      const c = P(placed(R, pc, com));
+      ctx.strokeStyle = "#444"; ctx.lineWidth = large ? 4 : 3;
+      ctx.beginPath(); ctx.moveTo(A[0], A[1]); ctx.lineTo(c[0], c[1]); ctx.stroke();
+      // the carrier's axes at A
+      [[1, 0, 0], [0, 1, 0], [0, 0, 1]].forEach((e, k) => {
+        const q = P(placed(R, pc, [e[0] * L, e[1] * L, e[2] * L]));
+        ctx.strokeStyle = ["#c0392b", "#27ae60", "#2980b9"][k]; ctx.lineWidth = large ? 2 : 1.5;
+        ctx.beginPath(); ctx.moveTo(A[0], A[1]); ctx.lineTo(q[0], q[1]); ctx.stroke();
+      });
+      ctx.fillStyle = "#d55e00"; ctx.strokeStyle = "#fff"; ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.arc(c[0], c[1], large ? 7 : 5, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+      ctx.fillStyle = "#fff"; ctx.strokeStyle = "#0b3d91"; ctx.lineWidth = 2;
+      ctx.beginPath(); ctx.rect(A[0] - 4, A[1] - 4, 8, 8); ctx.fill(); ctx.stroke();
+      if (large) {
+        ctx.fillStyle = "#222"; ctx.font = "bold 12px sans-serif";
+        ctx.fillText("A", A[0] + 7, A[1] - 6); ctx.fillText("c", c[0] + 9, c[1] + 4);
+      }
+    }
+
+    // Close-up of the carrier (lower left): the same view direction, orthographic, scaled to the
+    // body; the cables leave towards their anchors.
+    function closeUp(ctx, w, h, R, pc, index) {
+      const size = Math.min(240, Math.max(150, Math.round(Math.min(w, h) * 0.36)));
+      const x0 = 10, y0 = h - size - 34;
+      const B = basis();
+      const L = bodyExtent * 0.45;
+      const k = 0.34 * size / Math.max(bodyExtent, L);
+      const ox = x0 + size / 2, oy = y0 + size / 2;
+      const Pc = (p) => { const q = sub(p, pc); return [ox + k * dot(q, B.r), oy - k * dot(q, B.up), dot(q, B.f)]; };
+      ctx.save();
+      ctx.fillStyle = "rgba(255, 255, 255, 0.92)"; ctx.strokeStyle = "#c8ccd4"; ctx.lineWidth = 1;
+      ctx.fillRect(x0, y0, size, size); ctx.strokeRect(x0 + 0.5, y0 + 0.5, size - 1, size - 1);
+      ctx.beginPath(); ctx.rect(x0, y0, size, size); ctx.clip();
+      for (const sg of segs) {
+        const e = placed(R, pc, sg.attachment || [0, 0, 0]);
+        const u = norm(sub(sg.a.p, e));
+        const far = [e[0] + u[0] * bodyExtent * 1.6, e[1] + u[1] * bodyExtent * 1.6, e[2] + u[2] * bodyExtent * 1.6];
+        const T = sg.T ? sg.T[index] : null;
+        ctx.strokeStyle = T == null ? "#999" : T < minT ? SLACK_COLOUR : rampColour((T - tLo) / (tHi - tLo));
+        ctx.lineWidth = 2; ctx.setLineDash(T != null && T < minT ? [5, 3] : []);
+        const a = Pc(e), b = Pc(far);
+        ctx.beginPath(); ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]); ctx.stroke();
+      }
+      ctx.setLineDash([]);
+      // where the reference pose would put the centre of mass (the camera point's reference)
+      if (camRef) {
+        const r = Pc([camRef[0][index], camRef[1][index], camRef[2][index]]);
+        ctx.strokeStyle = "#d55e00"; ctx.lineWidth = 1.2; ctx.setLineDash([2, 2]);
+        ctx.beginPath(); ctx.arc(r[0], r[1], 8, 0, 2 * Math.PI); ctx.stroke(); ctx.setLineDash([]);
+      }
+      drawBody(ctx, Pc, R, pc, L, true);
+      ctx.restore();
+      ctx.fillStyle = "#222"; ctx.font = "12px sans-serif";
+      ctx.fillText(`carrier close-up (${fmt(size / k, 2)} m across)`, x0 + 6, y0 + 15);
     }
 
     function legend3d(ctx, w, h) {
       const x0 = w - 200, y0 = 14, bw = 150, bh = 10;
-      ctx.fillStyle = "rgba(255,255,255,0.85)"; ctx.fillRect(x0 - 10, y0 - 8, 200, 116);
-      ctx.fillStyle = "#222"; ctx.font = "12px sans-serif"; ctx.fillText("rope tension [N]", x0, y0 + 6);
+      const extra = camPath ? 2 : 0;
+      ctx.fillStyle = "rgba(255,255,255,0.85)"; ctx.fillRect(x0 - 10, y0 - 8, 200, 116 + 20 * extra + (drawsBody ? 20 : 0));
+      ctx.fillStyle = "#222"; ctx.font = "12px sans-serif"; ctx.fillText(body ? "cable force [N]" : "rope tension [N]", x0, y0 + 6);
       for (let i = 0; i < bw; i++) { ctx.fillStyle = rampColour(i / (bw - 1)); ctx.fillRect(x0 + i, y0 + 12, 1, bh); }
       ctx.fillStyle = "#222"; ctx.font = "11px sans-serif";
       ctx.fillText(fmt(tLo, 3), x0, y0 + 36); const hi = fmt(tHi, 3); ctx.fillText(hi, x0 + bw - ctx.measureText(hi).width, y0 + 36);
@@ -763,7 +989,20 @@
       ctx.fillText("reference path", x0 + 36, y0 + 76);
       ctx.strokeStyle = "#0072b2"; ctx.lineWidth = 2;
       ctx.beginPath(); ctx.moveTo(x0, y0 + 92); ctx.lineTo(x0 + 30, y0 + 92); ctx.stroke();
-      ctx.fillText("travelled path", x0 + 36, y0 + 96);
+      ctx.fillText(body ? "travelled path of A" : "travelled path", x0 + 36, y0 + 96);
+      if (camPath) {
+        ctx.strokeStyle = "rgba(213, 94, 0, 0.55)"; ctx.lineWidth = 1.2; ctx.setLineDash([3, 4]);
+        ctx.beginPath(); ctx.moveTo(x0, y0 + 112); ctx.lineTo(x0 + 30, y0 + 112); ctx.stroke(); ctx.setLineDash([]);
+        ctx.fillText("camera point reference", x0 + 36, y0 + 116);
+        ctx.strokeStyle = "#d55e00"; ctx.lineWidth = 1.8;
+        ctx.beginPath(); ctx.moveTo(x0, y0 + 132); ctx.lineTo(x0 + 30, y0 + 132); ctx.stroke();
+        ctx.fillText("camera point (c) path", x0 + 36, y0 + 136);
+      }
+      if (drawsBody) {
+        const yb = y0 + 112 + 20 * extra;
+        ctx.fillStyle = "rgba(90, 150, 215, 0.5)"; ctx.fillRect(x0, yb - 7, 30, 10);
+        ctx.fillStyle = "#222"; ctx.fillText(faces.length ? "carrier: hull, A, c" : "carrier: A, c", x0 + 36, yb + 4);
+      }
     }
 
     // orbit by dragging, zoom with the wheel, double-click resets the view
@@ -786,9 +1025,14 @@
     ro.observe(canvas);
 
     const ctl = animControls(box, { n: t.length, t, draw }, onTime);
-    box.append(el("p", { class: "cdpr-note cdpr-hint" },
-      "Drag to orbit, wheel to zoom, double-click to reset. Square: carrier; circle: reference " +
-      "point; the two ropes of one direction are drawn side by side."));
+    box.append(el("p", { class: "cdpr-note cdpr-hint" }, drawsBody
+      ? "Drag to orbit, wheel to zoom, double-click to reset. The carrier is drawn as a body at " +
+        "each sample's pose: white square A (the reference point the position columns give), " +
+        "blue points the cable attachments, orange dot c the centre of mass (the camera point), " +
+        "the shaded hull of these points, the carrier's x, y, z axes at A; circle: the reference " +
+        "point; dashed orange: the camera point's reference path. Lower left: a close-up of the carrier."
+      : "Drag to orbit, wheel to zoom, double-click to reset. Square: carrier; circle: reference " +
+        "point; the two ropes of one direction are drawn side by side."));
     const a = { box, stop() { ctl.stop(); ro.disconnect(); }, seek: ctl.seek };
     anims.push(a);
     return a;
@@ -848,6 +1092,124 @@
     app.append(statusNotice(run) || "");
     app.append(simulateSummary(run));
     runView(app, run);
+    yamlSections(run);
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // robot: a general robot's run (a rigid-body carrier; summary.json "kind": "robot")
+
+  function robotSummary(run) {
+    const s = run.summary, g = run.geometry;
+    const bounds = Array.isArray(s.tension_bounds) ? s.tension_bounds : [g.min_tension, g.max_tension];
+    const [tMin, tMax] = bounds.map(Number);
+    const within = typeof s.tension_min === "number" && typeof s.tension_max === "number" &&
+      s.tension_min >= tMin && s.tension_max <= tMax;
+    const at = (key) => (typeof s["t_" + key] === "number" ? `at t = ${fmt(s["t_" + key])} s` : null);
+    const deg = (r) => (typeof r === "number" ? `rad (${fmt(r * 180 / Math.PI, 3)}°)` : "rad");
+    const mm = (m) => (typeof m === "number" ? m * 1e3 : m);
+    const energy = s.energy || {};
+    const wrap = el("section", { class: "cdpr-summary" }, el("h2", {}, "Summary"));
+    wrap.append(el("div", { class: "cdpr-figs" },
+      figure("status", s.status || "–", "", s.status !== "completed", `${fmt(s.simulated_time_s)} s simulated`),
+      figure("position error max (A)", mm(s.position_error_max), "mm", false, at("position_error_max")),
+      figure("orientation error max", s.orientation_error_max, deg(s.orientation_error_max), false, at("orientation_error_max")),
+      figure("tilt max", s.tilt_max, deg(s.tilt_max), false, at("tilt_max")),
+      figure("camera point error max", mm(s.camera_error_max), "mm", false, at("camera_error_max")),
+      figure("cable forces", `${fmt(s.tension_min)} … ${fmt(s.tension_max)}`, "N", !within,
+             `${within ? "within" : "OUTSIDE"} the bounds [${fmt(tMin)}, ${fmt(tMax)}] N`),
+      figure("energy residual max", energy.residual_max_J, "J", false,
+             typeof energy.input_J === "number" ? `of ${fmt(energy.input_J)} J put in` : null),
+      figure("events (step points)", eventText(s.events), "", eventTotal(s.events) > 0),
+      figure("|u| max, |i| max", `${fmt(s.voltage_max)} V, ${fmt(s.current_max)} A`, ""),
+      figure("realtime factor", s.realtime_factor, "×", false,
+             `${s.dof}-DOF, ${s.cables} cables, ${s.winches} winches`)));
+    const units = {
+      position_error_max: "m", orientation_error_max: "rad", tilt_max: "rad", camera_error_max: "m",
+      voltage_max: "V", current_max: "A", tension_min: "N", tension_max: "N", tension_bounds: "N",
+      center_of_mass: "m", simulated_time_s: "s", wall_time_s: "s", "energy.input_J": "J",
+      "energy.dissipated_J": "J", "energy.gear_loss_J": "J", "energy.residual_max_J": "J",
+    };
+    const rows = flatten(s, "", []).map(([k, v]) => [k, v,
+      units[k] || (/^t_/.test(k) ? "s" : k.startsWith("events.") || /\.steps$/.test(k) ? "step points" : /\.time_s$/.test(k) ? "s" : "")]);
+    wrap.append(el("details", {}, el("summary", {}, "All summary figures"), kvTable(rows)));
+    return wrap;
+  }
+
+  // |a - b| per sample, in mm, of two column triples.
+  function distanceMm(run, a, b) {
+    const A = a.map((c) => col(run, c)), B = b.map((c) => col(run, c));
+    if (!A.every(Boolean) || !B.every(Boolean)) return null;
+    return A[0].map((x, i) => 1e3 * Math.hypot(x - B[0][i], A[1][i] - B[1][i], A[2][i] - B[2][i]));
+  }
+
+  function robotPanels(parent, run) {
+    const t = col(run, "t[s]");
+    const bands = eventBands(run);
+    const key = "run-" + run.name;
+    const g = run.geometry, s = run.summary;
+    const grid = el("div", { class: "cdpr-grid" });
+    parent.append(grid);
+    const list = [];
+    const add = (panel, title, yLabel, series, extra) => list.push(makeChart(grid, { panel, title, yLabel, t, series, bands, syncKey: key, ...(extra || {}) }));
+    const colour = (i) => PALETTE[i % PALETTE.length];
+    const pairs = (names, unit, label) => names.flatMap((n, i) => [
+      { label: label ? label(n) : n, values: col(run, `${n}[${unit}]`), colour: colour(i) },
+      { label: (label ? label(n) : n) + " ref", values: col(run, `${n}_ref[${unit}]`), colour: colour(i), ref: true },
+    ]);
+    const winches = run.columns.map((c) => /^theta_(.+)\[rad\]$/.exec(c)).filter((m) => m && !m[1].startsWith("ref_")).map((m) => m[1]);
+    const cables = run.columns.map((c) => /^F_(.+)\[N\]$/.exec(c)).filter(Boolean).map((m) => m[1]);
+    const xyz = ["x[m]", "y[m]", "z[m]"], xyzRef = ["x_ref[m]", "y_ref[m]", "z_ref[m]"];
+    const cam = ["camera_x[m]", "camera_y[m]", "camera_z[m]"], camRef = ["camera_x_ref[m]", "camera_y_ref[m]", "camera_z_ref[m]"];
+
+    add("position", "carrier point A: reference (dashed) and real", "position [m]", pairs(["x", "y", "z"], "m"));
+    add("errors", "position errors: |p − p°| of A, |c − c°| of the camera point", "error [mm]", [
+      { label: "|p − p°| (A)", values: distanceMm(run, xyz, xyzRef), colour: colour(0) },
+      { label: "|c − c°| (camera point)", values: distanceMm(run, cam, camRef), colour: colour(1) }]);
+    add("orientation", "orientation roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll))", "angle [rad]",
+      ["roll", "pitch", "yaw"].map((n, i) => ({ label: n, values: col(run, `${n}[rad]`), colour: colour(i) })));
+    add("tilt", "tilt of the carrier's z axis and the orientation error", "angle [rad]", [
+      { label: "tilt", values: col(run, "tilt[rad]"), colour: colour(3) },
+      { label: "orientation error", values: col(run, "orientation_error[rad]"), colour: colour(4) }]);
+    add("camera", "camera point c (centre of mass): reference (dashed) and real", "position [m]",
+      pairs(["camera_x", "camera_y", "camera_z"], "m", (n) => n.replace("camera_", "c_")));
+    // the tension bounds as levels; one far above the forces is named at the top edge instead
+    const bounds = Array.isArray(s.tension_bounds) ? s.tension_bounds.map(Number) : [Number(g.min_tension) || 0, Number(g.max_tension)];
+    const levels = [{ y: bounds[0], label: `t_min ${fmt(bounds[0])} N` }];
+    if (Number.isFinite(bounds[1])) levels.push({ y: bounds[1], label: `t_max ${fmt(bounds[1])} N` });
+    add("forces", "cable forces and the tension bounds", "force [N]",
+      cables.map((c, i) => ({ label: c, values: col(run, `F_${c}[N]`), colour: colour(i) })),
+      { levels, range: (u, min, max) => {
+        if (min == null || max == null) return [0, 1];
+        const hi = Number.isFinite(bounds[1]) && bounds[1] <= 1.5 * max ? Math.max(max, bounds[1]) : max;
+        return yRange(u, Math.min(min, bounds[0]), hi);
+      } });
+    add("winch-angles", "winch angles θ: reference (dashed) and real", "angle [rad]", winches.flatMap((w, i) => [
+      { label: `θ ${w}`, values: col(run, `theta_${w}[rad]`), colour: colour(i) },
+      { label: `θ ${w} ref`, values: col(run, `theta_ref_${w}[rad]`), colour: colour(i), ref: true }]));
+    add("voltages", "winch voltages u", "voltage [V]", winches.map((w, i) => ({ label: `u ${w}`, values: col(run, `u_${w}[V]`), colour: colour(i) })));
+    add("currents", "winch currents i", "current [A]", winches.map((w, i) => ({ label: `i ${w}`, values: col(run, `i_${w}[A]`), colour: colour(i) })));
+    add("torques", "winch torques M", "torque [N m]", winches.map((w, i) => ({ label: `M ${w}`, values: col(run, `M_${w}[N m]`), colour: colour(i) })));
+    // a residual at integration-error level reads in µJ
+    const residual = col(run, "energy_residual[J]");
+    const micro = residual && Math.max(...residual.map((x) => Math.abs(x || 0))) < 1e-3;
+    add("energy", "energy residual: stored − (input − dissipated)", micro ? "residual [µJ]" : "residual [J]",
+      [{ label: micro ? "residual [µJ]" : "residual [J]", values: micro ? scaled(residual, 1e6) : residual, colour: colour(7) }]);
+    observe(list);
+    return list;
+  }
+
+  function robotPage(data) {
+    const run = data.runs[0];
+    app.append(statusNotice(run) || "");
+    app.append(robotSummary(run));
+    const part = el("div", { class: "cdpr-runview" });
+    app.append(part);
+    part.append(el("h2", {}, "3-D view"));
+    let list = [];
+    const anim = view3d(part, run, (time) => list.forEach((u) => u._cdprMark(time)));
+    part.append(el("h2", {}, "Time series"), eventList(run));
+    list = robotPanels(part, run);
+    list.forEach((u) => { u._cdprMark(col(run, "t[s]")[0]); u._cdprSeek = anim.seek; });
     yamlSections(run);
   }
 
@@ -1229,6 +1591,7 @@
     app.append(header(data));
     if (data.kind === "simulate") simulatePage(data);
     else if (data.kind === "compare") comparePage(data);
+    else if (data.kind === "robot") robotPage(data);
     else cwuPage(data);
     app.append(licences());
     app.append(el("footer", { class: "cdpr-footer" }, `${data.generator || "cdprsim"} · ${data.format} · ${data.runs.length} run(s)`));
