@@ -39,4 +39,6 @@ report_browser_case(simulate_seed simulate-seed simulate slack_rope)
 report_browser_case(compare compare compare slack_rope)
 report_browser_case(cwu cwu cwu)
 report_browser_case(drums drums simulate)
+report_browser_case(robot robot robot)
+report_browser_case(robot_ipanema1 robot-ipanema1 robot slack_rope)
 

@@ -9,12 +9,15 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>  // mkdtemp
 
+#include "cdpr/dynamics/cable_plant.hpp"
 #include "cdpr/io/csv_table.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/report.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/results.hpp"
+#include "cdpr/io/scenario.hpp"
 #include "cdpr/io/series_writer.hpp"
+#include "cdpr/sim/robot_simulation.hpp"
 #include "test_support/temp_dir.hpp"
 
 namespace cdpr {
@@ -132,6 +135,61 @@ TEST_F(ReportIo, FolderErrors) {
   EXPECT_THAT(message(dir_.string()), HasSubstr("summary.json:1:1: (root): missing file"));
   write("summary.json", "{\"a\": 1,\n \"b\": }");
   EXPECT_THAT(message(dir_.string()), HasSubstr("summary.json:2:7: (root): malformed JSON"));
+}
+
+// A general robot's folder (summary kind robot) as simulate writes it: 0.2 s of the greenhouse
+// case through RobotRunFolder. The summary holds every key the reader requires, and the DATA
+// carries the body: the carrier's points in its frame and the pose columns.
+TEST_F(ReportIo, RobotFolderGivesTheBody) {
+  io::Scenario scenario = io::load_scenario("greenhouse");
+  ASSERT_TRUE(scenario.robot.has_value());
+  scenario.robot_settings.duration = 0.2;
+  const std::string dir = (dir_ / "greenhouse").string();
+  {
+    io::RobotRunFolder folder(dir, scenario);
+    const CablePlant plant = make_cable_plant(*scenario.robot, scenario.robot_drives);
+    const RobotSimulationResult result =
+        simulate_robot(*scenario.robot, plant, scenario.trajectory, scenario.disturbance,
+                       scenario.robot_settings, folder.sink());
+    const nlohmann::ordered_json summary = folder.finish(result);
+    for (const std::string_view key : io::required_summary_keys(io::SummaryKind::kRobot)) {
+      EXPECT_TRUE(summary.contains(key)) << key;
+    }
+  }
+  EXPECT_EQ(io::detect_report_kind(dir), io::ReportKind::kRobot);
+  const auto data = io::report_data(dir, {50});
+  EXPECT_EQ(data["kind"], "robot");
+  EXPECT_EQ(data["title"], "cdprsim simulate: greenhouse (greenhouse, 6-DOF, 4 cables, 3 winches)");
+  const auto& run = data["runs"][0];
+  EXPECT_EQ(run["stride"], 5);  // 201 rows to at most 50
+  EXPECT_EQ(run["data"][0].size(), 41U);
+  const auto& g = run["geometry"];
+  ASSERT_EQ(g["segments"].size(), 4U);
+  EXPECT_EQ(g["segments"][0]["tension_column"], "F_k[N]");
+  EXPECT_EQ(g["segments"][0]["attachment"], nlohmann::ordered_json::array({0.0, 0.0, 0.0}));
+  EXPECT_EQ(g["body"]["center_of_mass"], nlohmann::ordered_json::array({0.06, 0.0, -0.25}));
+  EXPECT_EQ(g["body"]["rigid"], true);
+  EXPECT_NEAR(g["body"]["reference_orientation"][1].get<double>(), 0.2355449807, 1e-9);
+  const auto& columns = run["columns"];
+  for (const auto& c : g["body"]["orientation_columns"]) {
+    EXPECT_NE(std::find(columns.begin(), columns.end(), c), columns.end()) << c;
+  }
+  for (const auto& c : g["body"]["camera_columns"]) {
+    EXPECT_NE(std::find(columns.begin(), columns.end(), c), columns.end()) << c;
+  }
+  // the event flag columns are events, not curves
+  EXPECT_EQ(std::find(columns.begin(), columns.end(), "slack_rope"), columns.end());
+  // a robot summary without a required key is refused by name
+  nlohmann::ordered_json summary =
+      nlohmann::ordered_json::parse(io::read_text_file(dir + "/summary.json"));
+  summary.erase("tilt_max");
+  std::ofstream(dir + "/summary.json") << summary.dump();
+  try {
+    (void)io::report_data(dir);
+    ADD_FAILURE() << "a robot summary without tilt_max was accepted";
+  } catch (const io::FileError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("summary.json:1:1: tilt_max: missing required key"));
+  }
 }
 
 }  // namespace

@@ -86,6 +86,7 @@ int run_demo(const std::string& out) {
   const std::string single_dir = (fs::path(compare_dir) / "cpr-a").string();
   const std::string drum_dir = (fs::path(out) / "cpr-a-two-cylinder").string();
   const std::string maxon_dir = (fs::path(out) / "cpr-a-maxon").string();
+  const std::string greenhouse_dir = (fs::path(out) / "greenhouse").string();
 
   RunOptions compare;
   compare.out = compare_dir;
@@ -115,9 +116,17 @@ int run_demo(const std::string& out) {
   maxon.quiet = true;
   worst = std::max(worst, run_simulate(maxon));
 
+  // Issue 11's greenhouse case: the paper run on a rigid carrier whose centre of mass hangs off
+  // the hanging point A (the general robot, a "robot" folder).
+  RunOptions greenhouse;
+  greenhouse.scenario = "greenhouse";
+  greenhouse.out = greenhouse_dir;
+  greenhouse.quiet = true;
+  worst = std::max(worst, run_simulate(greenhouse));
+
   std::vector<IndexEntry> entries;
   {
-    Progress progress(5);
+    Progress progress(6);
     progress.step(1, "report compare");
     ReportOptions report;
     report.progress = false;
@@ -156,6 +165,15 @@ int run_demo(const std::string& out) {
          "(data/actuator-catalogue.yaml) with a 2:1 belt: the actuator-limit table gives each "
          "motor's current, speed and thermal load and each gearhead's torque against its "
          "ratings."});
+    progress.step(6, "report greenhouse");
+    report.dir = greenhouse_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(),
+         "Greenhouse carrier (a rigid body on CPR-A)",
+         "The paper case on a camera + diffuser carrier hanging from one point A with its centre "
+         "of mass below and beside it: the carrier swings as it moves. The 3-D view draws the "
+         "body at each pose; the charts give roll, pitch, yaw, the tilt, the orientation error, "
+         "the camera point's deviation and the cable forces against their bounds."});
   }
   const std::string index = (fs::path(out) / "index.html").string();
   io::write_text_file(index, index_html(entries));
@@ -218,6 +236,17 @@ int run_demo(const std::string& out) {
         td.tensions.maxCoeff(), robot.min_tension(), robot.max_tension(),
         td.feasible ? "feasible" : "INFEASIBLE", name);
   }
+  const Json greenhouse_summary = Json::parse(
+      io::read_text_file((fs::path(greenhouse_dir) / "summary.json").string()), nullptr, false);
+  if (greenhouse_summary.is_object()) {
+    fmt::print(
+        "greenhouse (rigid carrier on CPR-A): max orientation error {:.4f} rad, tilt {:.4f} rad, "
+        "camera point {:.2f} mm, point A {:.3f} mm\n",
+        nested(greenhouse_summary, "orientation_error_max", nullptr),
+        nested(greenhouse_summary, "tilt_max", nullptr),
+        1e3 * nested(greenhouse_summary, "camera_error_max", nullptr),
+        1e3 * nested(greenhouse_summary, "position_error_max", nullptr));
+  }
   for (const auto& e : entries) fmt::print("report: {}\n", (fs::path(out) / e.href).string());
   fmt::print("open: {}\n", fs::absolute(index).lexically_normal().string());
   return worst;
@@ -229,8 +258,9 @@ DemoCommand register_demo_command(CLI::App& app) {
   auto out = std::make_shared<std::string>("cdprsim-demo");
   CLI::App* demo =
       app.add_subcommand("demo",
-                         "Run the CPR-A..D comparison, the CWU seed case and CPR-A with "
-                         "a two-cylinder drum; write their HTML reports");
+                         "Run the CPR-A..D comparison, the CWU seed case, CPR-A with "
+                         "a two-cylinder drum and the greenhouse carrier; write their HTML "
+                         "reports");
   demo->add_option("--out", *out, "Output folder (default cdprsim-demo)");
   return DemoCommand{demo, [out]() { return run_demo(*out); }};
 }

@@ -281,6 +281,10 @@ report_results(simulate-seed simulate cpr-a --mapping seed_adapted --out ${REPOR
 report_results(compare compare --out ${REPORTS}/compare)
 report_results(cwu cwu seed-two-cylinder --out ${REPORTS}/cwu)
 report_results(drums simulate cpr-a-two-cylinder --out ${REPORTS}/drums)
+# general robots (summary kind robot): the greenhouse carrier (a body hanging from A) and the
+# 8-cable ipanema1 (a hull of eight attachments; its cables go slack)
+report_results(robot simulate greenhouse --out ${REPORTS}/robot)
+report_results(robot-ipanema1 simulate ${DATA}/scenario_rigid_body.yaml --out ${REPORTS}/robot-ipanema1)
 # report_case(name results KIND [EVENT]): writes REPORTS/<results>/report.html and checks it
 function(report_case name results kind)
   add_test(NAME cli.report_${name}
@@ -295,6 +299,13 @@ report_case(simulate_seed simulate-seed simulate slack_rope)
 report_case(compare compare compare slack_rope)
 report_case(cwu cwu cwu)
 report_case(drums drums simulate)
+report_case(robot robot robot)
+report_case(robot_ipanema1 robot-ipanema1 robot slack_rope)
+# the greenhouse report names the robot and holds the body view's data
+add_test(NAME cli.report_robot_body
+  COMMAND bash -c "\"$0\" report \"$1\" -o \"$2\" && grep -q '\"kind\":\"robot\"' \"$2\" && grep -q '\"center_of_mass\":\\[0.06,0.0,-0.25\\]' \"$2\" && grep -q '\"orientation_columns\":\\[\"roll\\[rad\\]\",\"pitch\\[rad\\]\",\"yaw\\[rad\\]\"\\]' \"$2\" && grep -q '<title>cdprsim simulate: greenhouse (greenhouse, 6-DOF, 4 cables, 3 winches)</title>' \"$2\""
+          $<TARGET_FILE:cdprsim> ${REPORTS}/robot ${OUT}/report_robot_body.html)
+set_tests_properties(cli.report_robot_body PROPERTIES FIXTURES_REQUIRED report_results_robot)
 check_run(report_files --out ${OUT}/report_files
   --exists model.yaml --exists scenario.yaml --contains scenario.yaml "name: paper-cpr-a"
   --contains model.yaml "name: cpr-a"
@@ -333,7 +344,8 @@ add_test(NAME cli.report_png_no_gnuplot
           $<TARGET_FILE:cdprsim> report ${RDATA}/old_folder -o ${OUT}/report_png_no_gnuplot.html
           --png ${OUT}/report_png_no_gnuplot)
 
-# demo: the comparison, the CWU seed case, their reports and an index linking them
+# demo: the comparison, the CWU seed case, the greenhouse carrier, their reports and an index
+# linking them
 check_run(demo --out ${OUT}/demo
   --match "^cpr-a +exact +[0-9.]+ +[0-9.]+ +[0-9.-]+ +[0-9.]+ +[0-9.]+$"
   --match "^open: /.*/demo/index\\.html$"
@@ -348,6 +360,10 @@ check_run(demo --out ${OUT}/demo
   --match "^cpr-a on two-cylinder drums: max carrier [0-9.]+ mm \\(constant drums [0-9.]+ mm\\)"
   --exists cpr-a-two-cylinder/report.html
   --contains index.html "href=\"cpr-a-two-cylinder/report.html\""
+  --match "^greenhouse \\(rigid carrier on CPR-A\\): max orientation error 0\\.[0-9]+ rad, tilt 0\\.[0-9]+ rad, camera point [0-9.]+ mm"
+  --exists greenhouse/report.html --exists greenhouse/timeseries.csv
+  --contains index.html "href=\"greenhouse/report.html\""
+  --contains greenhouse/report.html "\"kind\":\"robot\""
   -- $<TARGET_FILE:cdprsim> demo --out ${OUT}/demo)
 # progress goes to a terminal only: piped stderr holds none; under script(1) it shows
 check_run(progress_piped --out ${OUT}/progress_piped --no-match "\\[[0-9]+/[0-9]+\\]"
@@ -400,6 +416,21 @@ folder_case(cwu_intact cwu none 0 "folder_cwu_intact\\.html$")
 folder_case(cwu_truncated cwu truncate-rows 2 "${TS}:1:1: \\(series\\): 100 data rows, but the summary says")
 folder_case(cwu_nan_cell cwu cell:nan 2 "${TS}:21:3: y_ref\\[m\\]: expected a finite number, got 'nan'")
 folder_case(cwu_summary_empty cwu summary-empty 2 "summary\\.json:1:1: cdprsim_version: missing required key")
+# a general robot's folder (summary kind robot): the same checks
+add_test(NAME cli.folder_base_robot
+  COMMAND $<TARGET_FILE:cdprsim> simulate greenhouse --out ${OUT}/folder_base_robot)
+set_tests_properties(cli.folder_base_robot PROPERTIES FIXTURES_SETUP folder_base_robot)
+folder_case(robot_intact robot none 0 "folder_robot_intact\\.html$")
+folder_case(robot_truncated robot truncate-rows 2 "${TS}:1:1: \\(series\\): 100 data rows, but the summary says 3501")
+folder_case(robot_appended_row robot append-row 2 "${TS}:1:1: \\(series\\): 3502 data rows, but the summary says 3501")
+folder_case(robot_flipped_digit robot flip-digit 2 "${TS}:1:1: \\(series\\): CRC-32 [0-9a-f]{8}, but the summary says [0-9a-f]{8}")
+folder_case(robot_nan_cell robot cell:nan 2 "${TS}:21:3: y\\[m\\]: expected a finite number, got 'nan'")
+folder_case(robot_renamed_column robot rename-column 2 "${TS}:1:2: \\(header\\): the header differs .* column 2 is 'x\\[mm\\]', expected 'x\\[m\\]'")
+folder_case(robot_no_orientation_error robot drop-key:orientation_error_max 2 "summary\\.json:1:1: orientation_error_max: missing required key")
+folder_case(robot_no_center_of_mass robot drop-key:center_of_mass 2 "summary\\.json:1:1: center_of_mass: missing required key")
+folder_case(robot_no_series robot drop-key:series 2 "summary\\.json:1:1: series: missing required key")
+folder_case(robot_summary_empty robot summary-empty 2 "summary\\.json:1:1: cdprsim_version: missing required key")
+folder_case(robot_unknown_kind robot set-kind:robots 2 "summary\\.json:1:1: kind: unknown result kind \"robots\"")
 add_test(NAME cli.folder_compare_truncated
   COMMAND bash ${CORRUPT} $<TARGET_FILE:cdprsim> ${REPORTS}/compare ${OUT}/folder_compare_truncated
           truncate-rows 2 "cpr-a/timeseries\\.csv:1:1: \\(series\\): 100 data rows, but the summary says 3501")

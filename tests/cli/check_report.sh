@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# check_report.sh HTML KIND [EVENT]: HTML is a report of KIND (simulate, compare, cwu) as
+# check_report.sh HTML KIND [EVENT]: HTML is a report of KIND (simulate, compare, cwu, robot) as
 # docs/report-format.md lays it out: the blocks in order, DATA `cdprsim-report/1` with runs, no
 # web address outside XML namespaces, and (if EVENT is given) an event interval of that kind.
 set -u
@@ -33,6 +33,19 @@ for run in runs:
         errors.append("cwu run without winch")
     if kind != "cwu" and not (run.get("geometry") or {}).get("segments"):
         errors.append("run %s without geometry segments" % run["name"])
+    if kind == "robot":
+        # the body view's data: the carrier's points and the pose columns that place them
+        geometry = run.get("geometry") or {}
+        body = geometry.get("body") or {}
+        for key in ("center_of_mass", "orientation_columns", "camera_columns", "camera_reference_columns"):
+            if key not in body:
+                errors.append("run %s: geometry.body without %s" % (run["name"], key))
+        for c in body.get("orientation_columns", []) + body.get("camera_columns", []):
+            if c not in run["columns"]:
+                errors.append("run %s: body column %s is not a column" % (run["name"], c))
+        for seg in geometry.get("segments", []):
+            if len(seg.get("attachment", [])) != 3 or seg.get("tension_column") not in run["columns"]:
+                errors.append("run %s: cable %s without attachment or force column" % (run["name"], seg.get("name")))
 if event and not any(e["kind"] == event for r in runs for e in r["events"]):
     errors.append("no %s event interval" % event)
 for url in re.findall(r"https?://[^\s\"')]+", text):

@@ -15,6 +15,7 @@
 #   append-row      append a copy of the last row with a later time
 #   summary-empty   summary.json becomes {}
 #   drop-key:KEY    remove top-level KEY from summary.json
+#   set-kind:TEXT   set summary.json's "kind" to TEXT
 set -u
 bin=$1 src=$2 work=$3 corruption=$4 code=$5 pattern=$6
 case $work in */out/*) rm -rf -- "$work" ;; *) echo "corrupt_folder.sh: refusing '$work'" >&2; exit 2 ;; esac
@@ -49,6 +50,8 @@ elif kind == "summary-empty":
     open(summary_path, "w").write("{}\n")
 elif kind == "drop-key":
     s = json.load(open(summary_path)); del s[arg]; json.dump(s, open(summary_path, "w"))
+elif kind == "set-kind":
+    s = json.load(open(summary_path)); s["kind"] = arg; json.dump(s, open(summary_path, "w"))
 elif kind != "none":
     sys.exit("unknown corruption " + corruption)
 open(csv_path, "w", encoding="utf-8").write("".join(l + "\n" for l in lines))

@@ -166,6 +166,25 @@ async function testFile(browser, file, opts) {
         check(file, "playing advances .cdpr-time", after > before, `${before} -> ${after}`);
       }
     }
+    if (kind === "robot") {
+      // the carrier is drawn as a body whose pose follows the slider
+      const view = page.locator(".cdpr-anim3d").first();
+      const body = await view.evaluate((el) => ({
+        body: el.dataset.body ?? null, points: Number(el.dataset.bodyPoints || 0),
+        faces: Number(el.dataset.bodyFaces || 0),
+      }));
+      check(file, "robot: the 3-D view draws the carrier as a body (A, attachments, c)",
+            body.body !== null && body.points >= 2, JSON.stringify(body));
+      const readout = async (fraction) => view.evaluate((el, f) => {
+        const slider = el.querySelector(".cdpr-time");
+        slider.value = String(Math.round(Number(slider.max) * f));
+        slider.dispatchEvent(new Event("input"));
+        return el.querySelector(".cdpr-readout").textContent;
+      }, fraction);
+      const early = await readout(0.1), late = await readout(0.9);
+      check(file, "robot: scrubbing moves the pose (roll, pitch, yaw in the readout)",
+            /roll, pitch, yaw/.test(late) && early !== late, `${early} | ${late}`);
+    }
     for (const ev of opts.events) {
       const n = await page.locator(`.cdpr-event[data-kind="${ev}"]`).count();
       check(file, `event ${ev} listed`, n > 0, `${n} .cdpr-event[data-kind=${ev}]`);
