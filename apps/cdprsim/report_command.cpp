@@ -36,7 +36,9 @@ std::string write_report(const ReportOptions& options) {
 ReportCommand register_report_command(CLI::App& app) {
   auto options = std::make_shared<ReportOptions>();
   CLI::App* report = app.add_subcommand(
-      "report", "Write a self-contained HTML report of a simulate, compare or cwu result folder");
+      "report",
+      "Write a self-contained HTML report of a simulate (3-DOF or general robot), compare or cwu "
+      "result folder");
   report->add_option("DIR", options->dir, "Result folder (simulate, compare or cwu --out)")
       ->required();
   report->add_option("-o,--out", options->out, "HTML file to write (default DIR/report.html)");
