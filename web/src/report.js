@@ -1189,11 +1189,13 @@
     add("voltages", "winch voltages u", "voltage [V]", winches.map((w, i) => ({ label: `u ${w}`, values: col(run, `u_${w}[V]`), colour: colour(i) })));
     add("currents", "winch currents i", "current [A]", winches.map((w, i) => ({ label: `i ${w}`, values: col(run, `i_${w}[A]`), colour: colour(i) })));
     add("torques", "winch torques M", "torque [N m]", winches.map((w, i) => ({ label: `M ${w}`, values: col(run, `M_${w}[N m]`), colour: colour(i) })));
-    // a residual at integration-error level reads in µJ
+    // a residual at integration-error level reads in mJ, µJ, nJ or pJ (ticks without exponents)
     const residual = col(run, "energy_residual[J]");
-    const micro = residual && Math.max(...residual.map((x) => Math.abs(x || 0))) < 1e-3;
-    add("energy", "energy residual: stored − (input − dissipated)", micro ? "residual [µJ]" : "residual [J]",
-      [{ label: micro ? "residual [µJ]" : "residual [J]", values: micro ? scaled(residual, 1e6) : residual, colour: colour(7) }]);
+    const peak = residual ? Math.max(...residual.map((x) => Math.abs(x || 0))) : 0;
+    const [unit, factor] = [["J", 1], ["mJ", 1e3], ["µJ", 1e6], ["nJ", 1e9], ["pJ", 1e12]]
+      .find(([, f], k, all) => peak * f >= 1 || k === all.length - 1 || peak === 0);
+    add("energy", "energy residual: stored − (input − dissipated)", `residual [${unit}]`,
+      [{ label: `residual [${unit}]`, values: scaled(residual, factor), colour: colour(7) }]);
     observe(list);
     return list;
   }
