@@ -1083,7 +1083,9 @@
     const s = run.summary;
     if (!s.status || s.status === "completed") return null;
     const b = s.blow_up;
-    const detail = b && typeof b === "object" ? ` at t = ${fmt(b.t)} s; last finite position (${(b.position || []).map((x) => fmt(x)).join(", ")}) m` : "";
+    const stop = s.stop && typeof s.stop === "object" ? s.stop : null;   // a robot run's stop
+    const detail = b && typeof b === "object" ? ` at t = ${fmt(b.t)} s; last finite position (${(b.position || []).map((x) => fmt(x)).join(", ")}) m`
+      : stop ? ` at t = ${fmt(stop.t)} s (${stop.reason})` : "";
     return el("div", { class: "cdpr-notice" }, `${run.name}: status ${s.status}${detail}. The curves end there: these are partial results.`);
   }
 
