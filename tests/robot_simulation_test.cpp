@@ -4,6 +4,7 @@
 // 8-cable robot follows a move with feedforward.
 #include "cdpr/sim/robot_simulation.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -212,6 +213,33 @@ TEST(RobotSimulation, BadSettingsAreRefusedByName) {
   EXPECT_THROW((void)simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, s, keep),
                InvalidArgument);
   EXPECT_TRUE(keep.samples.empty());
+}
+
+// An interrupt right after a recorded sample stops at that very instant: the stop's row amends
+// it, so the series never holds two rows with the same time (report refuses such a series).
+TEST(RobotSimulation, AnInterruptNeverRepeatsARow) {
+  const io::Scenario sc = io::load_scenario("greenhouse");
+  const CablePlant plant = make_cable_plant(*sc.robot, sc.robot_drives);
+  std::atomic<bool> stop{false};
+  class StopAfter final : public RobotSampleSink {
+   public:
+    explicit StopAfter(std::atomic<bool>& flag) : flag_(flag) {}
+    void write(const RobotSample& s) override {
+      times.push_back(s.t);
+      if (times.size() == 100) flag_ = true;
+    }
+    std::vector<double> times;
+
+   private:
+    std::atomic<bool>& flag_;
+  } sink(stop);
+  const RobotSimulationResult r = simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance,
+                                                 sc.robot_settings, sink, &stop);
+  EXPECT_EQ(r.status, SimulationStatus::kInterrupted);
+  ASSERT_GE(sink.times.size(), 100U);
+  for (std::size_t k = 1; k < sink.times.size(); ++k) ASSERT_LT(sink.times[k - 1], sink.times[k]);
+  EXPECT_EQ(r.samples_recorded, static_cast<long>(sink.times.size()));
+  EXPECT_EQ(sink.times.back(), r.stop_time);
 }
 
 // The controller block of a robot scenario: the law's own keys, located errors otherwise.

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -140,18 +141,48 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
   return kExitOk;
 }
 
-// Forwards a general robot's samples to its folder and the progress line.
+// Forwards a general robot's samples to its folder and the progress line; a hanging carrier's
+// also to `track`, which compares them with its point-mass twin's.
 class RobotRunSink final : public RobotSampleSink {
  public:
-  RobotRunSink(RobotSampleSink& out, RunProgress& progress) : out_(out), progress_(progress) {}
+  RobotRunSink(RobotSampleSink& out, RunProgress& progress, RobotSampleSink* track)
+      : out_(out), progress_(progress), track_(track) {}
   void write(const RobotSample& sample) override {
     out_.write(sample);
     progress_.update(sample.t);
+    if (track_ != nullptr) track_->write(sample);
   }
 
  private:
   RobotSampleSink& out_;
   RunProgress& progress_;
+  RobotSampleSink* track_;
+};
+
+// The twin's positions at the recorded instants, then the body's deviation from them: the
+// twin runs first, so memory holds one position a sample.
+class TwinTrack final : public RobotSampleSink {
+ public:
+  void write(const RobotSample& s) override {
+    if (comparing) {
+      if (next_ < path_.size()) {
+        a_max = std::max(a_max, (s.pose.position - path_[next_]).norm());
+        // where the camera would be on the twin's path at rest orientation: A_twin + R_rest c
+        const Vec3 rest = path_[next_] + (s.camera_ref - s.position_ref);
+        camera_max = std::max(camera_max, (s.camera - rest).norm());
+      }
+      ++next_;
+    } else {
+      path_.push_back(s.pose.position);
+    }
+  }
+  bool comparing{false};
+  double a_max{0.0};       ///< max |A - A_twin| over the samples [m]
+  double camera_max{0.0};  ///< max |camera - (A_twin + R_rest c)| [m]
+
+ private:
+  std::vector<Vec3> path_;
+  std::size_t next_{0};
 };
 
 // A general robot's run (a rigid-body carrier, or more than 3 winches) into its folder.
@@ -178,14 +209,29 @@ int run_robot_scenario(const io::Scenario& scenario, const std::string& out_dir,
     }
   }
   io::RobotRunFolder folder(out_dir, scenario, force);
+  // a hanging carrier runs next to its point-mass twin: what the swing changes
+  std::optional<TwinTrack> twin;
+  RobotSimulationResult twin_result;
+  if (robot.hanging_point()) {
+    twin.emplace();
+    const CableRobot point = robot.point_mass_twin();
+    const CablePlant twin_plant = make_cable_plant(point, scenario.robot_drives);
+    twin_result = simulate_robot(point, twin_plant, scenario.trajectory, scenario.disturbance, s,
+                                 *twin, &InterruptGuard::flag());
+    twin->comparing = true;
+  }
   RobotSimulationResult result;
   {
     RunProgress progress(scenario.name, scenario.trajectory.start_time(), s.duration);
-    RobotRunSink sink(folder.sink(), progress);
+    RobotRunSink sink(folder.sink(), progress, twin ? &*twin : nullptr);
     result = simulate_robot(robot, plant, scenario.trajectory, scenario.disturbance, s, sink,
                             &InterruptGuard::flag());
   }
-  *summary = folder.finish(result);
+  const Json comparison =
+      twin && twin_result.status == SimulationStatus::kCompleted
+          ? io::point_mass_comparison_json(result, twin_result, twin->a_max, twin->camera_max)
+          : Json();
+  *summary = folder.finish(result, comparison);
   if (result.status == SimulationStatus::kInterrupted) {
     fmt::print(stderr,
                "cdprsim: {}: interrupted at t = {:.6f} s; the rows up to it and summary.json "
@@ -221,6 +267,14 @@ void print_robot_summary(const Json& summary, const std::string& out) {
   fmt::print("events: {}; {} steps, {:.3f} s wall ({:.0f}x real time)\n",
              text.empty() ? "none" : text, summary["steps"].get<long>(),
              summary["wall_time_s"].get<double>(), summary["realtime_factor"].get<double>());
+  if (summary.contains("point_mass_comparison")) {
+    const Json& c = summary["point_mass_comparison"];
+    fmt::print(
+        "point-mass twin: position error max {:.3e} m; the hanging point strays up to {:.3e} m "
+        "from the twin's path, the camera point up to {:.3e} m from where the twin would hold it\n",
+        c["twin_position_error_max"].get<double>(), c["hanging_point_deviation_max"].get<double>(),
+        c["camera_deviation_max"].get<double>());
+  }
   fmt::print("results: {}/timeseries.csv, {}/summary.json\n", out, out);
 }
 

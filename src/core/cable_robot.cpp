@@ -29,7 +29,8 @@ CableRobot::CableRobot(ModelSpec spec) : spec_(std::move(spec)) {
   if (spec_.inertia) inertia_ = *spec_.inertia;
   // a hanging carrier (all cables at one point) has 3 DOF held by the cables; gravity sets its
   // tilt and its yaw is neutral
-  const bool hanging = internal::hanging_point(spec_).has_value();
+  hanging_ = internal::hanging_point(spec_);
+  const bool hanging = hanging_.has_value();
   const int dofs = hanging ? 3 : dof();
   const char* body = hanging                 ? "a rigid body hanging from one point (3 DOF held)"
                      : spec_.is_rigid_body() ? "a 6-DOF rigid body"
@@ -177,6 +178,18 @@ int CableRobot::cable_anchor(int cable) const {
 }
 
 int CableRobot::cable_of_segment(int segment) const { return segment_cable_.at(index(segment)); }
+
+CableRobot CableRobot::point_mass_twin() const {
+  if (!hanging_) {
+    throw InvalidArgument("model '" + spec_.name +
+                          "': only a carrier hanging from one point has a point-mass twin");
+  }
+  ModelSpec twin = spec_;
+  twin.inertia.reset();
+  twin.center_of_mass = Vec3::Zero();
+  twin.reference_orientation = Vec3::Zero();
+  return CableRobot(std::move(twin));
+}
 
 Vec6 CableRobot::gravity_wrench(const Pose& pose) const {
   const Vec3 f = spec_.carrier_mass * Vec3(0.0, 0.0, -spec_.gravity);

@@ -68,6 +68,34 @@ bool finite_and_bounded(const State& x, double limit) {
   return true;
 }
 
+/// The newest recorded sample, held back until the next arrives: a stop at its very instant (an
+/// interrupt or a blow-up found at the start of a tick) adds its event bits to it instead of
+/// writing a second row with the same time. `release` receives each sample once, in order.
+template <typename Sample>
+class HeldSample {
+ public:
+  template <typename Release>
+  void push(const Sample& s, Release&& release) {
+    if (holding_ && s.t <= held_.t) {
+      held_.events |= s.events;  // the same instant again: keep the first row, add its flags
+      return;
+    }
+    flush(release);
+    held_ = s;
+    holding_ = true;
+  }
+  template <typename Release>
+  void flush(Release&& release) {
+    if (!holding_) return;
+    holding_ = false;
+    release(held_);
+  }
+
+ private:
+  Sample held_{};
+  bool holding_{false};
+};
+
 /// Runs `loop` from state x over the grid; x ends as the last state the run reached (on a
 /// blow-up: the start of the tick that blew up).
 template <typename Loop>

@@ -30,16 +30,13 @@ void require(bool ok, Message&& message) {
 }
 
 // The rest orientation of the carrier: the model's reference orientation, or for a carrier
-// whose cables all meet at one point (a pendulum about it) the nearest orientation that hangs
-// its centre of mass straight below that point, where gravity holds it still.
+// hanging from one point (a pendulum about it) the nearest orientation that puts its centre of
+// mass straight below that point, where gravity holds it still.
 Quat rest_orientation(const CableRobot& robot) {
   const Quat q = robot.reference_pose().orientation;
-  const CableSet& c = robot.cables();
-  const bool one_point =
-      robot.is_rigid_body() &&
-      (c.attachments.colwise() - c.attachments.col(0)).cwiseAbs().maxCoeff() == 0.0;
-  const Vec3 arm = q * (robot.center_of_mass() - c.attachments.col(0));
-  if (!one_point || arm.norm() == 0.0) return q;
+  if (!robot.hanging_point()) return q;
+  const Vec3 arm = q * (robot.center_of_mass() - *robot.hanging_point());
+  if (arm.norm() == 0.0) return q;
   return (Quat::FromTwoVectors(arm, Vec3(0, 0, -1)) * q).normalized();
 }
 
@@ -331,8 +328,19 @@ class RobotLoop {
     sample_.energy_residual = residual_;
     sample_.events = sample_bits_ | flags;
     sample_bits_ = 0;
+    held_sample_.push(sample_, [this](const RobotSample& r) { keep(r); });
+  }
+
+ public:
+  // The last sample to the sink (the kernel has returned).
+  void finish() {
+    held_sample_.flush([this](const RobotSample& r) { keep(r); });
+  }
+
+ private:
+  void keep(const RobotSample& s) {
     ++result_.samples_recorded;
-    sink_.write(sample_);
+    sink_.write(s);
   }
 
   struct Observed {
@@ -372,6 +380,7 @@ class RobotLoop {
   unsigned sample_bits_{0};
   Observed last_;
   RobotSample sample_;
+  internal::HeldSample<RobotSample> held_sample_;
 };
 
 void validate(const CableRobot& robot, const CablePlant& plant, const RobotSimulationSettings& s) {
@@ -415,10 +424,7 @@ void validate(const CableRobot& robot, const CablePlant& plant, const RobotSimul
   }
   if (robot.num_runs() != robot.num_cables()) {
     // the loop tensions of routed ropes are modelled only for the 3-DOF point mass
-    const CableSet& cs = robot.cables();
-    const bool one_point =
-        (cs.attachments.colwise() - cs.attachments.col(0)).cwiseAbs().maxCoeff() == 0.0;
-    require(!robot.is_rigid_body() || one_point, [&] {
+    require(!robot.is_rigid_body() || robot.hanging_point(), [&] {
       return "model '" + robot.name() +
              "': rope runs that pass several cables of a rigid carrier with spread attachment "
              "points are not simulated (their loop tensions are not modelled)";
@@ -451,6 +457,7 @@ RobotSimulationResult simulate_robot(const CableRobot& robot, const CablePlant& 
   grid.integrator = settings.integrator;
   grid.blow_up_limit = settings.blow_up_limit;
   const internal::KernelOutcome run = internal::run_closed_loop(loop, x, grid, stop);
+  loop.finish();
   result.integrator_steps = run.steps;
   result.stop_time = run.stop_time;
   if (run.stop == internal::KernelStop::kInterrupted) {

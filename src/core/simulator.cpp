@@ -492,29 +492,23 @@ class ClosedLoop {
   // (inverse_kinematics: "beyond what the ... holds"): the run stops, keeping the run so far.
   [[nodiscard]] bool refuses(const InvalidArgument&) const { return model_.has_drums(); }
 
-  // Every recorded sample goes through emit(): counted, then kept or handed to the sink. The
-  // newest one is held back until the next arrives, so a stop at its very time (a blow-up found
-  // at the start of a tick) amends it instead of writing a second row with the same time.
+  // Every recorded sample goes through emit(): held back (internal::HeldSample), then counted
+  // and kept or handed to the sink.
   void emit(const SimulationSample& s) {
-    if (holding_ && s.t <= held_.t) {
-      held_.events |= s.events;  // the same instant again: keep the first row, add its flags
-      return;
-    }
-    release();
-    held_ = s;
-    holding_ = true;
+    held_.push(s, [this](const SimulationSample& r) { keep(r); });
   }
   void release() {
-    if (!holding_) return;
-    holding_ = false;
+    held_.flush([this](const SimulationSample& r) { keep(r); });
+  }
+  void keep(const SimulationSample& s) {
     for (int e = 0; e < kNumEventKinds; ++e) {
-      if (held_.events & (1U << e)) ++result_.event_counts[static_cast<std::size_t>(e)];
+      if (s.events & (1U << e)) ++result_.event_counts[static_cast<std::size_t>(e)];
     }
     ++result_.samples_recorded;
     if (sink_ != nullptr) {
-      sink_->write(held_);
+      sink_->write(s);
     } else {
-      result_.samples.push_back(held_);
+      result_.samples.push_back(s);
     }
   }
 
@@ -526,8 +520,7 @@ class ClosedLoop {
   SimulationResult& result_;
   SampleSink* sink_;  ///< null: samples kept in result_
   SimulationSample sample_;
-  SimulationSample held_;  ///< the newest sample, not yet released
-  bool holding_{false};
+  internal::HeldSample<SimulationSample> held_;
   const RobotModel& model_;
   const DriveTrains& drives_;
   const Trajectory& trajectory_;

@@ -107,7 +107,21 @@ RobotRunFolder::~RobotRunFolder() = default;
 
 RobotSampleSink& RobotRunFolder::sink() noexcept { return *writer_; }
 
-Json RobotRunFolder::finish(const RobotSimulationResult& result) {
+Json point_mass_comparison_json(const RobotSimulationResult& body,
+                                const RobotSimulationResult& twin,
+                                double hanging_point_deviation_max, double camera_deviation_max) {
+  return {{"twin",
+           "the carrier as a point mass at its hanging point (same mass, cables, drives, "
+           "controller and reference)"},
+          {"twin_position_error_max", twin.position_error_max.value},
+          {"position_error_max", body.position_error_max.value},
+          {"hanging_point_deviation_max", hanging_point_deviation_max},
+          {"camera_deviation_max", camera_deviation_max},
+          {"twin_tension_min", finite_or_null(twin.tension_min)},
+          {"twin_tension_max", finite_or_null(twin.tension_max)}};
+}
+
+Json RobotRunFolder::finish(const RobotSimulationResult& result, const Json& point_mass) {
   const SeriesInfo series = writer_->close();
   const CableRobot& robot = *scenario_.robot;
   const double simulated = result.stop_time > 0.0 && result.status != SimulationStatus::kCompleted
@@ -166,6 +180,7 @@ Json RobotRunFolder::finish(const RobotSimulationResult& result) {
   if (result.status != SimulationStatus::kCompleted) {
     out["stop"] = {{"t", result.stop_time}, {"reason", to_string(result.status)}};
   }
+  if (!point_mass.is_null()) out["point_mass_comparison"] = point_mass;
   out["series"] = series_json(series);
   // last and atomic: a folder with a summary.json is complete
   write_file_atomic(in_dir(dir_, "summary.json"), out.dump(2) + "\n");

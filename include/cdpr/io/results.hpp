@@ -62,8 +62,10 @@ class RobotRunFolder {
   RobotRunFolder(const RobotRunFolder&) = delete;
   RobotRunFolder& operator=(const RobotRunFolder&) = delete;
   [[nodiscard]] RobotSampleSink& sink() noexcept;
-  /// Returns the summary as written.
-  nlohmann::ordered_json finish(const RobotSimulationResult& result);
+  /// Returns the summary as written; a non-null `point_mass` (point_mass_comparison_json()) is
+  /// added as `point_mass_comparison`.
+  nlohmann::ordered_json finish(const RobotSimulationResult& result,
+                                const nlohmann::ordered_json& point_mass = {});
   [[nodiscard]] const std::string& dir() const noexcept { return dir_; }
 
  private:
@@ -72,6 +74,15 @@ class RobotRunFolder {
   const Scenario& scenario_;
   std::unique_ptr<Writer> writer_;
 };
+
+/// A hanging carrier's run next to its point-mass twin's (CableRobot::point_mass_twin(), the
+/// same controller and reference): the twin's position error, how far the hanging point A strays
+/// from the twin's path and the camera point from where the twin would hold it (A_twin + R c at
+/// the rest orientation R).
+[[nodiscard]] nlohmann::ordered_json point_mass_comparison_json(const RobotSimulationResult& body,
+                                                                const RobotSimulationResult& twin,
+                                                                double hanging_point_deviation_max,
+                                                                double camera_deviation_max);
 
 /// The CSV header of a general robot's timeseries.csv (SI units in the names).
 [[nodiscard]] std::string robot_timeseries_header(const CableRobot& robot);

@@ -10,6 +10,7 @@
 /// changing run r by S_ri R_i theta_i.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,14 @@ class CableRobot {
   /// The pose where all winch angles are zero.
   [[nodiscard]] const Pose& reference_pose() const noexcept { return reference_pose_; }
 
+  /// A rigid body whose cables all end at one point (a hanging carrier, a pendulum about it):
+  /// that point in the carrier frame [m]; empty otherwise.
+  [[nodiscard]] const std::optional<Vec3>& hanging_point() const noexcept { return hanging_; }
+  /// The same robot with its carrier reduced to a point mass at the hanging point (same mass,
+  /// cables, routing and winches): the seed's carrier this one generalises. Throws
+  /// InvalidArgument when the carrier does not hang from one point.
+  [[nodiscard]] CableRobot point_mass_twin() const;
+
   /// The wrench of gravity on the carrier at a pose, about A in W:
   /// w = [m g_vec; (R c) x m g_vec], g_vec = (0, 0, -g) [N, N m]. For a point mass c = 0.
   [[nodiscard]] Vec6 gravity_wrench(const Pose& pose) const;
@@ -103,6 +112,7 @@ class CableRobot {
   std::vector<std::string> winch_names_;
   WinchVector winch_radii_;
   Pose reference_pose_;
+  std::optional<Vec3> hanging_;
 };
 
 }  // namespace cdpr
