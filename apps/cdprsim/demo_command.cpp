@@ -17,6 +17,7 @@
 #include "cdpr/kinematics/cable_geometry.hpp"
 #include "cdpr/model/cable_robot.hpp"
 #include "cdpr/statics/tension_distribution.hpp"
+#include "cdpr/statics/wrench_workspace.hpp"
 #include "cwu_command.hpp"
 #include "exit_codes.hpp"
 #include "progress.hpp"
@@ -87,6 +88,7 @@ int run_demo(const std::string& out) {
   const std::string drum_dir = (fs::path(out) / "cpr-a-two-cylinder").string();
   const std::string maxon_dir = (fs::path(out) / "cpr-a-maxon").string();
   const std::string greenhouse_dir = (fs::path(out) / "greenhouse").string();
+  const std::string ipanema_dir = (fs::path(out) / "ipanema1").string();
 
   RunOptions compare;
   compare.out = compare_dir;
@@ -124,9 +126,17 @@ int run_demo(const std::string& out) {
   greenhouse.quiet = true;
   worst = std::max(worst, run_simulate(greenhouse));
 
+  // Issue 11's fully constrained robot: IPAnema 1 on 8 catalogue drives under computed torque in
+  // pose space with the exact tension distribution.
+  RunOptions ipanema;
+  ipanema.scenario = "ipanema1";
+  ipanema.out = ipanema_dir;
+  ipanema.quiet = true;
+  worst = std::max(worst, run_simulate(ipanema));
+
   std::vector<IndexEntry> entries;
   {
-    Progress progress(6);
+    Progress progress(7);
     progress.step(1, "report compare");
     ReportOptions report;
     report.progress = false;
@@ -174,6 +184,15 @@ int run_demo(const std::string& out) {
          "of mass below and beside it: the carrier swings as it moves. The 3-D view draws the "
          "body at each pose; the charts give roll, pitch, yaw, the tilt, the orientation error, "
          "the camera point's deviation and the cable forces against their bounds."});
+    progress.step(7, "report ipanema1");
+    report.dir = ipanema_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(),
+         "IPAnema 1 under computed torque (8 cables, 6 DOF)",
+         "A 0.78 m move of the fully constrained IPAnema 1 platform on maxon RE 65 + GP 81 A "
+         "drives, controlled in pose space by computed torque with the exact tension "
+         "distribution: every cable force stays inside [10, 720] N while the pose follows the "
+         "reference."});
   }
   const std::string index = (fs::path(out) / "index.html").string();
   io::write_text_file(index, index_html(entries));
@@ -247,6 +266,29 @@ int run_demo(const std::string& out) {
         1e3 * nested(greenhouse_summary, "camera_error_max", nullptr),
         1e3 * nested(greenhouse_summary, "position_error_max", nullptr));
   }
+  const Json ipanema_summary = Json::parse(
+      io::read_text_file((fs::path(ipanema_dir) / "summary.json").string()), nullptr, false);
+  if (ipanema_summary.is_object()) {
+    fmt::print(
+        "ipanema1 (computed torque, 8 cables): max position error {:.3f} mm, orientation {:.2e} "
+        "rad, cable forces {:.1f}..{:.1f} N in [10, 720] N\n",
+        1e3 * nested(ipanema_summary, "position_error_max", nullptr),
+        nested(ipanema_summary, "orientation_error_max", nullptr),
+        nested(ipanema_summary, "tension_min", nullptr),
+        nested(ipanema_summary, "tension_max", nullptr));
+  }
+  {
+    // the wrench-feasible workspace of the same robot (cdprsim workspace ipanema1)
+    const CableRobot robot = io::load_cable_robot("ipanema1");
+    WrenchWorkspaceOptions options;
+    options.resolution = 21;
+    const WrenchWorkspaceResult ws = evaluate_wrench_workspace(robot, options);
+    fmt::print(
+        "ipanema1 workspace ({}^3 grid, reference orientation): wrench-feasible {:.1f} % of the "
+        "frame ({:.2f} m^3), wrench-closure {:.1f} % (cdprsim workspace ipanema1)\n",
+        ws.resolution, 100 * ws.wrench_feasible.fraction, ws.wrench_feasible.volume_m3,
+        100 * ws.wrench_closure.fraction);
+  }
   for (const auto& e : entries) fmt::print("report: {}\n", (fs::path(out) / e.href).string());
   fmt::print("open: {}\n", fs::absolute(index).lexically_normal().string());
   return worst;
@@ -256,11 +298,11 @@ int run_demo(const std::string& out) {
 
 DemoCommand register_demo_command(CLI::App& app) {
   auto out = std::make_shared<std::string>("cdprsim-demo");
-  CLI::App* demo =
-      app.add_subcommand("demo",
-                         "Run the CPR-A..D comparison, the CWU seed case, CPR-A with "
-                         "a two-cylinder drum and the greenhouse carrier; write their HTML "
-                         "reports");
+  CLI::App* demo = app.add_subcommand(
+      "demo",
+      "Run the CPR-A..D comparison, the CWU seed case, CPR-A with "
+      "a two-cylinder drum, the greenhouse carrier and IPAnema 1; write their HTML "
+      "reports");
   demo->add_option("--out", *out, "Output folder (default cdprsim-demo)");
   return DemoCommand{demo, [out]() { return run_demo(*out); }};
 }
