@@ -43,6 +43,18 @@ double summary_number(const Json& summary, const char* key) {
                                 : summary[key].get<double>();
 }
 
+// "events: 3 slack_rope, ...; N steps, wall time (realtime factor)" of a run's summary.
+void print_events_line(const Json& summary) {
+  std::string text;
+  for (const auto& [name, count] : summary["events"].items()) {
+    if (count.get<long>() > 0)
+      text += fmt::format("{}{} {}", text.empty() ? "" : ", ", count.get<long>(), name);
+  }
+  fmt::print("events: {}; {} steps, {:.3f} s wall ({:.0f}x real time)\n",
+             text.empty() ? "none" : text, summary["steps"].get<long>(),
+             summary["wall_time_s"].get<double>(), summary["realtime_factor"].get<double>());
+}
+
 // Forwards every sample to the folder and the progress line; keeps a copy only when the
 // constant-drum comparison needs the whole run (that scenario's memory grows with its length).
 class RunSink final : public SampleSink {
@@ -259,14 +271,7 @@ void print_robot_summary(const Json& summary, const std::string& out) {
       summary["tilt_max"].get<double>(), summary["camera_error_max"].get<double>(),
       summary["voltage_max"].get<double>(), summary_number(summary, "tension_min"),
       summary_number(summary, "tension_max"));
-  std::string text;
-  for (const auto& [name, count] : summary["events"].items()) {
-    if (count.get<long>() > 0)
-      text += fmt::format("{}{} {}", text.empty() ? "" : ", ", count.get<long>(), name);
-  }
-  fmt::print("events: {}; {} steps, {:.3f} s wall ({:.0f}x real time)\n",
-             text.empty() ? "none" : text, summary["steps"].get<long>(),
-             summary["wall_time_s"].get<double>(), summary["realtime_factor"].get<double>());
+  print_events_line(summary);
   if (summary.contains("point_mass_comparison")) {
     const Json& c = summary["point_mass_comparison"];
     fmt::print(
@@ -346,14 +351,7 @@ int run_simulate(const RunOptions& options) {
         summary["carrier_error_rms"].get<double>(), summary["motor_error_max"].get<double>(),
         summary["voltage_max"].get<double>(), summary_number(summary, "tension_min"),
         summary_number(summary, "tension_max"));
-    std::string text;
-    for (const auto& [name, count] : summary["events"].items()) {
-      if (count.get<int>() > 0)
-        text += fmt::format("{}{} {}", text.empty() ? "" : ", ", count.get<int>(), name);
-    }
-    fmt::print("events: {}; {} steps, {:.3f} s wall ({:.0f}x real time)\n",
-               text.empty() ? "none" : text, summary["steps"].get<long>(),
-               summary["wall_time_s"].get<double>(), summary["realtime_factor"].get<double>());
+    print_events_line(summary);
     // the physical limits of the reference, next to what the run achieved
     const Json& reference = summary["reference"];
     if (!reference["tension_max_required_N"].is_null()) {

@@ -339,6 +339,9 @@ class RobotLoop {
 
  private:
   void keep(const RobotSample& s) {
+    for (std::size_t e = 0; e < kNumEventKinds; ++e) {
+      if (s.events & (1U << e)) ++result_.events[e].samples;
+    }
     ++result_.samples_recorded;
     sink_.write(s);
   }

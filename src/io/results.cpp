@@ -295,6 +295,28 @@ Json constant_drum_comparison(const Scenario& scenario, const SimulationResult& 
       {"constant_events", events}};
 }
 
+// events: step points where each held; event_detail: where it began, how long, how often
+Json events_json(const std::array<EventTrace, kNumEventKinds>& traces) {
+  Json events = Json::object();
+  for (int e = 0; e < kNumEventKinds; ++e) {
+    events[event_name(e)] = traces[static_cast<std::size_t>(e)].steps;
+  }
+  return events;
+}
+
+Json event_detail_json(const std::array<EventTrace, kNumEventKinds>& traces) {
+  Json detail = Json::object();
+  for (int e = 0; e < kNumEventKinds; ++e) {
+    const EventTrace& tr = traces[static_cast<std::size_t>(e)];
+    detail[event_name(e)] = {{"steps", tr.steps},
+                             {"samples", tr.samples},
+                             {"t_first", finite_or_null(tr.t_first)},
+                             {"time_s", tr.time},
+                             {"intervals", tr.intervals}};
+  }
+  return detail;
+}
+
 Json summary_json(const Scenario& scenario, const SimulationResult& result,
                   const Json& comparison) {
   const RunStatistics& st = result.statistics;
@@ -320,17 +342,8 @@ Json summary_json(const Scenario& scenario, const SimulationResult& result,
   out["t_tension_min"] = std::isfinite(st.tension_min) ? Json(st.t_tension_min) : Json(nullptr);
   out["tension_max"] = finite_or_null(st.tension_max);
   out["t_tension_max"] = std::isfinite(st.tension_max) ? Json(st.t_tension_max) : Json(nullptr);
-  // events: step points where each held; event_detail: where it began, how long, how often
-  Json events = Json::object(), detail = Json::object();
-  for (int e = 0; e < kNumEventKinds; ++e) {
-    const EventTrace& tr = result.events[static_cast<std::size_t>(e)];
-    events[event_name(e)] = tr.steps;
-    detail[event_name(e)] = {{"steps", tr.steps},
-                             {"samples", tr.samples},
-                             {"t_first", finite_or_null(tr.t_first)},
-                             {"time_s", tr.time},
-                             {"intervals", tr.intervals}};
-  }
+  Json events = events_json(result.events);
+  const Json detail = event_detail_json(result.events);
   const Json limits = limits_json(scenario, result, events);
   out["events"] = events;
   out["event_detail"] = detail;

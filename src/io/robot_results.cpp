@@ -155,17 +155,8 @@ Json RobotRunFolder::finish(const RobotSimulationResult& result, const Json& poi
   out["tension_min"] = finite_or_null(result.tension_min);
   out["tension_max"] = finite_or_null(result.tension_max);
   out["tension_bounds"] = Json::array({robot.min_tension(), robot.max_tension()});
-  Json events = Json::object(), detail = Json::object();
-  for (int e = 0; e < kNumEventKinds; ++e) {
-    const EventTrace& tr = result.events[static_cast<std::size_t>(e)];
-    events[event_name(e)] = tr.steps;
-    detail[event_name(e)] = {{"steps", tr.steps},
-                             {"t_first", finite_or_null(tr.t_first)},
-                             {"time_s", tr.time},
-                             {"intervals", tr.intervals}};
-  }
-  out["events"] = events;
-  out["event_detail"] = detail;
+  out["events"] = events_json(result.events);
+  out["event_detail"] = event_detail_json(result.events);
   out["energy"] = {{"input_J", result.energy_input},
                    {"dissipated_J", result.energy_dissipated},
                    {"gear_loss_J", result.energy_gear_loss},

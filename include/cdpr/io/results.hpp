@@ -3,6 +3,7 @@
 /// reproduction file after a blow-up.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <set>
@@ -22,6 +23,14 @@ namespace cdpr::io {
 [[nodiscard]] nlohmann::ordered_json summary_json(const Scenario& scenario,
                                                   const SimulationResult& result,
                                                   const nlohmann::ordered_json& comparison = {});
+
+/// summary.json `events`: the step points at which each event held, by name.
+[[nodiscard]] nlohmann::ordered_json events_json(
+    const std::array<EventTrace, kNumEventKinds>& traces);
+/// summary.json `event_detail`: per event its steps, flagged samples, first time, time spent and
+/// intervals.
+[[nodiscard]] nlohmann::ordered_json event_detail_json(
+    const std::array<EventTrace, kNumEventKinds>& traces);
 
 /// A run's result folder, written in the order that makes it a result only when complete
 /// (docs/reliability.md): the constructor claims the folder (prepare_result_folder(): refused
