@@ -102,37 +102,26 @@ int run_demo(const std::string& out) {
   cwu.quiet = true;
   worst = std::max(worst, run_cwu(cwu));
 
+  // one built-in scenario, quietly, into its folder
+  const auto simulate = [&worst](const char* scenario, const std::string& dir) {
+    RunOptions run;
+    run.scenario = scenario;
+    run.out = dir;
+    run.quiet = true;
+    worst = std::max(worst, run_simulate(run));
+  };
   // Issue 4's coupling: CPR-A with a two-cylinder drum M3 (the capstans M1, M2 keep constant
   // drums, issue 9), compared with constant drums in its summary.
-  RunOptions drums;
-  drums.scenario = "cpr-a-two-cylinder";
-  drums.out = drum_dir;
-  drums.quiet = true;
-  worst = std::max(worst, run_simulate(drums));
-
+  simulate("cpr-a-two-cylinder", drum_dir);
   // Issue 9's real drives: CPR-A on motors and gearheads of the sourced catalogue, within their
   // ratings (the paper's placeholder drives exceed the recalled HFUC-14-50 torque ratings).
-  RunOptions maxon;
-  maxon.scenario = "cpr-a-maxon";
-  maxon.out = maxon_dir;
-  maxon.quiet = true;
-  worst = std::max(worst, run_simulate(maxon));
-
+  simulate("cpr-a-maxon", maxon_dir);
   // Issue 11's greenhouse case: the paper run on a rigid carrier whose centre of mass hangs off
   // the hanging point A (the general robot, a "robot" folder).
-  RunOptions greenhouse;
-  greenhouse.scenario = "greenhouse";
-  greenhouse.out = greenhouse_dir;
-  greenhouse.quiet = true;
-  worst = std::max(worst, run_simulate(greenhouse));
-
+  simulate("greenhouse", greenhouse_dir);
   // Issue 11's fully constrained robot: IPAnema 1 on 8 catalogue drives under computed torque in
   // pose space with the exact tension distribution.
-  RunOptions ipanema;
-  ipanema.scenario = "ipanema1";
-  ipanema.out = ipanema_dir;
-  ipanema.quiet = true;
-  worst = std::max(worst, run_simulate(ipanema));
+  simulate("ipanema1", ipanema_dir);
 
   std::vector<IndexEntry> entries;
   {
