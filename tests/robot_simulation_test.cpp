@@ -5,6 +5,7 @@
 #include "cdpr/sim/robot_simulation.hpp"
 
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -67,6 +68,20 @@ TEST(RobotSimulation, PointMassRunsAsTheThreeDofLoop) {
     EXPECT_LT(worst_u, 1e-6);
     EXPECT_NEAR(general.position_error_max.value, seed.statistics.carrier_error_max, 1e-9);
     EXPECT_EQ(general.orientation_error_max.value, 0.0);
+    // the same actuator limits, checked at the same step points (LimitMonitor)
+    for (int k = 0; k < kNumLimitKinds; ++k) {
+      for (int i = 0; i < 3; ++i) {
+        const LimitTrace& a =
+            general.limits[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+        const LimitTrace& b = seed.limits[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+        EXPECT_NEAR(a.peak, b.peak, 1e-9 * std::max(1.0, b.peak)) << k << " " << i;
+        EXPECT_NEAR(a.rms, b.rms, 1e-9 * std::max(1.0, b.rms)) << k << " " << i;
+        EXPECT_EQ(a.intervals_total, b.intervals_total) << k << " " << i;
+      }
+    }
+    const auto torque =
+        static_cast<std::size_t>(std::countr_zero(static_cast<unsigned>(Event::kTorqueLimit)));
+    EXPECT_EQ(general.events[torque].steps, seed.events[torque].steps);
   }
 }
 
@@ -116,6 +131,12 @@ TEST(RobotSimulation, FiguresDoNotDependOnTheRecordingPeriod) {
   EXPECT_EQ(ra.tilt_max.value, rb.tilt_max.value);
   EXPECT_EQ(ra.tension_min, rb.tension_min);
   EXPECT_EQ(ra.energy_residual_max, rb.energy_residual_max);
+  for (int k = 0; k < kNumLimitKinds; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(ra.limits[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)].peak,
+                rb.limits[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)].peak);
+    }
+  }
   EXPECT_EQ(a.samples.back().pose.position, b.samples.back().pose.position);
 }
 

@@ -179,7 +179,8 @@ int run_demo(const std::string& out) {
         {fs::relative(write_report(report), out).generic_string(),
          "IPAnema 1 under computed torque (8 cables, 6 DOF)",
          "A 0.78 m move of the fully constrained IPAnema 1 platform on maxon RE 65 + GP 81 A "
-         "drives, controlled in pose space by computed torque with the exact tension "
+         "drives with a 2:1 belt, controlled in pose space by computed torque with the exact "
+         "tension "
          "distribution: every cable force stays inside [10, 720] N while the pose follows the "
          "reference."});
   }

@@ -10,6 +10,7 @@
 #include "cdpr/error.hpp"
 #include "cdpr/kinematics/workspace.hpp"
 #include "closed_loop_kernel.hpp"
+#include "limit_monitor.hpp"
 
 namespace cdpr {
 namespace {
@@ -57,7 +58,8 @@ class RobotLoop {
         result_(result),
         n_(plant.num_winches()),
         continuous_(settings.controller.period == 0.0),
-        q_ref_(rest_orientation(robot)) {
+        q_ref_(rest_orientation(robot)),
+        limits_(plant.drives, plant.num_winches(), settings.output_period) {
     held_ = WinchVector::Zero(n_);
     for (int i = 0; i < n_; ++i) {
       const DriveTrain& d = drive(i);
@@ -85,6 +87,18 @@ class RobotLoop {
     evaluate(s, control(t0, s, nullptr), t0);
     energy0_ = plant_energy(plant_, s, out_.winch_rates);
     observed_t_ = t0;
+    limits_.start(t0);
+  }
+
+  // The actuator-limit traces, RMS over the run.
+  void finish_limits(double t0) {
+    const auto traces = limits_.finish(t0);
+    for (int k = 0; k < kNumLimitKinds; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        result_.limits[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)] =
+            traces[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+      }
+    }
   }
 
   // The kernel's hooks.
@@ -238,6 +252,19 @@ class RobotLoop {
 
   // Every check at a step point, on the dynamics in out_ (the state x at t).
   void observe(double t, const State& x) {
+    limits_.check(t, [this](LimitKind kind, int i) {
+      const DriveTrain& d = drive(i);
+      switch (kind) {
+        case LimitKind::kGearTorque:  // gearbox output = M - I_d theta'', over a belt after it
+          return std::abs(out_.torques(i) - d.drum_inertia * out_.winch_accel(i)) /
+                 d.limits.belt_ratio;
+        case LimitKind::kMotorCurrent:
+          return std::abs(out_.current(i));
+        case LimitKind::kMotorSpeed:
+          break;
+      }
+      return std::abs(out_.winch_rates(i)) * d.limits.motor_ratio;
+    });
     if (observed_any_ && t <= observed_t_) return;
     const double dt = observed_any_ ? t - observed_t_ : 0.0;
     RobotSimulationResult& r = result_;
@@ -269,7 +296,7 @@ class RobotLoop {
         plant_energy(plant_, s, out_.winch_rates) - energy0_ - (x[kEnergy] - x[kEnergy + 1]);
     r.energy_residual_max = std::max(r.energy_residual_max, std::abs(residual_));
 
-    unsigned bits = tick_flags_;
+    unsigned bits = tick_flags_ | limits_.bits();
     tick_flags_ = 0;
     if (least < robot_.min_tension()) bits |= bit(Event::kSlackRope);
     if (most > robot_.max_tension()) bits |= bit(Event::kTensionLimit);
@@ -384,6 +411,7 @@ class RobotLoop {
   Observed last_;
   RobotSample sample_;
   internal::HeldSample<RobotSample> held_sample_;
+  internal::LimitMonitor<kMaxWinches> limits_;
 };
 
 void validate(const CableRobot& robot, const CablePlant& plant, const RobotSimulationSettings& s) {
@@ -461,6 +489,7 @@ RobotSimulationResult simulate_robot(const CableRobot& robot, const CablePlant& 
   grid.blow_up_limit = settings.blow_up_limit;
   const internal::KernelOutcome run = internal::run_closed_loop(loop, x, grid, stop);
   loop.finish();
+  loop.finish_limits(t0);
   result.integrator_steps = run.steps;
   result.stop_time = run.stop_time;
   if (run.stop == internal::KernelStop::kInterrupted) {

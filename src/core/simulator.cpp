@@ -15,6 +15,7 @@
 #include "cdpr/kinematics/workspace.hpp"
 #include "cdpr/statics/statics.hpp"
 #include "closed_loop_kernel.hpp"
+#include "limit_monitor.hpp"
 #include "number_text.hpp"
 
 namespace cdpr {
@@ -81,79 +82,32 @@ class ClosedLoop {
         drives_(drives),
         trajectory_(trajectory),
         disturbance_(disturbance),
-        settings_(settings) {
+        settings_(settings),
+        limits_(drives, kNumWinches, settings.output_period) {
     for (const auto& d : drives_) {
       any_inductance_ = any_inductance_ || d.inductance > 0.0;
       any_current_limit_ = any_current_limit_ || (d.inductance == 0.0 && d.current_max > 0.0);
     }
-    for (int i = 0; i < kNumWinches; ++i) {
-      const DriveLimits& l = drives_[static_cast<std::size_t>(i)].limits;
-      const auto lower = [](std::optional<double> a, std::optional<double> b) {
-        return a && b ? std::optional(std::min(*a, *b)) : (a ? a : b);
-      };
-      trace(LimitKind::kGearTorque, i).limit =
-          l.gear_torque_peak ? l.gear_torque_peak : l.gear_torque_rated;
-      trace(LimitKind::kMotorCurrent, i).limit = l.current_peak;
-      trace(LimitKind::kMotorSpeed, i).limit = lower(l.motor_speed_max, l.gear_input_speed_max);
-    }
   }
 
   // The actuator limits on the dynamics in scratch_, i.e. at the state of time t: called at
-  // every integration step and recorded sample. RMS sums weigh each value by the time to the
-  // next check; a stretch over a limit sets its event bit for the next recorded sample.
+  // every integration step and recorded sample (LimitMonitor). A stretch over a limit sets its
+  // event bit for the next recorded sample.
   void check_limits(double t) {
-    if (t < limit_time_) return;  // a blow-up record re-reads an earlier state
-    const double dt = t - limit_time_;
-    limit_time_ = t;
-    point_limit_bits_ = 0;
-    point_limit_margin_.fill(std::numeric_limits<double>::quiet_NaN());
-    for (int i = 0; i < kNumWinches; ++i) {
+    limits_.check(t, [this](LimitKind kind, int i) {
       const DriveTrain& drive = drives_[static_cast<std::size_t>(i)];
-      const DriveLimits& l = drive.limits;
-      // gearbox output = drum drive torque M - J_d theta'', divided down by a belt after it
-      const double values[kNumLimitKinds] = {
-          std::abs(scratch_.torques(i) - drive.drum_inertia * scratch_.winch_accel(i)) /
-              l.belt_ratio,
-          std::abs(scratch_.current(i)), std::abs(scratch_.winch_rates(i)) * l.motor_ratio};
-      for (int k = 0; k < kNumLimitKinds; ++k) {
-        LimitTrace& tr = limits_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
-        double& last = last_values_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
-        sum_squares_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)] += last * last * dt;
-        if (tr.limit && last > *tr.limit) tr.time_over += dt;
-        const double v = values[k];
-        last = v;
-        if (v > tr.peak) {
-          tr.peak = v;
-          tr.t_peak = t;
-        }
-        if (!tr.limit) continue;
-        double& margin = point_limit_margin_[static_cast<std::size_t>(k)];
-        const double relative = 1.0 - v / *tr.limit;  // < 0 over the limit
-        margin = std::isnan(margin) ? relative : std::min(margin, relative);
-        if (!(v > *tr.limit)) continue;
-        point_limit_bits_ |= kLimitBits[k];
-        const double ratio = v / *tr.limit;
-        double& last_over = last_over_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
-        if (tr.intervals_total > 0 && t - last_over <= settings_.output_period * (1 + 1e-9)) {
-          // the same stretch; extend it while it is one of the stored ones
-          if (tr.num_intervals == tr.intervals_total) {
-            LimitInterval& open = tr.intervals[static_cast<std::size_t>(tr.num_intervals - 1)];
-            open.t_end = t;
-            open.peak_ratio = std::max(open.peak_ratio, ratio);
-          }
-        } else {
-          ++tr.intervals_total;
-          if (tr.num_intervals < kMaxLimitIntervals) {
-            tr.intervals[static_cast<std::size_t>(tr.num_intervals++)] = {t, t, ratio};
-          }
-        }
-        last_over = t;
+      switch (kind) {
+        case LimitKind::kGearTorque:
+          // gearbox output = drum drive torque M - J_d theta'', divided down by a belt after it
+          return std::abs(scratch_.torques(i) - drive.drum_inertia * scratch_.winch_accel(i)) /
+                 drive.limits.belt_ratio;
+        case LimitKind::kMotorCurrent:
+          return std::abs(scratch_.current(i));
+        case LimitKind::kMotorSpeed:
+          break;
       }
-    }
-  }
-
-  LimitTrace& trace(LimitKind kind, int winch) {
-    return limits_[static_cast<std::size_t>(kind)][static_cast<std::size_t>(winch)];
+      return std::abs(scratch_.winch_rates(i)) * drive.limits.motor_ratio;
+    });
   }
 
   // Run tensions without the rig's loop tensions: what tension_feasibility() takes.
@@ -214,7 +168,7 @@ class ClosedLoop {
     st.loop_upper = st.loop_upper.cwiseMin(feasibility_.upper);
 
     // this point's events, with the margins that locate where they began
-    unsigned bits = tick_flags_ | point_limit_bits_;
+    unsigned bits = tick_flags_ | limits_.bits();
     tick_flags_ = 0;
     std::array<double, kNumEventKinds> margin;
     margin.fill(std::numeric_limits<double>::quiet_NaN());
@@ -239,8 +193,7 @@ class ClosedLoop {
     margin[index(Event::kSingularJacobian)] = hadamard - kSingularHadamardRatio;
     if (hadamard < kSingularHadamardRatio) bits |= bit(Event::kSingularJacobian);
     for (int k = 0; k < kNumLimitKinds; ++k) {
-      margin[static_cast<std::size_t>(std::countr_zero(kLimitBits[k]))] =
-          point_limit_margin_[static_cast<std::size_t>(k)];
+      margin[static_cast<std::size_t>(std::countr_zero(limits_.event_bit(k)))] = limits_.margin(k);
     }
     for (std::size_t e = 0; e < kNumEventKinds; ++e) {
       const unsigned b = 1U << e;
@@ -295,7 +248,7 @@ class ClosedLoop {
   }
 
   void start(double t0, double energy0) {
-    limit_time_ = t0;
+    limits_.start(t0);
     energy0_ = energy0;
     statistics_.loop_lower =
         LoopVector::Constant(model_.num_loops(), -std::numeric_limits<double>::infinity());
@@ -305,7 +258,7 @@ class ClosedLoop {
 
   // The run's statistics, RMS over [t0, last point].
   void finish(double t0, SimulationResult& result) {
-    result.limits = finish_limits(t0);
+    result.limits = limits_.finish(t0);
     RunStatistics st = statistics_;
     const double span = observed_t_ - t0;
     st.carrier_error_rms = span > 0.0 ? std::sqrt(error_sq_time_ / span) : last_error_;
@@ -317,21 +270,6 @@ class ClosedLoop {
           result.event_counts[static_cast<std::size_t>(e)];
     }
     result.gear_loss_min = gear_loss_min_;
-  }
-
-  // The run's traces, RMS over [t0, last check].
-  LimitTraces finish_limits(double t0) {
-    const double span = limit_time_ - t0;
-    for (int k = 0; k < kNumLimitKinds; ++k) {
-      for (int i = 0; i < kNumWinches; ++i) {
-        LimitTrace& tr = limits_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
-        const double sum = sum_squares_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
-        tr.rms = span > 0.0
-                     ? std::sqrt(sum / span)
-                     : last_values_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
-      }
-    }
-    return limits_;
   }
 
   // Voltage of the PD law (+ feedforward) at time t, saturated; sets Event bits in *flags.
@@ -535,17 +473,7 @@ class ClosedLoop {
   DynamicsState last_input_;
   Vec3 last_u_{Vec3::Zero()};
   Vec3 last_force_{Vec3::Zero()};
-  // actuator-limit bookkeeping (check_limits), [kind][winch]
-  static constexpr unsigned kLimitBits[kNumLimitKinds] = {
-      static_cast<unsigned>(Event::kTorqueLimit), static_cast<unsigned>(Event::kCurrentLimit),
-      static_cast<unsigned>(Event::kSpeedLimit)};
-  LimitTraces limits_{};
-  std::array<std::array<double, kNumWinches>, kNumLimitKinds> last_values_{};
-  std::array<std::array<double, kNumWinches>, kNumLimitKinds> sum_squares_{};
-  std::array<std::array<double, kNumWinches>, kNumLimitKinds> last_over_{};  ///< last t over
-  double limit_time_{0.0};                                   ///< time of the last check
-  unsigned point_limit_bits_{0};                             ///< limit bits of the last check
-  std::array<double, kNumLimitKinds> point_limit_margin_{};  ///< min 1 - value / limit, NaN: none
+  internal::LimitMonitor<kNumWinches> limits_;  ///< actuator limits at every step point
   // observe() bookkeeping
   Vec3 last_applied_{Vec3::Zero()};  ///< the voltage of the last dynamics() call [V]
   bool last_limited_{false};         ///< the last dynamics() call cut the voltage (current limit)

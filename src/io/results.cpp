@@ -67,7 +67,22 @@ Json ratio_or_null(double value, const std::optional<double>& limit) {
 // threshold, peak and peak ratio, RMS, and the stretches over the threshold. Adds the run-level
 // count events.thermal_limit (winches whose RMS load exceeds a continuous rating).
 Json limits_json(const Scenario& scenario, const SimulationResult& result, Json& events) {
-  const auto& winches = scenario.model->spec().winches;
+  std::vector<std::string> names;
+  for (const auto& w : scenario.model->spec().winches) names.push_back(w.name);
+  return actuator_limits_json(
+      names, scenario.drives,
+      [&](LimitKind kind, int i) -> const LimitTrace& {
+        return result.limits[static_cast<std::size_t>(kind)][static_cast<std::size_t>(i)];
+      },
+      events);
+}
+
+}  // namespace
+
+Json actuator_limits_json(std::span<const std::string> winches, std::span<const DriveTrain> drives,
+                          const std::function<const LimitTrace&(LimitKind, int)>& trace,
+                          Json& events) {
+  const int n = static_cast<int>(drives.size());
   struct Kind {
     const char* event;
     LimitKind kind;
@@ -83,11 +98,11 @@ Json limits_json(const Scenario& scenario, const SimulationResult& result, Json&
   for (const Kind& kind : kinds) {
     Json rows = Json::array();
     std::optional<double> worst;
-    for (int i = 0; i < kNumWinches; ++i) {
+    for (int i = 0; i < n; ++i) {
       const auto w = static_cast<std::size_t>(i);
-      const LimitTrace& tr = result.limits[static_cast<std::size_t>(kind.kind)][w];
-      const DriveLimits& l = scenario.drives[w].limits;
-      Json row = {{"winch", i < static_cast<int>(winches.size()) ? winches[w].name : ""},
+      const LimitTrace& tr = trace(kind.kind, i);
+      const DriveLimits& l = drives[w].limits;
+      Json row = {{"winch", i < static_cast<int>(winches.size()) ? winches[w] : ""},
                   {"limit", optional_number(tr.limit)},
                   {"peak", tr.peak},
                   {"t_peak", tr.t_peak},
@@ -132,12 +147,11 @@ Json limits_json(const Scenario& scenario, const SimulationResult& result, Json&
   Json rows = Json::array();
   int over = 0;
   std::optional<double> worst;
-  for (int i = 0; i < kNumWinches; ++i) {
+  for (int i = 0; i < n; ++i) {
     const auto w = static_cast<std::size_t>(i);
-    const DriveLimits& l = scenario.drives[w].limits;
-    const LimitTrace& current =
-        result.limits[static_cast<std::size_t>(LimitKind::kMotorCurrent)][w];
-    const LimitTrace& torque = result.limits[static_cast<std::size_t>(LimitKind::kGearTorque)][w];
+    const DriveLimits& l = drives[w].limits;
+    const LimitTrace& current = trace(LimitKind::kMotorCurrent, i);
+    const LimitTrace& torque = trace(LimitKind::kGearTorque, i);
     const Json motor_ratio = ratio_or_null(current.rms, l.current_nominal);
     const Json gear_ratio = ratio_or_null(torque.rms, l.gear_torque_rated);
     bool exceeded = false;
@@ -147,7 +161,7 @@ Json limits_json(const Scenario& scenario, const SimulationResult& result, Json&
       exceeded = exceeded || r->get<double>() > 1.0;
     }
     over += exceeded ? 1 : 0;
-    rows.push_back({{"winch", i < static_cast<int>(winches.size()) ? winches[w].name : ""},
+    rows.push_back({{"winch", i < static_cast<int>(winches.size()) ? winches[w] : ""},
                     {"current_rms_A", current.rms},
                     {"current_nominal_A", optional_number(l.current_nominal)},
                     {"current_ratio", motor_ratio},
@@ -163,6 +177,8 @@ Json limits_json(const Scenario& scenario, const SimulationResult& result, Json&
                           {"winches", std::move(rows)}};
   return out;
 }
+
+namespace {
 
 // Modes of the closed loop linearised at the equilibria at p_start and p_end (reference held,
 // F_ext at t0 and at the trajectory's end; continuous time, the zero-order hold ignored).

@@ -155,7 +155,15 @@ Json RobotRunFolder::finish(const RobotSimulationResult& result, const Json& poi
   out["tension_min"] = finite_or_null(result.tension_min);
   out["tension_max"] = finite_or_null(result.tension_max);
   out["tension_bounds"] = Json::array({robot.min_tension(), robot.max_tension()});
-  out["events"] = events_json(result.events);
+  Json events = events_json(result.events);
+  const std::vector<std::string>& names = robot.winch_names();
+  out["limits"] = actuator_limits_json(
+      names, scenario_.robot_drives,
+      [&](LimitKind kind, int i) -> const LimitTrace& {
+        return result.limits[static_cast<std::size_t>(kind)][static_cast<std::size_t>(i)];
+      },
+      events);
+  out["events"] = events;
   out["event_detail"] = event_detail_json(result.events);
   out["energy"] = {{"input_J", result.energy_input},
                    {"dissipated_J", result.energy_dissipated},

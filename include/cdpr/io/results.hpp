@@ -4,9 +4,11 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,14 @@ namespace cdpr::io {
 [[nodiscard]] nlohmann::ordered_json summary_json(const Scenario& scenario,
                                                   const SimulationResult& result,
                                                   const nlohmann::ordered_json& comparison = {});
+
+/// The actuator-limit block of summary.json (docs/scenario-format.md sec. 7.4) for n drives:
+/// per limit and winch the threshold, peak, peak ratio, RMS and the stretches over it, and the
+/// thermal load (RMS current and gearbox torque against their continuous ratings);
+/// `trace(kind, winch)` gives the run's traces. Adds events.thermal_limit.
+[[nodiscard]] nlohmann::ordered_json actuator_limits_json(
+    std::span<const std::string> winches, std::span<const DriveTrain> drives,
+    const std::function<const LimitTrace&(LimitKind, int)>& trace, nlohmann::ordered_json& events);
 
 /// summary.json `events`: the step points at which each event held, by name.
 [[nodiscard]] nlohmann::ordered_json events_json(

@@ -96,6 +96,9 @@ struct RobotSimulationResult {
   double voltage_max{0.0}, current_max{0.0};
   double energy_residual_max{0.0};
   double quaternion_norm_error_max{0.0};  ///< max ||q| - 1| of the integrated quaternion
+  /// Actuator limits of each winch (gearbox torque, motor current, motor speed), checked at every
+  /// step point: limits[kind][winch], kind as LimitKind.
+  std::array<std::array<LimitTrace, kMaxWinches>, kNumLimitKinds> limits{};
   double energy_input{0.0}, energy_dissipated{0.0}, energy_gear_loss{0.0};
   double wall_time_s{0.0};
 };
