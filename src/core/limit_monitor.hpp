@@ -17,6 +17,23 @@
 
 namespace cdpr::internal {
 
+/// |quantity| of a drive's limit from the plant's output at a step point: the gearbox output
+/// torque M - I_d theta'' (divided down by a belt after the gearbox), the motor current, the motor
+/// speed N theta'.
+[[nodiscard]] inline double limit_quantity(LimitKind kind, const DriveTrain& drive, double torque,
+                                           double winch_accel, double current,
+                                           double winch_rate) noexcept {
+  switch (kind) {
+    case LimitKind::kGearTorque:
+      return std::abs(torque - drive.drum_inertia * winch_accel) / drive.limits.belt_ratio;
+    case LimitKind::kMotorCurrent:
+      return std::abs(current);
+    case LimitKind::kMotorSpeed:
+      break;
+  }
+  return std::abs(winch_rate) * drive.limits.motor_ratio;
+}
+
 template <std::size_t N>
 class LimitMonitor {
  public:

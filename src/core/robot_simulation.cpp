@@ -253,17 +253,8 @@ class RobotLoop {
   // Every check at a step point, on the dynamics in out_ (the state x at t).
   void observe(double t, const State& x) {
     limits_.check(t, [this](LimitKind kind, int i) {
-      const DriveTrain& d = drive(i);
-      switch (kind) {
-        case LimitKind::kGearTorque:  // gearbox output = M - I_d theta'', over a belt after it
-          return std::abs(out_.torques(i) - d.drum_inertia * out_.winch_accel(i)) /
-                 d.limits.belt_ratio;
-        case LimitKind::kMotorCurrent:
-          return std::abs(out_.current(i));
-        case LimitKind::kMotorSpeed:
-          break;
-      }
-      return std::abs(out_.winch_rates(i)) * d.limits.motor_ratio;
+      return internal::limit_quantity(kind, drive(i), out_.torques(i), out_.winch_accel(i),
+                                      out_.current(i), out_.winch_rates(i));
     });
     if (observed_any_ && t <= observed_t_) return;
     const double dt = observed_any_ ? t - observed_t_ : 0.0;

@@ -95,18 +95,9 @@ class ClosedLoop {
   // event bit for the next recorded sample.
   void check_limits(double t) {
     limits_.check(t, [this](LimitKind kind, int i) {
-      const DriveTrain& drive = drives_[static_cast<std::size_t>(i)];
-      switch (kind) {
-        case LimitKind::kGearTorque:
-          // gearbox output = drum drive torque M - J_d theta'', divided down by a belt after it
-          return std::abs(scratch_.torques(i) - drive.drum_inertia * scratch_.winch_accel(i)) /
-                 drive.limits.belt_ratio;
-        case LimitKind::kMotorCurrent:
-          return std::abs(scratch_.current(i));
-        case LimitKind::kMotorSpeed:
-          break;
-      }
-      return std::abs(scratch_.winch_rates(i)) * drive.limits.motor_ratio;
+      return internal::limit_quantity(kind, drives_[static_cast<std::size_t>(i)],
+                                      scratch_.torques(i), scratch_.winch_accel(i),
+                                      scratch_.current(i), scratch_.winch_rates(i));
     });
   }
 
