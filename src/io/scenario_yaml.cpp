@@ -458,10 +458,16 @@ void read_settings(ReadContext& context, const MapReader& root, Scenario& scenar
                         "feedforward the inverse dynamics)");
         }
       }
-      rc.pose_kp = c.number("pose_kp", true).value_or(0.0);
-      rc.pose_kv = c.number("pose_kv", true).value_or(0.0);
-      if (!(rc.pose_kp > 0)) context.error_at_path("controller.pose_kp", "must be > 0 1/s^2");
-      if (!(rc.pose_kv >= 0)) context.error_at_path("controller.pose_kv", "must be >= 0 1/s");
+      // a missing gain is reported as missing, not also as out of range
+      const auto kp = c.number("pose_kp", true), kv = c.number("pose_kv", true);
+      rc.pose_kp = kp.value_or(0.0);
+      rc.pose_kv = kv.value_or(0.0);
+      if (kp && !(*kp > 0)) {
+        context.error(c.get("pose_kp", true), "controller.pose_kp", "must be > 0 1/s^2");
+      }
+      if (kv && !(*kv >= 0)) {
+        context.error(c.get("pose_kv", true), "controller.pose_kv", "must be >= 0 1/s");
+      }
     } else if (scenario.robot) {
       for (const char* key : {"pose_kp", "pose_kv"}) {
         if (c.has(key)) {
