@@ -31,8 +31,6 @@ char* put(char* out, double x) {
   return internal::shortest_double(out, x);
 }
 
-Json peak_json(const RunPeak& p) { return {{"value", p.value}, {"t", p.t}}; }
-
 }  // namespace
 
 std::string robot_timeseries_header(const CableRobot& robot) {
