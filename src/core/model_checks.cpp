@@ -278,12 +278,13 @@ void validate_attachment_spread(IssueList& issues, const ModelSpec& spec, double
     Vec3 mean = Vec3::Zero();
     for (const auto& p : points) mean += p;
     mean /= static_cast<double>(points.size());
-    Eigen::Matrix<double, 3, Eigen::Dynamic> centred(3, static_cast<Eigen::Index>(points.size()));
+    // dynamic storage: with fewer than 3 points the singular values are fewer than 3 (a fixed
+    // 3-row matrix type would give them a fixed size 3, which Eigen asserts against)
+    Eigen::MatrixXd centred(3, static_cast<Eigen::Index>(points.size()));
     for (std::size_t k = 0; k < points.size(); ++k) {
       centred.col(static_cast<Eigen::Index>(k)) = points[k] - mean;
     }
-    const Eigen::JacobiSVD<Eigen::Matrix<double, 3, Eigen::Dynamic>> svd(centred,
-                                                                         Eigen::ComputeThinU);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred, Eigen::ComputeThinU);
     const auto s = svd.singularValues();
     const double second = s.size() > 1 ? s(1) : 0.0;
     if (second <= tol) {

@@ -473,7 +473,10 @@ add_test(NAME cli.simulate_bounded_memory
           $<TARGET_FILE:cdprsim> ${DATA}/scenario_long.yaml ${OUT}/simulate_bounded_memory)
 # 300 s of the paper case: about 8 s in Release, 95 s under ASan + UBSan at -O1
 if(CDPR_SANITIZE)
-  set_tests_properties(cli.simulate_bounded_memory PROPERTIES TIMEOUT 400)
+  # ASan keeps freed blocks in a quarantine of up to 256 MB, memory the program does not use:
+  # a small one keeps the RSS bound about the program's own memory
+  set_tests_properties(cli.simulate_bounded_memory PROPERTIES TIMEOUT 400
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:quarantine_size_mb=8")
 else()
   set_tests_properties(cli.simulate_bounded_memory PROPERTIES TIMEOUT 120)
 endif()
