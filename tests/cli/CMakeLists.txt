@@ -468,15 +468,20 @@ if(CDPR_SANITIZE)
 else()
   set(CDPR_MEMORY_MODE vm)
 endif()
+# the bound: 100 MiB of virtual memory in a normal build; under ASan (peak RSS mode) the
+# sanitizer's own shadow and allocator memory, about 100 MiB for this binary whatever the run's
+# length, comes on top
+if(CDPR_SANITIZE)
+  set(BOUNDED_MEMORY_KIB 153600)
+else()
+  set(BOUNDED_MEMORY_KIB 102400)
+endif()
 add_test(NAME cli.simulate_bounded_memory
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_memory.sh ${CDPR_MEMORY_MODE} 102400 bash -c "\"$0\" simulate \"$1\" --out \"$2\" && test $(wc -l < \"$2/timeseries.csv\") -eq 300002 && rm \"$2/timeseries.csv\""
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_memory.sh ${CDPR_MEMORY_MODE} ${BOUNDED_MEMORY_KIB} bash -c "\"$0\" simulate \"$1\" --out \"$2\" && test $(wc -l < \"$2/timeseries.csv\") -eq 300002 && rm \"$2/timeseries.csv\""
           $<TARGET_FILE:cdprsim> ${DATA}/scenario_long.yaml ${OUT}/simulate_bounded_memory)
 # 300 s of the paper case: about 8 s in Release, 95 s under ASan + UBSan at -O1
 if(CDPR_SANITIZE)
-  # ASan keeps freed blocks in a quarantine of up to 256 MB, memory the program does not use:
-  # a small one keeps the RSS bound about the program's own memory
-  set_tests_properties(cli.simulate_bounded_memory PROPERTIES TIMEOUT 400
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:quarantine_size_mb=8")
+  set_tests_properties(cli.simulate_bounded_memory PROPERTIES TIMEOUT 400)
 else()
   set_tests_properties(cli.simulate_bounded_memory PROPERTIES TIMEOUT 120)
 endif()
