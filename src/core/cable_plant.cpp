@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include "cdpr/error.hpp"
+#include "winch_coupling.hpp"
 
 namespace cdpr {
 namespace {
@@ -17,27 +18,23 @@ using WinchMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxWinches, kMaxWinches>;
 using TwistWinchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWinches>;
 
-// What the mesh factors leave unchanged at one state. Each drum's equation splits as
-// M_k = e_k a_k + c_k + (e_k I_m,k + I_d,k) s_k with s = J nu' (sec. 12, exact_mesh_solve's
-// notation): a = k_t i + b_m theta' + I_m Theta h, c = I_d Theta h.
+// The kinematics in front of the winch-space solve (winch_coupling.hpp): cable state, winch
+// angles, rates and the acceleration bias Theta h, the carrier's mass matrix and wrench.
 struct Frame {
   int n{0};
   Vec6 twist{Vec6::Zero()};
-  WinchJacobian jd;  // J, with the rotation columns zeroed for a point mass
-  WinchVector bias;  // Theta h = theta'' - J nu'
-  WinchVector a, c, im, id;
-  Mat6 mass0{Mat6::Identity()};  // M_A (a point mass: m 1 and an inert identity block)
-  Vec6 wrench0{Vec6::Zero()};    // w_ext + w_gravity - b
+  WinchVector bias;             // Theta h = theta'' - J nu'
+  Mat6 mass{Mat6::Identity()};  // M_A
+  Vec6 wrench{Vec6::Zero()};    // w_ext + w_gravity - b
 };
 
 void prepare(const CablePlant& plant, const PlantState& state, const WinchVector& voltage,
              const Vec6& external_wrench, PlantOutput& out, Frame& f) {
   const int n = plant.num_winches();
-  const int dof = plant.dof;
   const Mat3 R = state.pose.rotation();
   f.n = n;
   f.twist = state.twist;
-  if (dof == 3) f.twist.tail<3>().setZero();
+  if (plant.dof == 3) f.twist.tail<3>().setZero();
 
   out.cables = cable_state(plant.cables, state.pose);
   const CableRates rates = cable_rates(out.cables, f.twist);
@@ -46,88 +43,52 @@ void prepare(const CablePlant& plant, const PlantState& state, const WinchVector
   out.winch_angles = plant.angle_map * (out.cables.lengths - plant.reference_lengths);
   out.winch_rates = out.jacobian * f.twist;
   f.bias = plant.angle_map * rates.acceleration_bias;
-  f.jd = out.jacobian;
-  if (dof == 3) f.jd.rightCols<3>().setZero();
+  internal::drive_currents(plant.drives, n, voltage, state.current, out.winch_rates, out.current,
+                           out.current_rate);
+  f.mass = mass_matrix(plant.body, R);
+  f.wrench = external_wrench + gravity_wrench(plant.body, R, plant.gravity);
+  if (plant.dof == 6) f.wrench -= bias_wrench(plant.body, R, f.twist);
+}
 
-  out.current.resize(n);
-  out.current_rate.resize(n);
-  f.a.resize(n);
-  f.c.resize(n);
-  f.im.resize(n);
-  f.id.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const DriveTrain& d = plant.drives[static_cast<std::size_t>(i)];
-    const double q_rate = -out.winch_rates(i);
-    if (d.inductance > 0.0) {
-      out.current(i) = state.current(i);
-      out.current_rate(i) =
-          (voltage(i) - d.resistance * state.current(i) - d.back_emf * q_rate) / d.inductance;
-    } else {
-      out.current(i) = (voltage(i) - d.back_emf * q_rate) / d.resistance;
-      out.current_rate(i) = 0.0;
-    }
-    f.a(i) = d.torque_constant * out.current(i) + d.motor_damping * out.winch_rates(i) +
-             d.motor_inertia * f.bias(i);
-    f.c(i) = d.drum_inertia * f.bias(i);
-    f.im(i) = d.motor_inertia;
-    f.id(i) = d.drum_inertia;
-  }
+// The winch-space solve for the plant's degrees of freedom (the translation of a point mass).
+template <int Dof>
+void solve(const CablePlant& plant, const Frame& f, PlantOutput& out, const WinchVector* mesh_start,
+           const WinchVector* mesh_fixed) {
+  internal::WinchSpace<Dof> ws;
+  ws.n = f.n;
+  ws.jacobian = out.jacobian.leftCols<Dof>();
+  ws.theta_rate = out.winch_rates;
+  ws.bias = f.bias;
+  ws.current = out.current;
+  ws.mass = f.mass.topLeftCorner<Dof, Dof>();
+  ws.wrench = f.wrench.head<Dof>();
+  internal::WinchSolution<Dof> sol;
+  internal::solve_winch_space<Dof>(plant.drives, ws, mesh_start, sol, mesh_fixed);
+  out.acceleration.setZero();
+  out.acceleration.head<Dof>() = sol.acceleration;
+  out.winch_accel = ws.jacobian * sol.acceleration + f.bias;
+  out.torques = sol.torques;
+  out.mesh_factor = sol.mesh_factor;
+  out.mesh_power = sol.mesh_power;
+  out.mesh_evaluations = sol.evaluations;
+}
 
-  const Mat6 mass = mass_matrix(plant.body, R);
-  f.wrench0 = external_wrench + gravity_wrench(plant.body, R, plant.gravity);
-  if (dof == 6) {
-    f.mass0 = mass;
-    f.wrench0 -= bias_wrench(plant.body, R, f.twist);
+void forward(const CablePlant& plant, const PlantState& state, const WinchVector& voltage,
+             const Vec6& external_wrench, PlantOutput& out, const WinchVector* mesh_start,
+             const WinchVector* mesh_fixed) {
+  Frame f;
+  prepare(plant, state, voltage, external_wrench, out, f);
+  if (plant.dof == 6) {
+    solve<6>(plant, f, out, mesh_start, mesh_fixed);
   } else {
-    f.mass0.setIdentity();
-    f.mass0.topLeftCorner<3, 3>() = mass.topLeftCorner<3, 3>();
-    f.wrench0.tail<3>().setZero();
+    solve<3>(plant, f, out, mesh_start, mesh_fixed);
   }
-}
-
-// The plant at mesh factors e: nu', s = J nu', q = a + I_m s and the mesh powers
-// P = -(M - I_d theta'') theta' = -e theta' q.
-struct Evaluation {
-  Eigen::LLT<Mat6> llt;
-  Vec6 acceleration{Vec6::Zero()};
-  WinchVector s, q, power;
-};
-
-void evaluate(const Frame& f, const WinchVector& theta_rate, const WinchVector& e, Evaluation& ev) {
-  const WinchVector inertia = e.cwiseProduct(f.im) + f.id;
-  const Mat6 mass = f.mass0 + f.jd.transpose() * inertia.asDiagonal() * f.jd;
-  const Vec6 rhs = f.wrench0 - f.jd.transpose() * (e.cwiseProduct(f.a) + f.c);
-  ev.llt.compute(mass);
-  ev.acceleration = ev.llt.solve(rhs);
-  ev.s = f.jd * ev.acceleration;
-  ev.q = f.a + f.im.cwiseProduct(ev.s);
-  ev.power = -e.cwiseProduct(theta_rate).cwiseProduct(ev.q);
-}
-
-// Torques, accelerations and the power ledger at the factors e that `ev` was evaluated at.
-void finish(const CablePlant& plant, const Frame& f, const WinchVector& voltage,
-            const Vec6& external_wrench, const WinchVector& e, const Evaluation& ev,
-            PlantOutput& out) {
-  const int n = f.n;
-  out.acceleration = ev.acceleration;
-  out.winch_accel = ev.s + f.bias;
-  out.torques = e.cwiseProduct(f.a) + f.c + (e.cwiseProduct(f.im) + f.id).cwiseProduct(ev.s);
   out.cable_wrench = -out.jacobian.transpose() * out.torques;
-  out.mesh_factor = e;
-  out.mesh_power = ev.power;
-  out.gear_loss_power.resize(n);
-  double dissipated = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const DriveTrain& d = plant.drives[static_cast<std::size_t>(i)];
-    const double theta_rate = out.winch_rates(i);
-    out.gear_loss_power(i) = DriveTrain::gear_loss(ev.power(i), e(i));
-    // sec. 6.2: datasheet k_e and k_t differ by a few %, (k_e - k_t) i q' leaves the ledger
-    dissipated += d.resistance * out.current(i) * out.current(i) +
-                  d.motor_damping * theta_rate * theta_rate + out.gear_loss_power(i) -
-                  (d.back_emf - d.torque_constant) * out.current(i) * theta_rate;
-  }
-  out.electrical_power = voltage.head(n).dot(out.current);
-  out.dissipated_power = dissipated;
+  const internal::DrivePower power =
+      internal::drive_power(plant.drives, f.n, voltage, out.current, out.winch_rates,
+                            out.mesh_power, out.mesh_factor, out.gear_loss_power);
+  out.electrical_power = power.electrical;
+  out.dissipated_power = power.dissipated;
   out.external_power = external_wrench.dot(f.twist);
 }
 
@@ -149,104 +110,19 @@ WinchVector min_norm_solve(const TwistWinchMatrix& A, const Vec6& b, int rows) {
   return a.transpose() * (eig.eigenvectors() * y);
 }
 
-bool is_passive(const DriveTrain& d) { return d.gear_model == GearEfficiencyModel::kPassive; }
-
 }  // namespace
 
 void plant_dynamics(const CablePlant& plant, const PlantState& state, const WinchVector& voltage,
                     const Vec6& external_wrench, const WinchVector& mesh_factors,
                     PlantOutput& out) {
-  Frame f;
-  prepare(plant, state, voltage, external_wrench, out, f);
-  Evaluation ev;
-  const WinchVector e = mesh_factors.head(f.n);
-  evaluate(f, out.winch_rates, e, ev);
-  finish(plant, f, voltage, external_wrench, e, ev, out);
-  out.mesh_evaluations = 1;
+  const WinchVector e = mesh_factors.head(plant.num_winches());
+  forward(plant, state, voltage, external_wrench, out, nullptr, &e);
 }
 
-// exact_mesh_solve (dynamics.cpp) for n winches. With W = J mass^-1 J^T, dnu'/de_j =
-// -mass^-1 J_j^T q_j, so dP_k/de_j = -theta'_k (delta_kj q_k - e_k I_m,k W_kj q_j), and the
-// residual r = mesh_factor(P(e)) - e takes Newton steps (1 - diag(de/dP) dP/de) de = r. The map
-// e -> mesh_factor(P(e)) contracts (solve_mesh_factors), so a step that does not shrink |r|
-// gives way to the plain pass. The root is unique: the path changes e only below 1e-14.
 void plant_forward_dynamics(const CablePlant& plant, const PlantState& state,
                             const WinchVector& voltage, const Vec6& external_wrench,
                             PlantOutput& out, const WinchVector* mesh_start) {
-  Frame f;
-  prepare(plant, state, voltage, external_wrench, out, f);
-  const int n = f.n;
-  WinchVector e(n), log_eta(n);
-  bool passive = false;
-  for (int k = 0; k < n; ++k) {
-    const DriveTrain& d = plant.drives[static_cast<std::size_t>(k)];
-    const bool p = is_passive(d);
-    passive = passive || p;
-    e(k) = p && mesh_start != nullptr ? (*mesh_start)(k) : d.mesh_factor(0.0);
-    if (p) e(k) = std::clamp(e(k), d.efficiency, 1.0 / d.efficiency);
-    log_eta(k) = std::log(d.efficiency);
-  }
-  const WinchVector& theta_rate = out.winch_rates;
-  Evaluation ev;
-  evaluate(f, theta_rate, e, ev);
-  int evaluations = 1;
-  if (passive) {
-    constexpr int kMaxPasses = 60;
-    double last_residual = std::numeric_limits<double>::infinity();
-    WinchVector last_e = e;
-    WinchVector r(n), slope(n);
-    for (int pass = 1; pass < kMaxPasses; ++pass) {
-      double residual = 0.0;
-      for (int k = 0; k < n; ++k) {
-        const DriveTrain::FactorAndSlope fs =
-            plant.drives[static_cast<std::size_t>(k)].mesh_factor_and_slope(ev.power(k),
-                                                                            log_eta(k));
-        r(k) = fs.value - e(k);
-        slope(k) = fs.slope;
-        residual = std::max(residual, std::abs(r(k)));
-      }
-      if (residual < 1e-14) break;
-      if (!(residual < last_residual)) {
-        // the Newton step overshot: the plain pass from the last point, which contracts
-        e = last_e;
-        evaluate(f, theta_rate, e, ev);
-        for (int k = 0; k < n; ++k) {
-          const DriveTrain& d = plant.drives[static_cast<std::size_t>(k)];
-          if (is_passive(d)) e(k) = d.mesh_factor(ev.power(k), log_eta(k));
-        }
-        evaluate(f, theta_rate, e, ev);
-        evaluations += 2;
-        last_residual = std::numeric_limits<double>::infinity();
-        continue;
-      }
-      last_residual = residual;
-      last_e = e;
-      WinchVector step = r;
-      if (slope.cwiseAbs().maxCoeff() > 0.0) {
-        const TwistWinchMatrix minv_jt = ev.llt.solve(f.jd.transpose());
-        const WinchMatrix W = f.jd * minv_jt;
-        WinchMatrix newton = WinchMatrix::Identity(n, n);
-        for (int k = 0; k < n; ++k) {
-          for (int j = 0; j < n; ++j) {
-            const double dp =
-                -theta_rate(k) * ((k == j ? ev.q(k) : 0.0) - e(k) * f.im(k) * W(k, j) * ev.q(j));
-            newton(k, j) -= slope(k) * dp;
-          }
-        }
-        // I minus the slope of a contraction: regular
-        step = newton.partialPivLu().solve(r);
-      }
-      for (int k = 0; k < n; ++k) {
-        const DriveTrain& d = plant.drives[static_cast<std::size_t>(k)];
-        // the root lies in [eta, 1/eta]
-        if (is_passive(d)) e(k) = std::clamp(e(k) + step(k), d.efficiency, 1.0 / d.efficiency);
-      }
-      evaluate(f, theta_rate, e, ev);
-      ++evaluations;
-    }
-  }
-  finish(plant, f, voltage, external_wrench, e, ev, out);
-  out.mesh_evaluations = evaluations;
+  forward(plant, state, voltage, external_wrench, out, mesh_start, nullptr);
 }
 
 CablePlant make_cable_plant(const CableRobot& robot, std::span<const DriveTrain> drives) {
