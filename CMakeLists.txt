@@ -49,6 +49,7 @@ add_library(cdpr_core
   src/core/rigid_body.cpp
   src/core/cable_plant.cpp
   src/core/winch_coupling.cpp
+  src/core/winding.cpp
   src/core/robot_simulation.cpp
   src/core/disturbance.cpp
   src/core/simulator.cpp

@@ -105,7 +105,7 @@ TEST(CablePlantMesh, ReproducesTheSeedWithTheScenariosGears) {
   for (const std::string& name : test::seed_scenario_names()) {
     const io::Scenario sc = io::load_scenario(name);
     const RobotModel& model = *sc.model;
-    if (model.has_drums()) continue;  // the plant's drums are constant
+    if (model.drum_count() > 0) continue;  // the plant's drums are constant
     const CablePlant plant = seed_plant(model, sc.drives);
     for (const DriveTrain& d : sc.drives) passive += d.gear_model == GearEfficiencyModel::kPassive;
     for (int k = 0; k < 12; ++k) {
@@ -320,7 +320,7 @@ TEST(CablePlantInverse, IsTheSeedsInverseOnTheSeedModels) {
   for (const std::string& name : test::seed_scenario_names()) {
     const io::Scenario sc = io::load_scenario(name);
     const RobotModel& model = *sc.model;
-    if (model.has_drums()) continue;
+    if (model.drum_count() > 0) continue;
     const CablePlant plant = seed_plant(model, sc.drives);
     for (int k = 0; k < 12; ++k) {
       const TrajectorySample s = sc.trajectory.sample(0.25 * k);

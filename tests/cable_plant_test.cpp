@@ -39,7 +39,7 @@ TEST(CablePlant, ReproducesTheSeedForwardDynamics) {
   for (const std::string& name : test::seed_scenario_names()) {
     const io::Scenario sc = io::load_scenario(name);
     const RobotModel& model = *sc.model;
-    if (model.has_drums()) continue;  // winding laws join the plant later
+    if (model.drum_count() > 0) continue;  // winding laws join the plant later
     const CablePlant plant = plant_of(model, sc.drives);
     for (int k = 0; k < 12; ++k) {
       const TrajectorySample s = sc.trajectory.sample(0.25 * k);

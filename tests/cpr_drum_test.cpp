@@ -58,7 +58,7 @@ class DrumModels : public ::testing::TestWithParam<std::string> {
 };
 
 TEST_P(DrumModels, HasDrumsAndZeroAnglesAtReference) {
-  ASSERT_TRUE(model().has_drums());
+  ASSERT_TRUE(model().drum_count() > 0);
   EXPECT_LT(winch_angles(model(), model().reference_position()).norm(), 1e-12);
 }
 
@@ -80,8 +80,9 @@ TEST_P(DrumModels, JacobianMatchesCentralDifferences) {
 
 TEST_P(DrumModels, JacobianDiffersFromTheConstantRadiusTables) {
   double worst = 0.0;
+  const RobotModel constant = io::constant_drum_model(model());  // the reference radii
   for (const Vec3& p : poses_) {
-    const Mat3 diff = jacobian(model(), p) - linear_inverse_kinematics(model(), p).jacobian;
+    const Mat3 diff = jacobian(model(), p) - jacobian(constant, p);
     worst = std::max(worst, diff.cwiseAbs().maxCoeff());
   }
   EXPECT_GT(worst, 1.0);  // [rad/m]: radii 10-20 % off the reference somewhere in the box
@@ -152,7 +153,7 @@ TEST(CprDrums, ConstantBlockEqualsNoBlock) {
   const RobotModel block = io::parse_model(
       with_drums("cpr-a", "{type: constant, radius: 0.1, pulley: {a: 0.5, b: 0.3}}"),
       "constant.yaml");
-  ASSERT_TRUE(block.has_drums());
+  ASSERT_TRUE(block.drum_count() > 0);
   EXPECT_EQ(block.radii(), plain.radii());
   const DriveTrains drives = test::placeholder_drives();
   for (const Vec3& p : test::workspace_poses(plain, 200, test::test_seed())) {
@@ -193,7 +194,7 @@ TEST(CprDrums, EnergyBalanceClosesWithTwoCylinderWinches) {
 TEST(CprDrums, TwoCylinderScenarioRunsCleanAndComparesWithConstantDrums) {
   const io::Scenario scenario = io::load_scenario("cpr-a-two-cylinder");
   ASSERT_TRUE(scenario.compare_constant_drums);
-  ASSERT_TRUE(scenario.model && scenario.model->has_drums());
+  ASSERT_TRUE(scenario.model && scenario.model->drum_count() > 0);
   const SimulationResult r = simulate(*scenario.model, scenario.drives, scenario.trajectory,
                                       scenario.disturbance, scenario.settings);
   ASSERT_EQ(r.status, SimulationStatus::kCompleted);
@@ -226,7 +227,7 @@ TEST(CprDrums, TwoCylinderScenarioRunsCleanAndComparesWithConstantDrums) {
   EXPECT_LT(diff[1].get<double>(), 1e-4);
   // the constant-drum twin has the reference radii and no drums
   const RobotModel twin = io::constant_drum_model(*scenario.model);
-  EXPECT_FALSE(twin.has_drums());
+  EXPECT_FALSE(twin.drum_count() > 0);
   EXPECT_EQ(twin.radii(), scenario.model->radii());
   EXPECT_TRUE(io::constant_drum_comparison(io::load_scenario("cpr-a"), r).is_null());
 }

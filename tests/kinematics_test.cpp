@@ -106,7 +106,7 @@ TEST_P(BuiltinModel, RunLengthsMatchWinchPayOut) {
         for (const auto& drive : spec.winches[i].runs) {
           if (drive.run == static_cast<int>(r)) {
             const int w = static_cast<int>(i);
-            const CwuKinematics* drum = model().winding(w);
+            const CwuKinematics* drum = model().winding(w).drum_kinematics();
             paid_out += drive.sign *
                         (drum ? -drum->load_rise(-theta(w)) : spec.winches[i].radius * theta(w));
           }

@@ -87,18 +87,16 @@ CableRobot::CableRobot(ModelSpec spec) : spec_(std::move(spec)) {
   winch_runs_ = RunWinchMatrix::Zero(runs, num_w);
   winch_radii_.resize(num_w);
   for (Eigen::Index i = 0; i < num_w; ++i) {
-    auto& winch = spec_.winches[static_cast<std::size_t>(i)];
-    if (winch.drum) {
-      // the rope paid out per radian at theta = 0, as RobotModel uses it
-      const CwuKinematics winding(*winch.drum, CwuForm::kExact);
-      winch.radius = winding.effective_radius(0.0);
-      if (!(winch.radius > 0.0)) {
-        issues.add("winches[" + std::to_string(i) + "].drum",
-                   "the rope paid out per radian at the reference, R = " +
-                       fmt_number(winch.radius) + " m, must be > 0");
-      }
+    const auto& winch = spec_.winches[static_cast<std::size_t>(i)];
+    try {
+      windings_.push_back(winch.drum ? Winding::drum(*winch.drum)
+                                     : Winding::constant(winch.radius));
+      winch_radii_(i) = windings_.back().reference_radius();
+    } catch (const InvalidArgument& e) {
+      issues.add("winches[" + std::to_string(i) + (winch.drum ? "].drum" : "].radius"), e.what());
+      windings_.emplace_back();
+      winch_radii_(i) = 0.0;
     }
-    winch_radii_(i) = winch.radius;
     winch_names_.push_back(winch.name);
     for (const auto& drive : winch.runs) winch_runs_(drive.run, i) += drive.sign;
   }

@@ -8,6 +8,7 @@
 
 #include "cdpr/kinematics/inverse_kinematics.hpp"
 #include "cdpr/kinematics/workspace.hpp"
+#include "kinematics_tables.hpp"
 
 namespace cdpr {
 namespace {
@@ -38,7 +39,7 @@ SearchRegion search_region(const RobotModel& model) {
 constexpr double kLambdaInitial = 1e-8;  // near-Newton from the start: warm starts are close
 constexpr double kLambdaMax = 1e12;      // beyond this the solve has stalled
 
-// Levenberg-Marquardt on the tables' angles theta_lin(p) (= theta(p) without drums).
+// Levenberg-Marquardt on the tables' angles theta_lin(p) = u(p) / R_ref (kinematics_tables.hpp).
 FkResult solve_linear(const RobotModel& model, const Vec3& angles, const Vec3& initial_guess,
                       const FkOptions& options) {
   FkResult result;
@@ -50,7 +51,7 @@ FkResult solve_linear(const RobotModel& model, const Vec3& angles, const Vec3& i
   // itself: start a guess on or above it a little below.
   Vec3 p = initial_guess.cwiseMax(region.lower).cwiseMin(region.upper);
   p.z() = std::min(p.z(), region.start_z_max);
-  InverseKinematicsResult ik = linear_inverse_kinematics(model, p);
+  InverseKinematicsResult ik = internal::table_kinematics(model, p);
   Vec3 r = angles - ik.winch_angles;
   double cost = r.norm();
   double lambda = kLambdaInitial;
@@ -67,7 +68,7 @@ FkResult solve_linear(const RobotModel& model, const Vec3& angles, const Vec3& i
     const Vec3 candidate = p + step;
     bool accepted = false;
     if (step.allFinite() && region.contains(candidate)) {
-      const InverseKinematicsResult ik_new = linear_inverse_kinematics(model, candidate);
+      const InverseKinematicsResult ik_new = internal::table_kinematics(model, candidate);
       const Vec3 r_new = angles - ik_new.winch_angles;
       const double cost_new = r_new.norm();
       if (cost_new < cost) {
@@ -101,16 +102,15 @@ FkResult solve_linear(const RobotModel& model, const Vec3& angles, const Vec3& i
 
 }  // namespace
 
-// With drums the pay-outs are a monotone function of the angles (u = -G(-theta)), so the solve
-// runs on the tables' linear angles theta_lin = u / R_ref exactly as for constant drums, with the
-// tolerance scaled so that |theta(p) - theta*| meets it (dtheta = (R_ref / R_eff) dtheta_lin).
+// Every winding law pays out rope monotonically in its angle, so the solve runs on the tables'
+// angles theta_lin = u / R_ref, with the tolerance scaled so that |theta(p) - theta*| meets it
+// (dtheta = (R_ref / R_eff) dtheta_lin; 1 for constant drums).
 FkResult forward_kinematics(const RobotModel& model, const Vec3& angles, const Vec3& initial_guess,
                             const FkOptions& options) {
-  if (!model.has_drums()) return solve_linear(model, angles, initial_guess, options);
   FkResult result;
   result.residual = std::numeric_limits<double>::infinity();
   if (!angles.allFinite() || !initial_guess.allFinite()) return result;
-  const std::optional<Vec3> target = linear_winch_angles(model, angles);
+  const std::optional<Vec3> target = internal::table_angles(model, angles);
   if (!target) return result;  // an angle beyond a drum's range: kUnreachable
   const double ratio = effective_radii(model, angles).cwiseQuotient(model.radii()).minCoeff();
   FkOptions linear_options = options;

@@ -6,153 +6,24 @@
 #include <Eigen/Dense>
 
 #include "cdpr/error.hpp"
-#include "number_text.hpp"
+#include "kinematics_tables.hpp"
 
 namespace cdpr {
 namespace {
 
-// Winches with a drum (docs/dynamics.md sec. 11). The tables give theta_lin,i = u_i / R_ref,i with
-// u_i the rope paid out since p_ref (C times the segment-length changes, as for a constant drum).
-// The drum's exact relation (models.md sec. 6 note 2: the rope drawn past the pulley per radian
-// is the moment arm R) gives the rope taken up for a winding angle q as G(q) = L_w(q), the wound
-// length; the pay-out angle is theta = -q, so u = -G(-theta) and theta = -G^-1(-u). The rope paid
-// out per radian is R_eff(theta) = G'(q) = R.
-struct DrumPoint {
-  double theta{0.0};  // pay-out angle [rad]
-  double r_eff{0.0};  // [m]
-  WinchState state;   // at q = -theta
-};
-
-DrumPoint drum_point(const RobotModel& model, int i, double theta_lin) {
-  const CwuKinematics& winding = *model.winding(i);
-  const double u = model.radii()(i) * theta_lin;
-  DrumPoint out;
-  const CwuSolution q = winding.theta_for_rise(-u, -theta_lin, out.state);
-  if (q.status != CwuStatus::kCompleted) {
-    const WinchGeometry& g = winding.geometry();
-    throw InvalidArgument("winch '" + model.spec().winches[static_cast<std::size_t>(i)].name +
-                          "': the position needs " + internal::number_text(u) +
-                          " m of rope paid out since the reference, beyond what the " +
-                          to_string(g.type()) + " holds (winding angle range [" +
-                          internal::number_text(g.theta_min()) + ", " +
-                          internal::number_text(g.theta_max()) + "] rad)");
-  }
-  out.theta = -q.theta;
-  out.r_eff = winding.effective_radius(out.state);
-  return out;
+// Winch i's winding law at the tables' angle theta_lin: the rope u = R_ref theta_lin paid out
+// through it (docs/dynamics.md sec. 11; a constant drum gives theta = theta_lin, R_eff = R).
+WindingPoint wind(const RobotModel& model, int i, double theta_lin) {
+  const double r_ref = model.radii()(i);
+  return model.winding(i).at_payout(r_ref * theta_lin, theta_lin,
+                                    model.spec().winches[static_cast<std::size_t>(i)].name);
 }
 
-// dR_eff/dtheta (pay-out angle) by central differences of the closed-form R_eff(q); one-sided
-// where q +- h lies in another phase (R jumps or kinks at sector and layer changes) or outside
-// the range, so the derivative is that of the phase the drum is in.
-double drum_r_eff_slope(const CwuKinematics& winding, const DrumPoint& point) {
-  constexpr double kStep = 1e-6;  // [rad]: truncation ~1e-12 R''', rounding ~1e-11 m/rad
-  const WinchGeometry& g = winding.geometry();
-  const double q = -point.theta;
-  const auto same_phase = [&](double x, WinchState& s) {
-    if (!(x >= g.theta_min() && x <= g.theta_max())) return false;
-    s = g.evaluate(x, &point.state);  // 1e-6 rad away: the psi solve starts next to its root
-    return s.phase == point.state.phase;
-  };
-  WinchState hi;
-  WinchState lo;
-  const bool has_hi = same_phase(q + kStep, hi);
-  const bool has_lo = same_phase(q - kStep, lo);
-  double dq = 0.0;
-  if (has_hi && has_lo) {
-    dq = (winding.effective_radius(hi) - winding.effective_radius(lo)) / (2.0 * kStep);
-  } else if (has_hi) {
-    dq = (winding.effective_radius(hi) - point.r_eff) / kStep;
-  } else if (has_lo) {
-    dq = (point.r_eff - winding.effective_radius(lo)) / kStep;
-  }
-  return -dq;  // d/dtheta = -d/dq
-}
-
-// Lengths and unit gradients of every geometric line at p. grad l = (p - line_point) / l.
-struct LineGeometry {
-  Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxSegments> lengths;
-  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxSegments> gradients;
-};
-
-void line_geometry(const RobotModel& model, const Vec3& p, LineGeometry& out) {
-  const int n = model.num_lines();
-  out.lengths.resize(n);
-  out.gradients.resize(3, n);
+// theta_lin = A (l(p) - l(p_ref)) and J_lin = A grad l for a table A (the angle map, or the
+// seed's adapted one), in a scalar loop over the lines as inverse_kinematics_with_rates().
+template <typename Table>
+InverseKinematicsResult tables(const RobotModel& model, const Table& A, const Vec3& p_WA) {
   const auto& points = model.line_points();
-  for (int l = 0; l < n; ++l) {
-    const Vec3 delta = p - points.col(l);
-    const double length = delta.norm();
-    out.lengths(l) = length;
-    out.gradients.col(l) = delta / length;
-  }
-}
-
-}  // namespace
-
-SegmentVector segment_lengths(const RobotModel& model, const Vec3& p_WA) {
-  SegmentVector lengths(model.num_segments());
-  const auto& points = model.line_points();
-  for (int j = 0; j < model.num_segments(); ++j) {
-    lengths(j) = (p_WA - points.col(model.line_of_segment(j))).norm();
-  }
-  return lengths;
-}
-
-Vec3 winch_angles(const RobotModel& model, const Vec3& p_WA) {
-  const auto& points = model.line_points();
-  Vec3 theta = -model.angle_offset();
-  for (int l = 0; l < model.num_lines(); ++l) {
-    theta += model.angle_map().col(l) * (p_WA - points.col(l)).norm();
-  }
-  if (model.has_drums()) {
-    for (int i = 0; i < kNumWinches; ++i) {
-      if (model.winding(i) != nullptr) theta(i) = drum_point(model, i, theta(i)).theta;
-    }
-  }
-  return theta;
-}
-
-std::optional<Vec3> linear_winch_angles(const RobotModel& model, const Vec3& winch_angles) {
-  Vec3 lin = winch_angles;
-  for (int i = 0; i < kNumWinches; ++i) {
-    const CwuKinematics* winding = model.winding(i);
-    if (winding == nullptr) continue;
-    const double q = -winch_angles(i);
-    const WinchGeometry& g = winding->geometry();
-    if (!(q >= g.theta_min() && q <= g.theta_max())) return std::nullopt;
-    lin(i) = -winding->load_rise(q) / model.radii()(i);  // u = -G(q)
-  }
-  return lin;
-}
-
-Vec3 effective_radii(const RobotModel& model, const Vec3& winch_angles) {
-  Vec3 r = model.radii();
-  for (int i = 0; i < kNumWinches; ++i) {
-    if (const CwuKinematics* winding = model.winding(i)) {
-      r(i) = winding->effective_radius(-winch_angles(i));
-    }
-  }
-  return r;
-}
-
-InverseKinematicsResult inverse_kinematics(const RobotModel& model, const Vec3& p_WA) {
-  InverseKinematicsResult result = linear_inverse_kinematics(model, p_WA);
-  if (!model.has_drums()) return result;
-  for (int i = 0; i < kNumWinches; ++i) {
-    if (model.winding(i) == nullptr) continue;
-    const DrumPoint point = drum_point(model, i, result.winch_angles(i));
-    result.winch_angles(i) = point.theta;
-    // theta' = u' / R_eff and u' = R_ref J_lin p'
-    result.jacobian.row(i) *= model.radii()(i) / point.r_eff;
-  }
-  return result;
-}
-
-InverseKinematicsResult linear_inverse_kinematics(const RobotModel& model, const Vec3& p_WA) {
-  // scalar loop over the lines, as inverse_kinematics_with_rates()
-  const auto& points = model.line_points();
-  const auto& A = model.angle_map();
   double theta[3] = {-model.angle_offset()(0), -model.angle_offset()(1), -model.angle_offset()(2)};
   double J[3][3] = {};
   for (int l = 0; l < model.num_lines(); ++l) {
@@ -178,38 +49,72 @@ InverseKinematicsResult linear_inverse_kinematics(const RobotModel& model, const
   return result;
 }
 
+}  // namespace
+
+SegmentVector segment_lengths(const RobotModel& model, const Vec3& p_WA) {
+  SegmentVector lengths(model.num_segments());
+  const auto& points = model.line_points();
+  for (int j = 0; j < model.num_segments(); ++j) {
+    lengths(j) = (p_WA - points.col(model.line_of_segment(j))).norm();
+  }
+  return lengths;
+}
+
+Vec3 winch_angles(const RobotModel& model, const Vec3& p_WA) {
+  const auto& points = model.line_points();
+  Vec3 theta = -model.angle_offset();
+  for (int l = 0; l < model.num_lines(); ++l) {
+    theta += model.angle_map().col(l) * (p_WA - points.col(l)).norm();
+  }
+  for (int i = 0; i < kNumWinches; ++i) theta(i) = wind(model, i, theta(i)).theta;
+  return theta;
+}
+
+std::optional<Vec3> internal::table_angles(const RobotModel& model, const Vec3& winch_angles) {
+  Vec3 lin;
+  for (int i = 0; i < kNumWinches; ++i) {
+    const std::optional<double> u = model.winding(i).payout(winch_angles(i));
+    if (!u) return std::nullopt;
+    lin(i) = *u / model.radii()(i);
+  }
+  return lin;
+}
+
+Vec3 effective_radii(const RobotModel& model, const Vec3& winch_angles) {
+  Vec3 r;
+  for (int i = 0; i < kNumWinches; ++i) r(i) = model.winding(i).radius(winch_angles(i));
+  return r;
+}
+
+InverseKinematicsResult inverse_kinematics(const RobotModel& model, const Vec3& p_WA) {
+  InverseKinematicsResult result = internal::table_kinematics(model, p_WA);
+  for (int i = 0; i < kNumWinches; ++i) {
+    const WindingPoint point = wind(model, i, result.winch_angles(i));
+    result.winch_angles(i) = point.theta;
+    // theta' = u' / R_eff and u' = R_ref J_lin p'
+    result.jacobian.row(i) *= model.radii()(i) / point.radius;
+  }
+  return result;
+}
+
+InverseKinematicsResult internal::table_kinematics(const RobotModel& model, const Vec3& p_WA) {
+  return tables(model, model.angle_map(), p_WA);
+}
+
 Mat3 jacobian(const RobotModel& model, const Vec3& p_WA) {
-  if (model.has_drums()) return inverse_kinematics(model, p_WA).jacobian;
-  LineGeometry geometry;
-  line_geometry(model, p_WA, geometry);
-  return model.angle_map() * geometry.gradients.transpose();
+  return inverse_kinematics(model, p_WA).jacobian;
 }
 
 Mat3 seed_adapted_jacobian(const RobotModel& model, const Vec3& p_WA) {
-  LineGeometry geometry;
-  line_geometry(model, p_WA, geometry);
-  Mat3 J = model.seed_angle_map() * geometry.gradients.transpose();
-  if (model.has_drums()) {
-    // the seed's factors apply to the rows as they are; a drum scales its row as it scales J
-    const Vec3 r_eff = effective_radii(model, winch_angles(model, p_WA));
-    for (int i = 0; i < kNumWinches; ++i) J.row(i) *= model.radii()(i) / r_eff(i);
-  }
+  Mat3 J = tables(model, model.seed_angle_map(), p_WA).jacobian;
+  // the seed's factors apply to the rows as they are; a winding scales its row as it scales J
+  const Vec3 r_eff = effective_radii(model, winch_angles(model, p_WA));
+  for (int i = 0; i < kNumWinches; ++i) J.row(i) *= model.radii()(i) / r_eff(i);
   return J;
 }
 
 Vec3 jacobian_dot_times_velocity(const RobotModel& model, const Vec3& p_WA, const Vec3& v_WA) {
-  if (model.has_drums()) return inverse_kinematics_with_rates(model, p_WA, v_WA).jdot_v;
-  // d/dt grad l = (p' - grad l * l') / l, so (J' p')_i = sum_l A_il (|p'|^2 - l'^2) / l.
-  const auto& points = model.line_points();
-  const double speed_sq = v_WA.squaredNorm();
-  Vec3 result = Vec3::Zero();
-  for (int l = 0; l < model.num_lines(); ++l) {
-    const Vec3 delta = p_WA - points.col(l);
-    const double length = delta.norm();
-    const double rate = delta.dot(v_WA) / length;
-    result += model.angle_map().col(l) * ((speed_sq - rate * rate) / length);
-  }
-  return result;
+  return inverse_kinematics_with_rates(model, p_WA, v_WA).jdot_v;
 }
 
 InverseKinematicsWithRates inverse_kinematics_with_rates(const RobotModel& model, const Vec3& p_WA,
@@ -246,21 +151,18 @@ InverseKinematicsWithRates inverse_kinematics_with_rates(const RobotModel& model
     out.jdot_v(i) = jdot[i];
     for (int c = 0; c < 3; ++c) out.jacobian(i, c) = J[i][c];
   }
-  if (model.has_drums()) {
-    for (int i = 0; i < kNumWinches; ++i) {
-      const CwuKinematics* winding = model.winding(i);
-      if (winding == nullptr) continue;
-      // u = R_ref theta_lin: u' = R_eff theta', u'' = R_eff theta'' + R_eff_theta theta'^2, so
-      // theta'' = (R_ref / R_eff) (J_lin p'' + J_lin' p') - (R_eff_theta / R_eff) theta'^2: the
-      // d/dt (1/R_eff) = -R_eff_theta theta' / R_eff^2 term of J' p'.
-      const DrumPoint point = drum_point(model, i, out.winch_angles(i));
-      const double scale = model.radii()(i) / point.r_eff;
-      out.winch_angles(i) = point.theta;
-      out.jacobian.row(i) *= scale;
-      const double rate = out.jacobian.row(i).dot(v_WA);
-      out.jdot_v(i) =
-          scale * out.jdot_v(i) - drum_r_eff_slope(*winding, point) * rate * rate / point.r_eff;
-    }
+  for (int i = 0; i < kNumWinches; ++i) {
+    // u = R_ref theta_lin: u' = R_eff theta', u'' = R_eff theta'' + R_eff_theta theta'^2, so
+    // theta'' = (R_ref / R_eff) (J_lin p'' + J_lin' p') - (R_eff_theta / R_eff) theta'^2: the
+    // d/dt (1/R_eff) = -R_eff_theta theta' / R_eff^2 term of J' p' (a constant drum: 1 and 0).
+    const WindingPoint point = wind(model, i, out.winch_angles(i));
+    const Winding& winding = model.winding(i);
+    out.winch_angles(i) = point.theta;
+    const double scale = model.radii()(i) / point.radius;
+    out.jacobian.row(i) *= scale;
+    const double rate = out.jacobian.row(i).dot(v_WA);
+    out.jdot_v(i) =
+        scale * out.jdot_v(i) - winding.radius_slope(point) * rate * rate / point.radius;
   }
   return out;
 }

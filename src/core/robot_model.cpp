@@ -9,6 +9,7 @@
 #include "cdpr/kinematics/inverse_kinematics.hpp"
 #include "cdpr/kinematics/workspace.hpp"
 #include "cdpr/statics/statics.hpp"
+#include "kinematics_tables.hpp"
 #include "model_checks.hpp"
 
 namespace cdpr {
@@ -124,20 +125,15 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
   }
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(num_runs, kNumWinches);
   for (int i = 0; i < kNumWinches; ++i) {
-    auto& winch = spec_.winches[index(i)];
-    if (winch.drum) {
-      // the reference radius: the rope paid out per radian at theta = 0 (the exact form, R_eff =
-      // R, models.md sec. 6 note 2), so the tables are exact at p_ref
-      const CwuKinematics winding(*winch.drum, CwuForm::kExact);
-      winch.radius = winding.effective_radius(0.0);
-      if (!(winch.radius > 0.0)) {
-        issues.add("winches[" + std::to_string(i) + "].drum",
-                   "the rope paid out per radian at the reference, R = " +
-                       fmt_number(winch.radius) + " m, must be > 0");
-        throw ModelError(issues.take());
-      }
+    const auto& winch = spec_.winches[index(i)];
+    try {
+      windings_[index(i)] =
+          winch.drum ? Winding::drum(*winch.drum) : Winding::constant(winch.radius);
+    } catch (const InvalidArgument& e) {
+      issues.add("winches[" + std::to_string(i) + (winch.drum ? "].drum" : "].radius"), e.what());
+      throw ModelError(issues.take());
     }
-    radii_(i) = winch.radius;
+    radii_(i) = windings_[index(i)].reference_radius();
     for (const auto& drive : spec_.winches[index(i)].runs) S(drive.run, i) += drive.sign;
   }
 
@@ -180,7 +176,7 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
     const double row_factor =
         winch.drive == DriveType::kDouble ? spec_.seed.double_drive_factor : 1.0;
     for (int l = 0; l < num_lines_; ++l) {
-      angle_map_(i, l) = C(i, l) / winch.radius;
+      angle_map_(i, l) = C(i, l) / radii_(i);
       const bool doubled = ropes_per_anchor_[index(line_anchor[index(l)])] >= 2;
       seed_angle_map_(i, l) = row_factor * (doubled ? spec_.seed.delta : 1.0) * angle_map_(i, l);
     }
@@ -196,7 +192,7 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
     throw ModelError(issues.take());
   }
   angle_offset_.setZero();
-  angle_offset_ = winch_angles(*this, p_ref);
+  angle_offset_ = internal::table_kinematics(*this, p_ref).winch_angles;
 
   // A routing whose Jacobian is singular on a grid over the box is singular everywhere in
   // practice; report that rather than a singular reference pose.
@@ -211,7 +207,7 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
       for (double fz : {0.2, 0.5, 0.8}) {
         const Vec3 p(fx * box.d, fy * box.s, std::min(-fz * box.v, anchor_plane_z_ - 1e-3));
         ++samples;
-        if (is_singular(jacobian(*this, p))) ++singular_samples;
+        if (is_singular(internal::table_kinematics(*this, p).jacobian)) ++singular_samples;
       }
     }
   }
@@ -219,20 +215,11 @@ RobotModel::RobotModel(ModelSpec spec) : spec_(std::move(spec)) {
     issues.add("runs",
                "the routing's Jacobian is singular everywhere in the box: the winch rows "
                "are linearly dependent combinations of the rope directions");
-  } else if (is_singular(jacobian(*this, p_ref))) {
+  } else if (is_singular(internal::table_kinematics(*this, p_ref).jacobian)) {
     issues.add("reference_position", "the Jacobian is singular at the reference position");
   }
   if (!issues.empty()) throw ModelError(issues.take());
 
-  // Last: the offset and the checks above use the tables alone (a row scale changes no
-  // singularity); from here on the kinematics map pay-outs through the drums.
-  for (int i = 0; i < kNumWinches; ++i) {
-    const auto& winch = spec_.winches[index(i)];
-    if (winch.drum) {
-      windings_[index(i)].emplace(*winch.drum, CwuForm::kExact);
-      has_drums_ = true;
-    }
-  }
   resolve_pretension();
 }
 

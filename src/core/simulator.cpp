@@ -419,7 +419,7 @@ class ClosedLoop {
   }
   // Only a drum's finite rope makes the kinematics refuse a finite state inside the loop
   // (inverse_kinematics: "beyond what the ... holds"): the run stops, keeping the run so far.
-  [[nodiscard]] bool refuses(const InvalidArgument&) const { return model_.has_drums(); }
+  [[nodiscard]] bool refuses(const InvalidArgument&) const { return model_.drum_count() > 0; }
 
   // Every recorded sample goes through emit(): held back (internal::HeldSample), then counted
   // and kept or handed to the sink.

@@ -17,8 +17,8 @@ Mat3 moment_map(const RobotModel& model, const Vec3& p_WA, MomentMapping mapping
 
 RunVector minimum_norm_tensions(const RobotModel& model, const Vec3& torques,
                                 const Vec3& winch_angles) {
-  if (!model.has_drums()) return model.tension_map() * torques;
-  // tension_map() holds 1/R_ref: rescale each drum's torque to R_ref / R_eff of it
+  // tension_map() holds 1/R_ref: each winding's torque rescaled by R_ref / R_eff (1 for a
+  // constant drum)
   const Vec3 scale = model.radii().cwiseQuotient(effective_radii(model, winch_angles));
   return model.tension_map() * torques.cwiseProduct(scale);
 }
@@ -164,15 +164,9 @@ StaticsResult statics(const RobotModel& model, const Vec3& p_WA, const Vec3& ext
                       MomentMapping mapping) {
   StaticsResult result;
   result.load = Vec3(0.0, 0.0, -model.mass() * model.gravity()) + external_force;
-  Vec3 angles = Vec3::Zero();
-  Mat3 J;
-  if (model.has_drums()) {
-    const InverseKinematicsResult ik = inverse_kinematics(model, p_WA);
-    angles = ik.winch_angles;
-    J = ik.jacobian;
-  } else {
-    J = jacobian(model, p_WA);
-  }
+  const InverseKinematicsResult ik = inverse_kinematics(model, p_WA);
+  const Vec3& angles = ik.winch_angles;
+  const Mat3& J = ik.jacobian;
   // Virtual work (eq. 7): M^T theta' = W^T p' for every p', so J^T M = W (eq. 12).
   const Mat3 J_map = mapping == MomentMapping::kExact ? J : seed_adapted_jacobian(model, p_WA);
   result.winch_torques = J_map.transpose().partialPivLu().solve(result.load);

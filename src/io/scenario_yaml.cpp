@@ -565,7 +565,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
         internal::read_bool(context, root.get("compare_constant_drums", false),
                             "compare_constant_drums")
             .value_or(false);
-    if (scenario.compare_constant_drums && scenario.model && !scenario.model->has_drums()) {
+    if (scenario.compare_constant_drums && scenario.model && scenario.model->drum_count() == 0) {
       context.error(root.get("compare_constant_drums", false), "compare_constant_drums",
                     "the model '" + scenario.model->name() +
                         "' has only constant drums: there is nothing to compare");

@@ -81,6 +81,10 @@ class CableRobot {
   }
   /// R_i: constant drum radius, or the reference radius R_eff(0) of a drum geometry [m].
   [[nodiscard]] const WinchVector& winch_radii() const noexcept { return winch_radii_; }
+  /// The winding law of winch i (winding.hpp).
+  [[nodiscard]] const Winding& winding(int i) const {
+    return windings_.at(static_cast<std::size_t>(i));
+  }
 
   /// Tension bounds of every rope run [t_min, t_max] [N] (`min_tension`, `max_tension`).
   [[nodiscard]] double min_tension() const noexcept { return spec_.min_tension; }
@@ -111,6 +115,7 @@ class CableRobot {
   RunWinchMatrix winch_runs_;
   std::vector<std::string> winch_names_;
   WinchVector winch_radii_;
+  std::vector<Winding> windings_;
   Pose reference_pose_;
   std::optional<Vec3> hanging_;
 };

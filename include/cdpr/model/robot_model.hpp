@@ -11,6 +11,7 @@
 #include "cdpr/cwu/cwu_kinematics.hpp"
 #include "cdpr/cwu/winch_geometry.hpp"
 #include "cdpr/error.hpp"
+#include "cdpr/model/winding.hpp"
 #include "cdpr/types.hpp"
 
 namespace cdpr {
@@ -121,8 +122,8 @@ struct Gearbox {
 struct Winch {
   std::string name;
   DriveType drive{DriveType::kSingle};
-  /// Constant drum winding radius R_i [m]. With a `drum` it is not read: RobotModel sets it to the
-  /// drum's reference radius R_eff(0) (docs/model-format.md, `winches[i].drum`).
+  /// Constant drum winding radius R_i [m]. With a `drum` it is not read (0): the winding law's
+  /// reference radius R_eff(0) is RobotModel::radii() (docs/model-format.md, `winches[i].drum`).
   double radius{0.0};
   /// Variable-radius winding (seed sec. 3, models.md sec. 6): the rope paid out is the wound
   /// length L_w (the exact CWU form), theta = 0 at the reference pose is the geometry's initial
@@ -221,16 +222,20 @@ class RobotModel {
   [[nodiscard]] int num_runs() const noexcept { return static_cast<int>(spec_.runs.size()); }
   [[nodiscard]] int num_lines() const noexcept { return num_lines_; }
   [[nodiscard]] const Vec3& reference_position() const noexcept { return spec_.reference_position; }
-  /// R_i for constant drums; the reference radius R_eff,i(0) for winches with a drum [m].
+  /// The reference radius R_eff,i(0) of each winch's winding law (R_i for a constant drum), the
+  /// radius the tables below are linearised with [m].
   [[nodiscard]] Vec3 radii() const noexcept { return radii_; }
-  /// True if some winch has a drum geometry (then the tables are linearised at p_ref and the
-  /// kinematics map each pay-out through the drum's wound length, docs/dynamics.md sec. 11).
-  [[nodiscard]] bool has_drums() const noexcept { return has_drums_; }
-  /// The exact-form CWU kinematics of winch i's drum (winding-positive angle, load rise = rope
-  /// taken up), or nullptr for a constant drum.
-  [[nodiscard]] const CwuKinematics* winding(int i) const noexcept {
-    const auto& w = windings_[static_cast<std::size_t>(i)];
-    return w ? &*w : nullptr;
+  /// The winding law of winch i (winding.hpp): the kinematics pay the tables' rope u_i =
+  /// R_ref,i theta_lin,i out through it (docs/dynamics.md sec. 11).
+  [[nodiscard]] const Winding& winding(int i) const noexcept {
+    return windings_[static_cast<std::size_t>(i)];
+  }
+  /// How many winches wind on a CWU drum (a finite rope: the kinematics refuse a pose that
+  /// needs more than it holds).
+  [[nodiscard]] int drum_count() const noexcept {
+    int n = 0;
+    for (const Winding& w : windings_) n += w.is_constant() ? 0 : 1;
+    return n;
   }
   /// Lowest anchor height: the carrier must stay strictly below it [m].
   [[nodiscard]] double anchor_plane_z() const noexcept { return anchor_plane_z_; }
@@ -241,8 +246,9 @@ class RobotModel {
       const noexcept {
     return line_points_;
   }
-  /// A_il = c_il / R_i [1/m]: theta = A (l(p) - l(p_ref)), J = A grad l (3 x lines). For a winch
-  /// with a drum, row i gives theta_lin,i = u_i / R_i with u_i the rope paid out.
+  /// A_il = c_il / R_ref,i [1/m]: theta_lin = A (l(p) - l(p_ref)) = u / R_ref with u the rope
+  /// each winch has paid out since p_ref, and J_lin = A grad l (3 x lines); the winding law maps
+  /// u to the angle.
   [[nodiscard]] const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxSegments>& angle_map()
       const noexcept {
     return angle_map_;
@@ -307,8 +313,7 @@ class RobotModel {
   LoopVector pretension_;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRuns, kMaxSegments> run_lines_;
   std::vector<int> line_first_segment_;
-  bool has_drums_{false};
-  std::array<std::optional<CwuKinematics>, kNumWinches> windings_;
+  std::array<Winding, kNumWinches> windings_;
 };
 
 [[nodiscard]] const char* to_string(MomentMapping mapping) noexcept;
