@@ -45,6 +45,7 @@ add_library(cdpr_core
   src/core/workspace.cpp
   src/core/trajectory.cpp
   src/core/drive_train.cpp
+  src/core/drive_envelope.cpp
   src/core/dynamics.cpp
   src/core/rigid_body.cpp
   src/core/cable_plant.cpp

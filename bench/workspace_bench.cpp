@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "cdpr/io/model_io.hpp"
+#include "cdpr/io/scenario.hpp"
 #include "cdpr/statics/wrench_workspace.hpp"
 
 namespace cdpr {
@@ -68,6 +69,36 @@ void BM_WorkspaceGrid_rscpr(benchmark::State& state) { grid(state, "rscpr"); }
 void BM_WorkspaceGrid_ipanema1(benchmark::State& state) { grid(state, "ipanema1"); }
 BENCHMARK(BM_WorkspaceGrid_rscpr)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WorkspaceGrid_ipanema1)->Unit(benchmark::kMillisecond);
+
+// The actuator criterion at one point (cpr-a on the maxon RE 65 + GP 81 A drives of the
+// cpr-a-maxon scenario): the plant's inverse dynamics at the hold and at 78 moving instants (26
+// grid directions x start / accelerate / brake) under range(0) wrench-box vertices (1: gravity
+// only, 2: the scenario's +-110 N along y), i.e. 79 or 158 instants per item; the static
+// criterion first, as the grid evaluates it. Items/s = points/s.
+void BM_WorkspaceActuatorPoint_cpr_a_maxon(benchmark::State& state) {
+  const io::Scenario sc = io::load_scenario("cpr-a-maxon");
+  const io::AnyModel any = io::parse_any_model(sc.model_text, "cpr-a");
+  WrenchWorkspaceOptions o;
+  if (state.range(0) == 2) o.wrench_half_widths(1) = 110.0;
+  o.actuators = WrenchWorkspaceOptions::Actuators{&*sc.model, sc.drives, {}};
+  o.actuators->task.speed = 0.417;
+  o.actuators->task.acceleration = 0.77;
+  const WrenchWorkspaceEvaluator ev(any.robot, o);
+  // only wrench-feasible points reach the actuator criterion: keep those
+  std::vector<Vec3> points;
+  for (const Vec3& p : box_points(any.robot.box(), 4096)) {
+    if (ev.classify(p).wrench_feasible) points.push_back(p);
+  }
+  std::size_t k = 0;
+  int feasible = 0;
+  for (auto _ : state) {
+    const WrenchWorkspacePoint p = ev.classify(points[k++ % points.size()]);
+    feasible += p.actuator_feasible ? 1 : 0;
+    benchmark::DoNotOptimize(feasible);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_WorkspaceActuatorPoint_cpr_a_maxon)->Arg(1)->Arg(2);
 
 }  // namespace
 }  // namespace cdpr

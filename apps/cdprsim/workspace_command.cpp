@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <fmt/core.h>
@@ -20,6 +21,7 @@
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/safe_text.hpp"
+#include "cdpr/io/scenario.hpp"
 #include "cdpr/statics/wrench_workspace.hpp"
 #include "cdpr/version.hpp"
 #include "exit_codes.hpp"
@@ -49,7 +51,36 @@ struct Options {
   bool force{false};
   bool json{false};
   int threads{0};
+  // the actuator criterion
+  std::string scenario;
+  std::optional<double> v_max, a_max;
+  std::vector<double> directions;  // DX DY DZ per --direction
 };
+
+// Largest task speed and acceleration accepted (a cable camera moves at a few m/s).
+constexpr double kMaxTaskSpeed = 1e3;         // [m/s]
+constexpr double kMaxTaskAcceleration = 1e4;  // [m/s^2]
+
+// The peak speed and acceleration of a scenario's reference and the per-axis peak of its
+// disturbance, sampled at its control period (or 1 ms) over its duration.
+struct ScenarioEnvelope {
+  double speed{0.0}, acceleration{0.0};
+  Vec3 force{Vec3::Zero()};
+};
+ScenarioEnvelope scenario_envelope(const io::Scenario& sc) {
+  ScenarioEnvelope e;
+  const double dt = sc.settings.controller.period > 0 ? sc.settings.controller.period : 1e-3;
+  const double t0 = sc.trajectory.start_time();
+  const auto steps = static_cast<long>(std::ceil(sc.settings.duration / dt));
+  for (long k = 0; k <= steps; ++k) {
+    const double t = t0 + std::min(sc.settings.duration, static_cast<double>(k) * dt);
+    const TrajectorySample r = sc.trajectory.sample(t);
+    e.speed = std::max(e.speed, r.velocity.norm());
+    e.acceleration = std::max(e.acceleration, r.acceleration.norm());
+    e.force = e.force.cwiseMax(sc.disturbance.force(t).cwiseAbs());
+  }
+  return e;
+}
 
 Json vec_json(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
@@ -86,7 +117,8 @@ std::string csv_cell(const std::string& text) {
 
 // points.csv, streamed in blocks (a 201^3 grid is about 8e6 rows).
 void write_points(const std::string& path, const CableRobot& robot,
-                  const WrenchWorkspaceResult& result, const Vec6& half_widths) {
+                  const WrenchWorkspaceResult& result, const WrenchWorkspaceEvaluator* evaluator,
+                  const Vec6& half_widths) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   const auto fail = [&path]() {
     throw io::FileError(
@@ -95,9 +127,12 @@ void write_points(const std::string& path, const CableRobot& robot,
   if (f == nullptr) fail();
   // one text per distinct binding (kind, index, vertex)
   std::map<int, std::string> texts;
+  std::map<std::string, std::string> actuator_texts;
+  const bool actuator = result.actuator_evaluated && evaluator != nullptr;
   fmt::memory_buffer buffer;
   fmt::format_to(std::back_inserter(buffer),
-                 "x[m],y[m],z[m],kinematic,wrench_feasible,wrench_closure,binding\n");
+                 "x[m],y[m],z[m],kinematic,wrench_feasible,wrench_closure,binding{}\n",
+                 actuator ? ",actuator,actuator_binding,actuator_ratio" : "");
   bool ok = true;
   const std::size_t M = static_cast<std::size_t>(result.resolution);
   for (std::size_t i = 0; i < result.points.size() && ok; ++i) {
@@ -110,9 +145,16 @@ void write_points(const std::string& path, const CableRobot& robot,
     const Vec3 x = result.position(static_cast<int>(i % M), static_cast<int>((i / M) % M),
                                    static_cast<int>(i / (M * M)));
     // 9 digits: far below any grid step, and half the bytes of round-trip digits
-    fmt::format_to(std::back_inserter(buffer), "{:.9g},{:.9g},{:.9g},{:d},{:d},{:d},{}\n", x.x(),
+    fmt::format_to(std::back_inserter(buffer), "{:.9g},{:.9g},{:.9g},{:d},{:d},{:d},{}", x.x(),
                    x.y(), x.z(), p.kinematic ? 1 : 0, p.wrench_feasible ? 1 : 0,
                    p.wrench_closure ? 1 : 0, it->second);
+    if (actuator) {
+      // the ratio is only meaningful where the criterion ran (wrench-feasible points)
+      fmt::format_to(std::back_inserter(buffer), ",{:d},{},{}", p.actuator_feasible ? 1 : 0,
+                     csv_cell(actuator_binding_text(robot, p, *evaluator, half_widths)),
+                     p.wrench_feasible ? fmt::format("{:.6g}", p.actuator_ratio) : "");
+    }
+    fmt::format_to(std::back_inserter(buffer), "\n");
     if (buffer.size() > (1u << 20) || i + 1 == result.points.size()) {
       ok = std::fwrite(buffer.data(), 1, buffer.size(), f) == buffer.size();
       buffer.clear();
@@ -123,8 +165,9 @@ void write_points(const std::string& path, const CableRobot& robot,
 }
 
 Json summary_json(const std::string& source, const CableRobot& robot,
-                  const WrenchWorkspaceResult& r, const Vec6& half_widths, double max_condition,
-                  const std::string& points_file) {
+                  const WrenchWorkspaceResult& r, const WrenchWorkspaceEvaluator& evaluator,
+                  const Vec6& half_widths, double max_condition, const std::string& points_file,
+                  const Json& actuator_source) {
   Json s;
   s["cdprsim_version"] = kVersion;
   s["model"] = robot.name();
@@ -143,21 +186,27 @@ Json summary_json(const std::string& source, const CableRobot& robot,
   s["tension_bounds"] = Json::array({r.min_tension, finite_or_null(r.max_tension)});
   s["max_condition"] = max_condition;
   s["points"] = r.points.size();
+  const auto if_evaluated = [&r](auto value) {
+    return r.actuator_evaluated ? Json(value) : Json(nullptr);
+  };
   s["counts"] = Json{{"kinematic", r.kinematic.points},
                      {"wrench_feasible", r.wrench_feasible.points},
-                     {"wrench_closure", r.wrench_closure.points}};
+                     {"wrench_closure", r.wrench_closure.points},
+                     {"actuator", if_evaluated(r.actuator.points)}};
   const Box& box = robot.box();
   s["volume_m3"] = Json{{"frame_box", box.d * box.s * box.v},
                         {"kinematic", r.kinematic.volume_m3},
                         {"wrench_feasible", r.wrench_feasible.volume_m3},
-                        {"wrench_closure", r.wrench_closure.volume_m3}};
-  // issue 12's keys: `static` is the wrench-feasible criterion; `actuator` needs a scenario's
-  // drives and is not evaluated here
+                        {"wrench_closure", r.wrench_closure.volume_m3},
+                        {"actuator", if_evaluated(r.actuator.volume_m3)}};
+  // issue 12's keys: `static` is the wrench-feasible criterion; `actuator` needs drives (a
+  // scenario's, or the model's own) and is null without them
   s["fraction"] = Json{{"kinematic", r.kinematic.fraction},
                        {"static", r.wrench_feasible.fraction},
                        {"wrench_feasible", r.wrench_feasible.fraction},
                        {"wrench_closure", r.wrench_closure.fraction},
-                       {"actuator", nullptr}};
+                       {"actuator", if_evaluated(r.actuator.fraction)}};
+  s["actuator"] = actuator_source;
   if (r.inscribed.found) {
     const InscribedBox& b = r.inscribed;
     s["inscribed_box"] = Json{{"criterion", "wrench_feasible"},
@@ -167,6 +216,17 @@ Json summary_json(const std::string& source, const CableRobot& robot,
                               {"volume_m3", b.volume_m3}};
   } else {
     s["inscribed_box"] = nullptr;
+  }
+  if (r.actuator_evaluated && r.inscribed_actuator.found) {
+    const InscribedBox& b = r.inscribed_actuator;
+    s["inscribed_box_actuator"] =
+        Json{{"criterion", "actuator"},
+             {"min_m", vec_json(b.min_point)},
+             {"max_m", vec_json(b.max_point)},
+             {"points", Json::array({b.count[0], b.count[1], b.count[2]})},
+             {"volume_m3", b.volume_m3}};
+  } else {
+    s["inscribed_box_actuator"] = nullptr;
   }
   // counts per limit (kind and run or cable) and, for tension limits, per wrench-box vertex
   std::map<std::string, std::size_t> binding, vertices;
@@ -182,6 +242,19 @@ Json summary_json(const std::string& source, const CableRobot& robot,
   }
   s["binding"] = binding;
   s["binding_vertices"] = vertices;
+  // actuator-infeasible points per limit and winch (LIMIT:WINCH), and per mode
+  if (r.actuator_evaluated) {
+    std::map<std::string, std::size_t> limits, modes;
+    for (const WrenchWorkspacePoint& p : r.points) {
+      if (!p.wrench_feasible || p.actuator_feasible) continue;
+      const std::string text = actuator_binding_text(robot, p, evaluator, half_widths);
+      ++limits[text.substr(0, text.find('@'))];
+      ++modes[to_string(p.actuator_mode)];
+    }
+    s["actuator_binding"] = Json{{"limits", limits}, {"modes", modes}};
+  } else {
+    s["actuator_binding"] = nullptr;
+  }
   s["threads"] = r.threads;
   s["wall_time_s"] = r.wall_time_s;
   s["points_per_s"] = r.wall_time_s > 0 ? Json(static_cast<double>(r.points.size()) / r.wall_time_s)
@@ -208,6 +281,7 @@ void print_text(const CableRobot& robot, const WrenchWorkspaceResult& r, const J
   row("kinematic", r.kinematic);
   row("wrench_feasible", r.wrench_feasible);
   row("wrench_closure", r.wrench_closure);
+  if (r.actuator_evaluated) row("actuator", r.actuator);
   if (r.inscribed.found) {
     const InscribedBox& b = r.inscribed;
     fmt::print(
@@ -217,6 +291,13 @@ void print_text(const CableRobot& robot, const WrenchWorkspaceResult& r, const J
         b.max_point.z(), b.count[0], b.count[1], b.count[2], b.volume_m3);
   } else {
     fmt::print("inscribed box (wrench-feasible): none (no feasible point)\n");
+  }
+  if (r.actuator_evaluated && !s["actuator_binding"]["limits"].empty()) {
+    fmt::print("actuator binding:");
+    for (const auto& [name, count] : s["actuator_binding"]["limits"].items()) {
+      fmt::print(" {} {}", io::escape_text(name), count.get<std::size_t>());
+    }
+    fmt::print("\n");
   }
   if (!s["binding"].empty()) {
     fmt::print("binding:");
@@ -249,7 +330,42 @@ int run_workspace(const Options& o) {
       return kExitUsage;
     }
   }
-  const io::AnyModel any = io::load_any_model(o.model);
+  for (const auto& [name, value, max] : {std::tuple{"--v-max", o.v_max, kMaxTaskSpeed},
+                                         std::tuple{"--a-max", o.a_max, kMaxTaskAcceleration}}) {
+    if (value && !(std::isfinite(*value) && *value >= 0.0 && *value <= max)) {
+      fmt::print(stderr, "cdprsim workspace: {} must be a finite number in [0, {:g}], got {}\n",
+                 name, max, *value);
+      return kExitUsage;
+    }
+  }
+  if (const std::string error = check_numbers("--direction", o.directions, 1e6, false);
+      !error.empty()) {
+    fmt::print(stderr, "{}\n", error);
+    return kExitUsage;
+  }
+  for (std::size_t k = 0; k + 2 < o.directions.size(); k += 3) {
+    if (Vec3(o.directions[k], o.directions[k + 1], o.directions[k + 2]).norm() == 0.0) {
+      fmt::print(stderr, "cdprsim workspace: --direction must not be 0 0 0\n");
+      return kExitUsage;
+    }
+  }
+  // with a scenario, its model text (the model it runs) and its drives
+  std::optional<io::Scenario> scenario;
+  if (!o.scenario.empty()) scenario = io::load_scenario(o.scenario);
+  io::AnyModel any = io::load_any_model(o.model);
+  if (scenario) {
+    if (!scenario->model || scenario->model->name() != any.robot.name()) {
+      fmt::print(
+          stderr,
+          "cdprsim workspace: scenario '{}' runs model '{}', not '{}'; the actuator "
+          "criterion takes a 3-winch point-mass scenario of the same model\n",
+          io::escape_text(scenario->name),
+          io::escape_text(scenario->model ? scenario->model->name() : scenario->robot->name()),
+          io::escape_text(any.robot.name()));
+      return kExitUsage;
+    }
+    any = io::parse_any_model(scenario->model_text, scenario->file);
+  }
   const CableRobot& robot = any.robot;
   WrenchWorkspaceOptions options;
   options.resolution = o.resolution;
@@ -277,11 +393,71 @@ int run_workspace(const Options& o) {
     options.orientation = Vec3(o.orientation[0], o.orientation[1], o.orientation[2]);
   }
 
+  // the actuator criterion: the scenario's drives and task, or the model's own motors (hold
+  // only unless --v-max / --a-max)
+  Json actuator_source = nullptr;
+  bool model_drives = any.point_mass.has_value();
+  if (model_drives) {
+    for (const Winch& w : any.point_mass->spec().winches) model_drives = model_drives && w.motor;
+  }
+  if ((!o.directions.empty() || o.v_max || o.a_max) && !scenario && !model_drives) {
+    fmt::print(stderr,
+               "cdprsim workspace: --direction, --v-max and --a-max need drives: give --scenario "
+               "(model '{}' declares no motors)\n",
+               io::escape_text(robot.name()));
+    return kExitUsage;
+  }
+  if (scenario || model_drives) {
+    WrenchWorkspaceOptions::Actuators a;
+    a.model = &*any.point_mass;
+    std::vector<std::string> sources;
+    if (scenario) {
+      const ScenarioEnvelope e = scenario_envelope(*scenario);
+      a.drives = scenario->drives;
+      a.task.mapping = scenario->settings.mapping;
+      a.task.speed = o.v_max.value_or(e.speed);
+      a.task.acceleration = o.a_max.value_or(e.acceleration);
+      sources = scenario->actuator_sources;
+      if (o.wrench_box.empty()) options.wrench_half_widths.head<3>() = e.force;
+    } else {
+      try {
+        a.drives = model_drive_trains(*any.point_mass);
+      } catch (const InvalidArgument& e) {
+        fmt::print(stderr, "cdprsim workspace: {}\n", io::escape_text(e.what()));
+        return kExitModelError;
+      }
+      a.task.speed = o.v_max.value_or(0.0);
+      a.task.acceleration = o.a_max.value_or(0.0);
+      a.task.mapping = any.point_mass->spec().mapping;
+      for (const Winch& w : any.point_mass->spec().winches) {
+        sources.push_back(w.name + ": model file motor '" + w.motor->name + "'");
+      }
+    }
+    for (std::size_t k = 0; k + 2 < o.directions.size(); k += 3) {
+      a.task.directions.emplace_back(o.directions[k], o.directions[k + 1], o.directions[k + 2]);
+    }
+    Json supply = Json::array();
+    for (const DriveTrain& d : a.drives) supply.push_back(d.voltage_max);
+    actuator_source = Json{
+        {"drives", scenario ? Json("scenario") : Json("model")},
+        {"scenario", scenario ? Json(scenario->file) : Json(nullptr)},
+        {"sources", sources},
+        {"speed_m_per_s", a.task.speed},
+        {"acceleration_m_per_s2", a.task.acceleration},
+        {"directions", a.task.directions.empty() ? Json("grid26") : Json(a.task.directions.size())},
+        {"modes", "hold; start (0, a d); accelerate (v d, a d); brake (v d, -a d)"},
+        {"supply_voltage_V", supply},
+        {"mapping", to_string(a.task.mapping)}};
+    options.actuators = std::move(a);
+  }
+
   if (!o.out.empty()) io::prepare_result_folder(o.out, o.force, kStale);
   const InterruptGuard guard;
   options.stop = &InterruptGuard::flag();
   WrenchWorkspaceResult result;
+  std::optional<WrenchWorkspaceEvaluator> evaluator_storage;
   try {
+    evaluator_storage.emplace(robot, options);  // the binding texts' directions and vertices
     result = evaluate_wrench_workspace(robot, options);
   } catch (const InvalidArgument& e) {
     fmt::print(stderr, "cdprsim {}\n", io::escape_text(e.what()));
@@ -291,16 +467,17 @@ int run_workspace(const Options& o) {
     fmt::print(stderr, "cdprsim workspace: interrupted; no summary written\n");
     return kExitInterrupted;
   }
+  const WrenchWorkspaceEvaluator& evaluator = *evaluator_storage;
   const std::string source =
       io::builtin_model_text(o.model).empty() ? o.model : "builtin:" + o.model;
   std::string points_file;
   if (!o.out.empty()) {
     points_file = "points.csv";
-    write_points((std::filesystem::path(o.out) / points_file).string(), robot, result,
+    write_points((std::filesystem::path(o.out) / points_file).string(), robot, result, &evaluator,
                  options.wrench_half_widths);
   }
-  const Json summary = summary_json(source, robot, result, options.wrench_half_widths,
-                                    options.max_condition, points_file);
+  const Json summary = summary_json(source, robot, result, evaluator, options.wrench_half_widths,
+                                    options.max_condition, points_file, actuator_source);
   if (!o.out.empty()) {
     // last and atomically: the folder is a complete result only once this exists
     io::write_file_atomic((std::filesystem::path(o.out) / "summary.json").string(),
@@ -342,6 +519,18 @@ WorkspaceCommand register_workspace_command(CLI::App& app) {
                "Write into a non-empty --out folder that is not a cdprsim result");
   ws->add_flag("--json", o->json, "Print the summary as JSON");
   ws->add_option("--threads", o->threads, "Worker threads (default 0: all cores)");
+  ws->add_option("--scenario", o->scenario,
+                 "Actuator criterion with this scenario's drives (built-in name or path); its "
+                 "reference's peak speed and acceleration and its disturbance's peak force are "
+                 "the defaults of --v-max, --a-max and --wrench-box");
+  ws->add_option("--v-max", o->v_max, "Actuator criterion: carrier speed to move with [m/s]");
+  ws->add_option("--a-max", o->a_max,
+                 "Actuator criterion: carrier acceleration to move with [m/s^2]");
+  ws->add_option("--direction", o->directions,
+                 "Actuator criterion: a direction of motion DX DY DZ (repeatable; each also "
+                 "reversed; default: the 26 grid directions)")
+      ->expected(3)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   return WorkspaceCommand{ws, [o]() { return run_workspace(*o); }};
 }
 

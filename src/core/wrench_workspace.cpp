@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 
 #include <Eigen/Eigenvalues>
@@ -138,6 +139,17 @@ WrenchWorkspaceEvaluator::WrenchWorkspaceEvaluator(const CableRobot& robot,
     }
     vertices_.at(static_cast<std::size_t>(v)) = w;
     vertex_codes_.at(static_cast<std::size_t>(v)) = code;
+    vertex_forces_.at(static_cast<std::size_t>(v)) = w.head<3>();
+  }
+
+  if (options.actuators) {
+    const auto& a = *options.actuators;
+    if (a.model == nullptr || robot.is_rigid_body() || robot.num_winches() != kNumWinches) {
+      throw InvalidArgument("workspace: the actuator criterion needs a point-mass model on " +
+                            std::to_string(kNumWinches) + " winches (the seed's core), and '" +
+                            robot.name() + "' is not one");
+    }
+    actuators_.emplace(*a.model, a.drives, a.task);
   }
 }
 
@@ -251,6 +263,19 @@ WrenchWorkspacePoint WrenchWorkspaceEvaluator::classify(const Vec3& position) co
     }
   }
   out.wrench_feasible = true;
+  if (actuators_) {
+    const ActuatorCheck c = actuators_->check(
+        position,
+        std::span<const Vec3>(vertex_forces_.data(), static_cast<std::size_t>(num_vertices_)));
+    out.actuator_feasible = c.feasible;
+    out.actuator_limit = c.limit;
+    out.actuator_winch = static_cast<std::int8_t>(c.winch);
+    out.actuator_mode = c.mode;
+    out.actuator_direction = static_cast<std::int8_t>(c.direction);
+    out.actuator_vertex = static_cast<std::int8_t>(
+        c.force < 0 ? -1 : vertex_codes_[static_cast<std::size_t>(c.force)]);
+    out.actuator_ratio = static_cast<float>(c.ratio);
+  }
   return out;
 }
 
@@ -408,6 +433,7 @@ WrenchWorkspaceResult evaluate_wrench_workspace(const CableRobot& robot,
   result.min_tension = evaluator.min_tension();
   result.max_tension = evaluator.max_tension();
   result.wrench_vertices = evaluator.num_vertices();
+  result.actuator_evaluated = evaluator.actuators().has_value();
   const std::size_t Ms = static_cast<std::size_t>(M);
   const std::size_t n = Ms * Ms * Ms;
   result.points.resize(n);
@@ -437,28 +463,67 @@ WrenchWorkspaceResult evaluate_wrench_workspace(const CableRobot& robot,
   result.interrupted = stopped.load();
 
   const double cell_volume = result.cell.prod();
-  std::vector<bool> feasible(n);
+  std::vector<bool> feasible(n), actuator(n);
   for (std::size_t i = 0; i < n; ++i) {
     const WrenchWorkspacePoint& p = result.points[i];
     result.kinematic.points += p.kinematic ? 1 : 0;
     result.wrench_feasible.points += p.wrench_feasible ? 1 : 0;
     result.wrench_closure.points += p.wrench_closure ? 1 : 0;
+    result.actuator.points += p.actuator_feasible ? 1 : 0;
     feasible[i] = p.wrench_feasible;
+    actuator[i] = p.actuator_feasible;
   }
-  for (WorkspaceMeasure* c : {&result.kinematic, &result.wrench_feasible, &result.wrench_closure}) {
+  for (WorkspaceMeasure* c :
+       {&result.kinematic, &result.wrench_feasible, &result.wrench_closure, &result.actuator}) {
     c->volume_m3 = static_cast<double>(c->points) * cell_volume;
     c->fraction = static_cast<double>(c->points) / static_cast<double>(n);
   }
-  result.inscribed = largest_inscribed_box(feasible, M);
-  if (result.inscribed.found) {
-    InscribedBox& b = result.inscribed;
-    b.min_point = result.position(b.first[0], b.first[1], b.first[2]);
-    b.max_point = result.position(b.first[0] + b.count[0] - 1, b.first[1] + b.count[1] - 1,
-                                  b.first[2] + b.count[2] - 1);
-    b.volume_m3 = static_cast<double>(b.count[0]) * static_cast<double>(b.count[1]) *
-                  static_cast<double>(b.count[2]) * cell_volume;
-  }
+  const auto inscribed = [&](const std::vector<bool>& mask) {
+    InscribedBox b = largest_inscribed_box(mask, M);
+    if (b.found) {
+      b.min_point = result.position(b.first[0], b.first[1], b.first[2]);
+      b.max_point = result.position(b.first[0] + b.count[0] - 1, b.first[1] + b.count[1] - 1,
+                                    b.first[2] + b.count[2] - 1);
+      b.volume_m3 = static_cast<double>(b.count[0]) * static_cast<double>(b.count[1]) *
+                    static_cast<double>(b.count[2]) * cell_volume;
+    }
+    return b;
+  };
+  result.inscribed = inscribed(feasible);
+  if (result.actuator_evaluated) result.inscribed_actuator = inscribed(actuator);
   return result;
+}
+
+std::string actuator_binding_text(const CableRobot& robot, const WrenchWorkspacePoint& point,
+                                  const WrenchWorkspaceEvaluator& evaluator,
+                                  const Vec6& half_widths) {
+  if (point.actuator_limit == ActuatorLimit::kNone || point.actuator_winch < 0 ||
+      !evaluator.actuators()) {
+    return "none";
+  }
+  std::string text = std::string(to_string(point.actuator_limit)) + ":" +
+                     robot.winch_names().at(static_cast<std::size_t>(point.actuator_winch)) + "@" +
+                     to_string(point.actuator_mode);
+  if (point.actuator_direction >= 0) {
+    // the signs of the direction's components (the grid directions' names)
+    const Vec3& d =
+        evaluator.actuators()->directions().at(static_cast<std::size_t>(point.actuator_direction));
+    text += "(";
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(d(i)) > 1e-12) text += std::string(d(i) > 0 ? "+" : "-") + "xyz"[i];
+    }
+    text += ")";
+  }
+  bool any = false;
+  for (int i = 0; i < 6; ++i) {
+    if (half_widths(i) > 0.0) {
+      text += any ? "" : "/";
+      any = true;
+      text += ((point.actuator_vertex >> i) & 1) != 0 ? "+" : "-";
+      text += axis_name(i);
+    }
+  }
+  return text;
 }
 
 std::string binding_text(const CableRobot& robot, const WrenchWorkspacePoint& point,

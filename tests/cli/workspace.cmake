@@ -50,3 +50,21 @@ add_test(NAME cli.workspace_out_foreign_refused
 add_test(NAME cli.workspace_out_rerun
   COMMAND bash -c "rm -rf \"$1\" && \"$0\" workspace rscpr --resolution 3 --out \"$1\" >/dev/null && \"$0\" workspace rscpr --resolution 4 --out \"$1\" >/dev/null && test $(wc -l < \"$1/points.csv\") -eq 65 && grep -q '\"resolution\": 4' \"$1/summary.json\""
           $<TARGET_FILE:cdprsim> ${OUT}/workspace_out_rerun)
+# the actuator criterion (issue 12): a scenario's drives, its task and disturbance
+check_run(workspace_actuator --out ${OUT}/workspace_actuator
+  --header points.csv "${WS_HEADER},actuator,actuator_binding,actuator_ratio"
+  --lines points.csv 217
+  --json-gt summary.json fraction.actuator 0.001
+  --json-gt summary.json fraction.static 0.01
+  --json-eq summary.json wrench_box.vertices 2
+  --json-eq summary.json actuator.directions grid26
+  --match "^actuator +[0-9]+ "
+  -- $<TARGET_FILE:cdprsim> workspace cpr-a --scenario cpr-a-maxon --resolution 6 --out ${OUT}/workspace_actuator)
+cli_case(workspace_actuator_json 0 "\"actuator\": 0\\.[0-9]+" workspace cpr-a --scenario cpr-a-maxon --resolution 4 --v-max 0.2 --a-max 0.5 --direction 1 0 0 --json)
+cli_case(workspace_actuator_model_mismatch 64 "scenario 'paper-cpr-a-maxon' runs model 'cpr-a', not 'rscpr'" workspace rscpr --scenario cpr-a-maxon)
+cli_case(workspace_actuator_speed_bad 64 "--v-max must be a finite number" workspace cpr-a --scenario cpr-a-maxon --v-max -1)
+cli_case(workspace_actuator_direction_zero 64 "--direction must not be 0 0 0" workspace cpr-a --scenario cpr-a-maxon --direction 0 0 0)
+cli_case(workspace_actuator_no_drives 64 "need drives: give --scenario" workspace rscpr --direction 1 0 0)
+add_test(NAME cli.workspace_actuator_threads_identical
+  COMMAND bash -c "rm -rf \"$1\" \"$2\" && \"$0\" workspace cpr-a --scenario cpr-a-maxon --resolution 9 --threads 1 --out \"$1\" >/dev/null && \"$0\" workspace cpr-a --scenario cpr-a-maxon --resolution 9 --threads 2 --out \"$2\" >/dev/null && cmp \"$1/points.csv\" \"$2/points.csv\""
+          $<TARGET_FILE:cdprsim> ${OUT}/workspace_actuator_threads_1 ${OUT}/workspace_actuator_threads_2)

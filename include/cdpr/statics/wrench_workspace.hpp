@@ -8,7 +8,11 @@
 ///   rows) with condition number <= max_condition;
 /// - wrench-feasible: kinematic, and for gravity plus EVERY vertex of the external wrench box some
 ///   run tensions T in [t_min, t_max] give M T + w = 0 (exact: distribute_tensions, kExact);
-/// - wrench-closure: kinematic, runs > dof, and some T >= 1 N lies in ker M (exact: an LP).
+/// - wrench-closure: kinematic, runs > dof, and some T >= 1 N lies in ker M (exact: an LP);
+/// - actuator (with a scenario's drives, 3-winch point masses): wrench-feasible, and the drives
+///   can hold the carrier there and move it through the point with the task's speed and
+///   acceleration along every direction, under every vertex of the wrench box
+///   (ActuatorEvaluator, drive_envelope.hpp).
 ///
 /// M is A^T B^T because the bounds hold per rope run and a run over several cables pulls on each
 /// of them (f = B^T T); with one cable per run B = I and M = A^T.
@@ -22,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "cdpr/dynamics/drive_envelope.hpp"
 #include "cdpr/kinematics/cable_geometry.hpp"
 #include "cdpr/kinematics/pose.hpp"
 #include "cdpr/kinematics/workspace.hpp"
@@ -50,7 +55,15 @@ struct WrenchWorkspaceOptions {
   std::optional<double> min_tension;
   std::optional<double> max_tension;
   double max_condition{kMaxJacobianCondition};  ///< bound on cond(M) [-]
-  int threads{0};                               ///< worker threads; 0: all cores
+  /// The actuator criterion: the robot's 3-DOF core (the same geometry; it must outlive the
+  /// evaluation), the drives and the task. Empty: not evaluated.
+  struct Actuators {
+    const RobotModel* model{nullptr};
+    DriveTrains drives{};
+    ActuatorTask task;
+  };
+  std::optional<Actuators> actuators;
+  int threads{0};  ///< worker threads; 0: all cores
   /// Polled per block of points; once set the remaining points are skipped and the result is
   /// marked interrupted (nullptr: never).
   const std::atomic<bool>* stop{nullptr};
@@ -67,7 +80,7 @@ enum class Binding : std::uint8_t {
   kMaxTension,    ///< `index` (run) above t_max at `vertex`
 };
 
-/// One classified grid point (8 bytes).
+/// One classified grid point (16 bytes, no padding: points compare bytewise).
 struct WrenchWorkspacePoint {
   bool kinematic{false};
   bool wrench_feasible{false};
@@ -77,6 +90,15 @@ struct WrenchWorkspacePoint {
   /// Wrench-box vertex of a tension binding: bit i set = +h_i, clear = -h_i (axes with h_i = 0
   /// have their bit clear); -1: none.
   std::int8_t vertex{-1};
+  // The actuator criterion (evaluated at wrench-feasible points when options.actuators is set):
+  // the drives' worst instant (ActuatorCheck), also where it passes.
+  bool actuator_feasible{false};
+  ActuatorLimit actuator_limit{ActuatorLimit::kNone};
+  std::int8_t actuator_winch{-1};
+  ActuatorMode actuator_mode{ActuatorMode::kHold};
+  std::int8_t actuator_direction{-1};  ///< ActuatorEvaluator::directions() index; -1: hold
+  std::int8_t actuator_vertex{-1};     ///< wrench-box vertex code as `vertex`; -1: not evaluated
+  float actuator_ratio{0.0F};          ///< worst value / limit [-] (> 1: infeasible)
 };
 
 /// Count, volume (count x cell volume) and fraction of the frame box of one criterion.
@@ -109,9 +131,12 @@ struct WrenchWorkspaceResult {
   /// Index (iz * M + iy) * M + ix, x fastest; point = lower + (i + 1/2) cell.
   std::vector<WrenchWorkspacePoint> points;
   WorkspaceMeasure kinematic, wrench_feasible, wrench_closure;
-  InscribedBox inscribed;   ///< of the wrench-feasible points
-  int threads{0};           ///< threads used
-  bool interrupted{false};  ///< options.stop was set: the points and figures are incomplete
+  bool actuator_evaluated{false};   ///< options.actuators was set
+  WorkspaceMeasure actuator;        ///< points feasible for the actuator criterion
+  InscribedBox inscribed;           ///< of the wrench-feasible points
+  InscribedBox inscribed_actuator;  ///< of the actuator-feasible points (when evaluated)
+  int threads{0};                   ///< threads used
+  bool interrupted{false};          ///< options.stop was set: the points and figures are incomplete
   double wall_time_s{0.0};
 
   /// The point at grid indices (ix, iy, iz).
@@ -148,6 +173,10 @@ class WrenchWorkspaceEvaluator {
   [[nodiscard]] int vertex_code(int k) const {
     return vertex_codes_.at(static_cast<std::size_t>(k));
   }
+  /// The actuator criterion, when the options set one.
+  [[nodiscard]] const std::optional<ActuatorEvaluator>& actuators() const noexcept {
+    return actuators_;
+  }
   /// cond(M) of the `dof` rows of M (6 x runs, runs >= dof): +inf when rank-deficient.
   [[nodiscard]] double condition_number(const StructureMatrix& M) const;
   /// M = A^T B^T at a pose (6 x runs) from a cable state.
@@ -169,6 +198,8 @@ class WrenchWorkspaceEvaluator {
   int num_vertices_{1};
   std::array<Vec6, 64> vertices_{};
   std::array<int, 64> vertex_codes_{};
+  std::optional<ActuatorEvaluator> actuators_;
+  std::array<Vec3, 64> vertex_forces_{};  // force part of each vertex (point mass: all of it)
 };
 
 /// Classifies every grid point in parallel (TBB) and summarises; the points and figures are
@@ -184,6 +215,14 @@ class WrenchWorkspaceEvaluator {
 /// the `dof` rows of M (6 x n). Allocation-free. The closure test and the unbounded feasibility
 /// use it.
 [[nodiscard]] bool nonnegative_solution_exists(const StructureMatrix& M, const Vec6& b, int dof);
+
+/// The actuator binding of a point as text: "none" (not evaluated, or no rating applies), else
+/// "LIMIT:WINCH@MODE" (e.g. "gear_torque:M3@brake"); the mode is followed by the direction
+/// (e.g. "brake(+x-z)") and, with a wrench box, "/VERTEX" (e.g. "/+fy").
+[[nodiscard]] std::string actuator_binding_text(const CableRobot& robot,
+                                                const WrenchWorkspacePoint& point,
+                                                const WrenchWorkspaceEvaluator& evaluator,
+                                                const Vec6& half_widths);
 
 /// The binding as text: "none", "above_anchors", "outside_box:CABLE", "zero_length:CABLE",
 /// "singular", "t_min:RUN", "t_max:RUN@+fx-mz" (the vertex signs of the axes with h_i > 0).
