@@ -84,6 +84,9 @@ cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp
   FILES scenarios/rscpr.yaml scenarios/rfcpr.yaml scenarios/cpr-a.yaml scenarios/cpr-b.yaml
         scenarios/cpr-c.yaml scenarios/cpr-d.yaml scenarios/cpr-a-two-cylinder.yaml
         scenarios/cpr-a-maxon.yaml scenarios/greenhouse.yaml scenarios/ipanema1.yaml)
+cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_choose_tasks.cpp
+  NAMESPACE cdpr::internal SYMBOL kBuiltinChooseTasks
+  FILES tasks/nominal-power-study.yaml)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_cwu_scenarios.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinCwuScenarios
   FILES scenarios/cwu/seed-two-cylinder.yaml scenarios/cwu/standard-drum.yaml
@@ -124,6 +127,10 @@ add_library(cdpr_io
   src/io/safe_text.cpp
   src/io/report.cpp
   src/io/report_png.cpp
+  src/io/actuator_choice.cpp
+  src/io/choose_task.cpp
+  src/io/choose_report.cpp
+  ${PROJECT_BINARY_DIR}/generated/builtin_choose_tasks.cpp
   ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_cwu_scenarios.cpp
@@ -141,8 +148,8 @@ add_executable(cdprsim apps/cdprsim/main.cpp apps/cdprsim/commands.cpp
   apps/cdprsim/general_ik.cpp
   apps/cdprsim/simulate_command.cpp apps/cdprsim/cwu_command.cpp apps/cdprsim/report_command.cpp
   apps/cdprsim/demo_command.cpp apps/cdprsim/progress.cpp apps/cdprsim/interrupt.cpp
-  apps/cdprsim/workspace_command.cpp)
-target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt cdpr_warnings)
+  apps/cdprsim/workspace_command.cpp apps/cdprsim/choose_command.cpp)
+target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt TBB::tbb cdpr_warnings)
 
 if(CDPR_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,7 @@
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/safe_text.hpp"
 #include "cdpr/version.hpp"
+#include "choose_command.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "workspace_command.hpp"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   });
   const auto run = register_commands(app);
   const WorkspaceCommand workspace = register_workspace_command(app);
+  const ChooseCommand choose = register_choose_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitUsage;
   }
   try {
+    if (choose.command->parsed()) return choose.run();
     return workspace.command->parsed() ? workspace.run() : run();
   } catch (const cdpr::io::FileError& e) {
     fmt::print(stderr, "{}\n", e.what());  // Diagnostic::str() escaped each line

@@ -497,6 +497,19 @@ int run_workspace(const Options& o) {
 
 }  // namespace
 
+Json write_workspace_folder(const std::string& dir, const std::string& source,
+                            const CableRobot& robot, const WrenchWorkspaceResult& result,
+                            const WrenchWorkspaceEvaluator& evaluator,
+                            const WrenchWorkspaceOptions& options, const Json& actuator_source) {
+  write_points((std::filesystem::path(dir) / "points.csv").string(), robot, result, &evaluator,
+               options.wrench_half_widths);
+  Json summary = summary_json(source, robot, result, evaluator, options.wrench_half_widths,
+                              options.max_condition, "points.csv", actuator_source);
+  io::write_file_atomic((std::filesystem::path(dir) / "summary.json").string(),
+                        summary.dump(2) + "\n");
+  return summary;
+}
+
 WorkspaceCommand register_workspace_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* ws = app.add_subcommand(

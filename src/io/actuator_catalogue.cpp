@@ -535,6 +535,17 @@ Catalogue parse_actuator_catalogue(std::string_view text, const std::string& fil
       if (!ok) continue;
       catalogue.origin[id] = file_name;
       catalogue.compatible[id] = compatible;
+      // figures the entry reader validated as numbers (an error there has stopped the load)
+      const auto figure = [&](const char* key, std::map<std::string, double>& into) {
+        const YAML::Node n = list[k][key];
+        if (!n.IsDefined() || !n.IsScalar() || n.IsNull()) return;
+        try {
+          into[id] = n.as<double>();
+        } catch (const YAML::Exception&) {
+        }
+      };
+      figure("price_EUR_1to4", catalogue.price_eur);
+      if (motors) figure("assigned_power_W", catalogue.assigned_power_w);
       listed.emplace_back(path, list[k][motors ? "compatible_gearheads" : "compatible_motors"]);
     }
   }

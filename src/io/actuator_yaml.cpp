@@ -261,6 +261,8 @@ void merge_catalogue(Catalogue& into, const Catalogue& more) {
   into.gearboxes.insert(more.gearboxes.begin(), more.gearboxes.end());
   into.compatible.insert(more.compatible.begin(), more.compatible.end());
   into.origin.insert(more.origin.begin(), more.origin.end());
+  into.price_eur.insert(more.price_eur.begin(), more.price_eur.end());
+  into.assigned_power_w.insert(more.assigned_power_w.begin(), more.assigned_power_w.end());
 }
 
 const Catalogue& builtin_catalogue() {

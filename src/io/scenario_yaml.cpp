@@ -533,6 +533,8 @@ void read_settings(ReadContext& context, const MapReader& root, Scenario& scenar
 
 }  // namespace
 
+void choose_reference_pretension(Scenario& scenario) { choose_pretension(scenario); }
+
 Scenario parse_scenario(std::string_view text, const std::string& file_name,
                         const std::string& base_dir) {
   ReadContext context(file_name);

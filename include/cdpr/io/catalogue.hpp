@@ -22,6 +22,11 @@ struct Catalogue {
   std::map<std::string, std::vector<std::string>> compatible;
   /// id -> the file the entry was read from
   std::map<std::string, std::string> origin;
+  /// id -> the unit price its entry gives (`price_EUR_1to4`: 1-4 pieces, excl. VAT) [EUR]; an id
+  /// without one has no price in the catalogue
+  std::map<std::string, double> price_eur;
+  /// motor id -> the manufacturer's power class (`assigned_power_W`, "150 Watt") [W]
+  std::map<std::string, double> assigned_power_w;
 };
 
 /// Parses catalogue text in the format of data/motors.yaml (strict, as model files). Throws

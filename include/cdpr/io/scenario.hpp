@@ -62,6 +62,11 @@ struct Scenario {
 [[nodiscard]] Scenario parse_scenario(std::string_view text, const std::string& file_name,
                                       const std::string& base_dir);
 
+/// For a model without a `pretension` and one internal loop: sets the model's loop tension to
+/// the middle of the constant values that keep the scenario's reference taut (what
+/// parse_scenario() does; scenario.model must be set). Otherwise keeps the model's own.
+void choose_reference_pretension(Scenario& scenario);
+
 /// A built-in scenario name or a path to a scenario file.
 [[nodiscard]] Scenario load_scenario(const std::string& name_or_path);
 

@@ -1,0 +1,23 @@
+/// @file
+/// `cdprsim choose TASK [--out DIR] [--force] [--json] [--threads N]`: CPR-ACM, the actuator
+/// choice for a task (docs/choose.md). DIR gets choices.csv, chosen/workspace, chosen/run and
+/// summary.json (written last, atomically). Exit codes: 0 some candidate feasible, 2 bad task or
+/// model (FileError, thrown to main), 3 no candidate feasible (the folder is still written), 64
+/// bad command line or a foreign --out folder, 130 interrupted.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace cdpr::cli {
+
+struct ChooseCommand {
+  CLI::App* command{nullptr};  ///< the `choose` subcommand (test ->parsed())
+  std::function<int()> run;    ///< runs it; owns the option storage
+};
+
+/// Adds the `choose` subcommand to app.
+[[nodiscard]] ChooseCommand register_choose_command(CLI::App& app);
+
+}  // namespace cdpr::cli

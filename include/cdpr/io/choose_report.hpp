@@ -1,0 +1,19 @@
+/// @file
+/// The HTML report of a `cdprsim choose` folder (docs/choose.md sec. 7): the ranking, the Pareto
+/// front (feasible fraction against drive mass, price in the table), and for the chosen
+/// combination its workspace (z-slices of the actuator criterion with the binding limits) and a
+/// link to the report of its closed-loop duty run. Self-contained: inline SVG, no script.
+#pragma once
+
+#include <string>
+
+namespace cdpr::io {
+
+/// True when dir/summary.json says `"kind": "choose"`.
+[[nodiscard]] bool is_choose_folder(const std::string& dir);
+
+/// The report of a complete choose folder. Throws FileError for a missing or malformed
+/// summary.json or chosen/workspace/points.csv.
+[[nodiscard]] std::string choose_report_html(const std::string& dir);
+
+}  // namespace cdpr::io

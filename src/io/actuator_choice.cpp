@@ -1,0 +1,428 @@
+// CPR-ACM: candidate enumeration, the evaluation of one candidate, ranking and the Pareto front
+// (docs/choose.md).
+#include "cdpr/io/actuator_choice.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "cdpr/error.hpp"
+#include "cdpr/io/model_io.hpp"
+
+namespace cdpr::io {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr double kInsideTolerance = 1e-12;  // [m] a grid point on the required box's face counts
+
+// The events that reject a duty run: a drive limit, the envelope, a slack or overloaded rope, or
+// a carrier that left the frame (docs/choose.md sec. 4).
+constexpr Event kRejectingEvents[] = {
+    Event::kBlowUp,       Event::kLeftWorkspace,     Event::kSlackRope,
+    Event::kTensionLimit, Event::kVoltageSaturation, Event::kCurrentSaturation,
+    Event::kCurrentLimit, Event::kTorqueLimit,       Event::kSpeedLimit,
+};
+
+bool inside(const std::pair<Vec3, Vec3>& box, const Vec3& p) {
+  return (p.array() >= box.first.array() - kInsideTolerance).all() &&
+         (p.array() <= box.second.array() + kInsideTolerance).all();
+}
+
+// The winding temperature rise of the two-node network winding -(R_th1)- housing -(R_th2)-
+// ambient with heat capacities C_w = tau_w / R_th1, C_h = tau_m / R_th2 (maxon's definition of
+// the two thermal time constants), driven by a constant loss P from ambient for `time` [K].
+// Explicit Euler at 1/1000 of the run or 1/100 of tau_w, whichever is smaller: far below either
+// time constant, so the step error is below 1 % of the rise.
+double winding_rise_after(double loss, double r1, double r2, double tau_w, double tau_m,
+                          double time) {
+  const double cw = tau_w / r1, ch = tau_m / r2;
+  const double dt = std::min(time / 1000.0, tau_w / 100.0);
+  double tw = 0.0, th = 0.0;
+  for (double t = 0.0; t < time; t += dt) {
+    const double h = std::min(dt, time - t);
+    const double flow = (tw - th) / r1;
+    tw += h * (loss - flow) / cw;
+    th += h * (flow - th / r2) / ch;
+  }
+  return tw;
+}
+
+// A number as the scenario text writes it (round trip).
+std::string num(double x) { return Json(x).dump(); }
+
+}  // namespace
+
+std::vector<DriveCandidate> enumerate_candidates(const ChooseTask& task,
+                                                 const Catalogue& catalogue) {
+  const auto listed = [&](const std::string& a, const std::string& b) {
+    const auto it = catalogue.compatible.find(a);
+    return it != catalogue.compatible.end() &&
+           std::find(it->second.begin(), it->second.end(), b) != it->second.end();
+  };
+  const auto price = [&](const std::string& id) -> std::optional<double> {
+    const auto it = catalogue.price_eur.find(id);
+    return it == catalogue.price_eur.end() ? std::nullopt : std::optional(it->second);
+  };
+  std::vector<DriveCandidate> out;
+  for (const std::string& motor_id : task.motors) {
+    const Motor& motor = catalogue.motors.at(motor_id);
+    std::vector<std::string> gears;
+    if (task.direct_drive) gears.emplace_back();
+    for (const std::string& g : task.gearboxes) {
+      if (listed(motor_id, g) || listed(g, motor_id)) gears.push_back(g);
+    }
+    for (const std::string& g : gears) {
+      for (const DrumOption& drum : task.drums) {
+        DriveCandidate c;
+        c.index = static_cast<int>(out.size());
+        c.motor_id = motor_id;
+        c.motor = motor;
+        c.gearbox_id = g;
+        if (!g.empty()) c.gearbox = catalogue.gearboxes.at(g);
+        c.drum = drum;
+        c.motor_price = price(motor_id);
+        if (!g.empty()) c.gearbox_price = price(g);
+        if (const auto it = catalogue.assigned_power_w.find(motor_id);
+            it != catalogue.assigned_power_w.end()) {
+          c.motor_power = it->second;
+        }
+        out.push_back(std::move(c));
+      }
+    }
+  }
+  return out;
+}
+
+RobotModel candidate_model(const ChooseTask& task, const DriveCandidate& c, double payload) {
+  ModelSpec spec = task.model;
+  spec.carrier_mass = payload;
+  for (Winch& w : spec.winches) {
+    w.radius = c.drum.radius;
+    w.drum.reset();  // a constant drum of the candidate's radius
+    w.drum_inertia = c.drum.inertia;
+    w.motor.reset();  // the drives come from the candidate (candidate_drives)
+    w.gearbox.reset();
+  }
+  return RobotModel(std::move(spec));
+}
+
+DriveTrains candidate_drives(const ChooseTask& task, const DriveCandidate& c) {
+  Motor motor = c.motor;
+  motor.voltage_max = task.supply_voltage;  // the amplifier's supply, whatever the rated voltage
+  const Gearbox gearbox = c.gearbox.value_or(Gearbox{});
+  DriveTrains drives;
+  for (DriveTrain& d : drives) d = make_drive_train(motor, gearbox, c.drum.inertia);
+  return drives;
+}
+
+WrenchWorkspaceOptions candidate_workspace_options(const ChooseTask& task, const RobotModel& model,
+                                                   const DriveTrains& drives) {
+  WrenchWorkspaceOptions o;
+  o.resolution = task.resolution;
+  o.threads = 1;
+  o.wrench_half_widths.head<3>() = task.disturbance_amplitude.cwiseAbs();
+  WrenchWorkspaceOptions::Actuators a;
+  a.model = &model;
+  a.drives = drives;
+  a.task.speed = task.v_max;
+  a.task.acceleration = task.a_max;
+  a.task.mapping = model.spec().mapping;
+  o.actuators = std::move(a);
+  return o;
+}
+
+namespace {
+
+// PD gains (eq. 22) that give each drive, with the carrier's mass m on its drum (inertia
+// m R^2, the carrier hanging on one rope: an upper bound of its share), the natural frequency
+// w_n and damping zeta of the task: with L = 0 and the mesh motoring (factor eta),
+//   I q'' = (eta k_t / R_a) (kp e + kv e' - k_e q') - eta b q',   I = eta I_m + I_d + m R^2,
+// so kp = w_n^2 R_a I / (eta k_t), kv = 2 zeta w_n R_a I / (eta k_t) - k_e - R_a b / k_t,
+// kv >= 0 (a back-EMF that damps more than zeta asks leaves kv at 0).
+std::pair<double, double> placed_gains(const ChooseTask& task, const DriveTrain& d, double mass,
+                                       double radius) {
+  const double eta = d.gear_model == GearEfficiencyModel::kIdeal ? 1.0 : d.efficiency;
+  const LumpedDrive l = d.lumped(eta);
+  const double inertia = l.inertia + mass * radius * radius;
+  const double wn = 2.0 * std::numbers::pi * task.control.bandwidth;
+  const double kp = wn * wn * d.resistance * inertia / l.torque_constant;
+  const double kv =
+      std::max(0.0, 2.0 * task.control.damping * wn * d.resistance * inertia / l.torque_constant -
+                        d.back_emf - d.resistance * l.damping / l.torque_constant);
+  return {kp, kv};
+}
+
+}  // namespace
+
+Scenario candidate_scenario(const ChooseTask& task, const DriveCandidate& c) {
+  Scenario sc;
+  sc.name = fmt::format("{}-{}", task.name, c.index);
+  sc.description =
+      fmt::format("cdprsim choose {}: candidate {} ({} + {}, drum radius {} m)", task.name, c.index,
+                  c.motor_id, c.gearbox_id.empty() ? "direct drive" : c.gearbox_id, c.drum.radius);
+  sc.file = "choose:" + task.file + "#" + std::to_string(c.index);
+  RobotModel model = candidate_model(task, c, task.payload_max);
+  sc.model_text = model_to_yaml(model);
+  sc.model.emplace(std::move(model));
+  sc.drives = candidate_drives(task, c);
+  for (int i = 0; i < kNumWinches; ++i) {
+    sc.actuator_sources.push_back(fmt::format(
+        "{}: catalogue motor '{}' ({}); {}",
+        sc.model->spec().winches[static_cast<std::size_t>(i)].name, c.motor_id, c.motor.source,
+        c.gearbox ? "catalogue gearbox '" + c.gearbox_id + "' (" + c.gearbox->source + ")"
+                  : std::string("direct drive")));
+  }
+  const TrapezoidLegs legs{task.v_max, task.v_max / task.a_max};
+  sc.trajectory = Trajectory::waypoints(task.duty_waypoints, legs, task.duty_dwell);
+  sc.disturbance = Disturbance::sinusoid(task.disturbance_amplitude, task.disturbance_frequency);
+  SimulationSettings& s = sc.settings;
+  s.mapping = sc.model->spec().mapping;
+  const auto [kp, kv] = placed_gains(task, sc.drives[0], sc.model->mass(), c.drum.radius);
+  s.controller.kp = Vec3::Constant(kp);
+  s.controller.kv = Vec3::Constant(kv);
+  s.controller.period = task.control.period;
+  s.integrator.kind = IntegratorKind::kRk4;
+  s.integrator.step = task.control.step;
+  s.duration = sc.trajectory.duration() + kAutoSettleTime;
+  s.output_period = task.control.period;
+  sc.duration_auto = true;
+  choose_reference_pretension(sc);
+
+  // the scenario file of this run, next to a model.yaml of model_text
+  Motor motor = c.motor;
+  motor.voltage_max = task.supply_voltage;
+  std::string text = fmt::format(
+      "# written by cdprsim choose: candidate {} of task '{}'. Units: SI.\n"
+      "schema_version: {}\nname: {}\ndescription: {}\nmodel: model.yaml\n"
+      "actuators:\n  motor: {}\n",
+      c.index, task.name, kScenarioSchemaVersion, Json(sc.name).dump(), Json(sc.description).dump(),
+      motor_to_json(motor).dump());
+  if (c.gearbox) text += fmt::format("  gearbox: {}\n", gearbox_to_json(*c.gearbox).dump());
+  text += "trajectory:\n  type: waypoints\n  points: [";
+  for (std::size_t k = 0; k < task.duty_waypoints.size(); ++k) {
+    const Vec3& p = task.duty_waypoints[k];
+    text += fmt::format("{}[{}, {}, {}]", k ? ", " : "", num(p.x()), num(p.y()), num(p.z()));
+  }
+  text += fmt::format("]\n  v_max: {}\n  accel_time: {}\n  dwell_time: {}\n", num(legs.v_max),
+                      num(legs.accel_time), num(task.duty_dwell));
+  const Vec3& a = task.disturbance_amplitude;
+  const Vec3& f = task.disturbance_frequency;
+  text += fmt::format(
+      "disturbance:\n  type: sinusoid\n  amplitude: [{}, {}, {}]\n  frequency: [{}, {}, {}]\n",
+      num(a.x()), num(a.y()), num(a.z()), num(f.x()), num(f.y()), num(f.z()));
+  text += fmt::format(
+      "controller:\n  kp: {}\n  kv: {}\n  feedforward: false\n  period: {}\n"
+      "integrator:\n  method: rk4\n  step: {}\nduration: auto\noutput:\n  period: {}\n",
+      num(kp), num(kv), num(s.controller.period), num(s.integrator.step), num(s.output_period));
+  sc.text = std::move(text);
+  return sc;
+}
+
+ChoiceResult evaluate_candidate(const ChooseTask& task, const DriveCandidate& c, int threads) {
+  ChoiceResult r;
+  r.index = c.index;
+  const DriveTrains drives = candidate_drives(task, c);
+  const DriveTrain& d = drives[0];
+  const double radius = c.drum.radius;
+  const double eta = d.efficiency;
+  r.gear_ratio = c.gearbox ? c.gearbox->ratio : 1.0;
+  r.rope_force_per_ampere = eta * d.torque_constant / radius;
+  if (d.limits.current_nominal) {
+    r.rope_force_continuous = r.rope_force_per_ampere * *d.limits.current_nominal;
+  }
+  r.rope_speed_no_load = task.supply_voltage / d.back_emf * radius;
+  r.reflected_mass = d.motor_inertia / (radius * radius);
+  r.motor_mass = c.motor.mass;
+  if (c.motor.mass && (!c.gearbox || c.gearbox->mass)) {
+    r.drive_mass = kNumWinches * (*c.motor.mass + (c.gearbox ? *c.gearbox->mass : 0.0));
+  }
+  if (c.motor_price && (!c.gearbox || c.gearbox_price)) {
+    r.drive_price = kNumWinches * (*c.motor_price + (c.gearbox ? *c.gearbox_price : 0.0));
+  }
+  // constraints first: they need no computation
+  if (task.max_motor_mass) {
+    if (!c.motor.mass) {
+      r.failed.emplace_back("max_motor_mass: mass not in catalogue");
+    } else if (*c.motor.mass > *task.max_motor_mass) {
+      r.failed.emplace_back("max_motor_mass");
+    }
+  }
+  if (task.budget) {
+    if (!r.drive_price) {
+      r.failed.emplace_back("budget: price not in catalogue");
+    } else if (*r.drive_price > *task.budget) {
+      r.failed.emplace_back("budget");
+    }
+  }
+
+  // the workspace: a point counts when both ends of the payload range pass
+  const std::pair<Vec3, Vec3> box = task.required_box.value_or(std::pair<Vec3, Vec3>{
+      Vec3(0.0, 0.0, -task.model.box.v), Vec3(task.model.box.d, task.model.box.s, 0.0)});
+  std::vector<double> payloads = {task.payload_min};
+  if (task.payload_max != task.payload_min) payloads.push_back(task.payload_max);
+  std::vector<char> statics, actuator;
+  std::vector<std::string> reason;  // the first payload's reason a point fails
+  WrenchWorkspaceResult ws;
+  for (const double payload : payloads) {
+    const RobotModel model = candidate_model(task, c, payload);
+    const CableRobot robot(model.spec());
+    WrenchWorkspaceOptions o = candidate_workspace_options(task, model, drives);
+    o.threads = threads;
+    const WrenchWorkspaceEvaluator evaluator(robot, o);
+    ws = evaluate_wrench_workspace(robot, o);
+    if (statics.empty()) {
+      statics.assign(ws.points.size(), 1);
+      actuator.assign(ws.points.size(), 1);
+      reason.assign(ws.points.size(), "");
+    }
+    for (std::size_t i = 0; i < ws.points.size(); ++i) {
+      const WrenchWorkspacePoint& p = ws.points[i];
+      if (reason[i].empty() && !p.actuator_feasible) {
+        std::string why = p.wrench_feasible
+                              ? actuator_binding_text(robot, p, evaluator, o.wrench_half_widths)
+                              : "static:" + binding_text(robot, p, o.wrench_half_widths);
+        reason[i] = why.substr(0, why.find('@'));
+      }
+      statics[i] = static_cast<char>(statics[i] && p.wrench_feasible);
+      actuator[i] = static_cast<char>(actuator[i] && p.actuator_feasible);
+    }
+  }
+  const std::size_t M = static_cast<std::size_t>(ws.resolution);
+  std::size_t in_box = 0, n_static = 0, n_actuator = 0;
+  std::map<std::string, std::size_t> reasons;
+  for (std::size_t i = 0; i < ws.points.size(); ++i) {
+    const Vec3 p = ws.position(static_cast<int>(i % M), static_cast<int>((i / M) % M),
+                               static_cast<int>(i / (M * M)));
+    if (!inside(box, p)) continue;
+    ++in_box;
+    n_static += statics[i] ? 1U : 0U;
+    n_actuator += actuator[i] ? 1U : 0U;
+    if (!actuator[i]) ++reasons[reason[i]];
+  }
+  if (in_box > 0) {
+    r.static_fraction = static_cast<double>(n_static) / static_cast<double>(in_box);
+    r.feasible_fraction = static_cast<double>(n_actuator) / static_cast<double>(in_box);
+  }
+  std::size_t most = 0;
+  for (const auto& [why, n] : reasons) {
+    if (n > most) most = n, r.workspace_binding = why;
+  }
+  if (in_box == 0) {
+    r.failed.emplace_back("workspace: no grid point inside the required box");
+  } else if (r.feasible_fraction < task.min_fraction - 1e-12) {
+    r.failed.push_back("workspace:" + r.workspace_binding);
+  }
+
+  // the duty run: the heavier payload, the task's disturbance, placed gains
+  Scenario sc = candidate_scenario(task, c);
+  r.kp = sc.settings.controller.kp;
+  r.kv = sc.settings.controller.kv;
+  const double check_period = task.control.period;
+  if (const auto issue = check_trajectory(*sc.model, sc.drives, sc.settings.mapping, sc.trajectory,
+                                          sc.disturbance, check_period, sc.settings.duration)) {
+    r.duty_status = "refused: " + issue->reason;
+    r.failed.emplace_back("duty:infeasible_reference");
+  } else {
+    const SimulationResult run =
+        simulate(*sc.model, sc.drives, sc.trajectory, sc.disturbance, sc.settings);
+    r.duty_status = to_string(run.status);
+    for (int k = 0; k < kNumEventKinds; ++k) {
+      if (run.events[static_cast<std::size_t>(k)].steps > 0) r.duty_events |= 1U << k;
+    }
+    if (run.status != SimulationStatus::kCompleted) {
+      r.failed.push_back("duty:" + r.duty_status);
+    }
+    for (const Event e : kRejectingEvents) {
+      if ((r.duty_events & static_cast<unsigned>(e)) != 0) {
+        r.failed.push_back(std::string("duty:") +
+                           event_name(std::countr_zero(static_cast<unsigned>(e))));
+      }
+    }
+    r.carrier_error_max = run.statistics.carrier_error_max;
+    r.carrier_error_rms = run.statistics.carrier_error_rms;
+    r.voltage_peak = run.statistics.voltage_max;
+    r.current_peak = run.statistics.current_max;
+    for (int i = 0; i < kNumWinches; ++i) {
+      const LimitTrace& t = run.limits[static_cast<std::size_t>(LimitKind::kMotorCurrent)]
+                                      [static_cast<std::size_t>(i)];
+      r.current_rms = std::max(r.current_rms, t.rms);
+    }
+    r.motor_torque_peak = c.motor.torque_constant * r.current_peak;
+    r.motor_torque_rms = c.motor.torque_constant * r.current_rms;
+    // the winding: the duty's RMS loss R i_rms^2 (the resistance at its rated temperature)
+    const Motor& m = c.motor;
+    r.winding_temperature_max = m.winding_temperature_max;
+    if (m.thermal_resistance_winding && m.thermal_resistance_housing) {
+      const double loss = m.armature_resistance * r.current_rms * r.current_rms;
+      r.winding_rise_continuous =
+          loss * (*m.thermal_resistance_winding + *m.thermal_resistance_housing);
+      if (m.thermal_time_constant_winding && m.thermal_time_constant_motor) {
+        r.winding_rise_run = winding_rise_after(
+            loss, *m.thermal_resistance_winding, *m.thermal_resistance_housing,
+            *m.thermal_time_constant_winding, *m.thermal_time_constant_motor, run.simulated_time);
+      }
+      if (m.winding_temperature_max &&
+          task.ambient_temperature + *r.winding_rise_continuous > *m.winding_temperature_max) {
+        r.failed.emplace_back("thermal:winding_temperature");
+      }
+    }
+  }
+  r.feasible = r.failed.empty();
+  r.rejected_by = r.feasible ? "" : r.failed.front();
+  return r;
+}
+
+std::vector<int> rank_choices(const std::vector<ChoiceResult>& results) {
+  std::vector<int> order(results.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  const auto key = [](const std::optional<double>& v) {
+    return v.value_or(std::numeric_limits<double>::infinity());
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const ChoiceResult& x = results[static_cast<std::size_t>(a)];
+    const ChoiceResult& y = results[static_cast<std::size_t>(b)];
+    if (x.feasible != y.feasible) return x.feasible;
+    if (x.feasible_fraction != y.feasible_fraction)
+      return x.feasible_fraction > y.feasible_fraction;
+    if (key(x.drive_mass) != key(y.drive_mass)) return key(x.drive_mass) < key(y.drive_mass);
+    if (key(x.drive_price) != key(y.drive_price)) return key(x.drive_price) < key(y.drive_price);
+    if (x.carrier_error_max != y.carrier_error_max) {
+      return x.carrier_error_max < y.carrier_error_max;
+    }
+    return x.index < y.index;
+  });
+  return order;
+}
+
+std::vector<int> pareto_front(const std::vector<ChoiceResult>& results) {
+  const auto key = [](const std::optional<double>& v) {
+    return v.value_or(std::numeric_limits<double>::infinity());
+  };
+  std::vector<int> front;
+  for (std::size_t a = 0; a < results.size(); ++a) {
+    const ChoiceResult& x = results[a];
+    if (!x.feasible) continue;
+    bool dominated = false;
+    for (std::size_t b = 0; b < results.size() && !dominated; ++b) {
+      const ChoiceResult& y = results[b];
+      if (b == a || !y.feasible) continue;
+      const bool no_worse = y.feasible_fraction >= x.feasible_fraction &&
+                            key(y.drive_mass) <= key(x.drive_mass) &&
+                            key(y.drive_price) <= key(x.drive_price);
+      const bool better = y.feasible_fraction > x.feasible_fraction ||
+                          key(y.drive_mass) < key(x.drive_mass) ||
+                          key(y.drive_price) < key(x.drive_price);
+      dominated = no_worse && better;
+    }
+    if (!dominated) front.push_back(static_cast<int>(a));
+  }
+  return front;
+}
+
+}  // namespace cdpr::io
