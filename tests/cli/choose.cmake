@@ -1,0 +1,28 @@
+# `cdprsim choose` (docs/choose.md): files, summary keys, the script contract, determinism across
+# thread counts, and refused input. Included from tests/cli/CMakeLists.txt (cli_case, check_run,
+# DATA, OUT).
+check_run(choose_study --out ${OUT}/choose_study
+  --header choices.csv "index,rank,motor,gearbox,gear_ratio[-],drum_radius[m],drum_inertia[kg m^2],feasible,rejected_by,feasible_fraction[-],static_fraction[-],carrier_error_max[m],motor_torque_peak[N m],motor_torque_rms[N m],current_peak[A],voltage_peak[V],winding_rise_continuous[K],mass[kg],price[EUR],pareto"
+  --lines choices.csv 22
+  --json-keys summary.json "cdprsim_version,kind,task,ranking,pareto_front,power_comparison,by_motor,chosen,files,status"
+  --json-eq summary.json kind choose
+  --json-eq summary.json task nominal-power-study
+  --json-eq summary.json candidates 21
+  --json-eq summary.json ranking.0.motor maxon-RE40-150W-48V-148877
+  --json-eq summary.json power_comparison.lower_power_wins true
+  --json-eq summary.json files.run chosen/run
+  --match "^ +1 maxon-"
+  -- $<TARGET_FILE:cdprsim> choose nominal-power-study --out ${OUT}/choose_study)
+# the contract for scripts: ranking entries with motor, gearbox, drum_radius, feasible_fraction,
+# rejected_by when infeasible; every rejected candidate says which check rejected it
+add_test(NAME cli.choose_contract
+  COMMAND bash -c "\"$0\" choose nominal-power-study --json --threads 2 | python3 -c \"import json,sys; s=json.load(sys.stdin); r=s['ranking']; assert len(r)==21; [e[k] for e in r for k in ('motor','gearbox','drum_radius','feasible_fraction')]; assert all(e['rejected_by'] for e in r if not e['feasible']); assert all('rejected_by' not in e for e in r if e['feasible']); assert r[0]['feasible']\""
+          $<TARGET_FILE:cdprsim>)
+# the same choices.csv and ranking on 1 and 2 threads
+add_test(NAME cli.choose_threads_identical
+  COMMAND bash -c "rm -rf \"$1\" \"$2\" && \"$0\" choose nominal-power-study --threads 1 --out \"$1\" >/dev/null && \"$0\" choose nominal-power-study --threads 2 --out \"$2\" >/dev/null && cmp \"$1/choices.csv\" \"$2/choices.csv\" && cmp \"$1/chosen/workspace/points.csv\" \"$2/chosen/workspace/points.csv\" && python3 -c \"import json,sys; a,b=(json.load(open(d+'/summary.json')) for d in sys.argv[1:]); [x.pop('threads') for x in (a,b)]; assert a == b\" \"$1\" \"$2\""
+          $<TARGET_FILE:cdprsim> ${OUT}/choose_threads_1 ${OUT}/choose_threads_2)
+cli_case(choose_unknown_builtin 2 "no built-in task 'nominal-power'" choose nominal-power)
+cli_case(choose_bad_task 2 "bad_task.yaml:4:1: v_maxx: unknown key" choose ${DATA}/bad_task.yaml)
+cli_case(choose_threads_bad 64 "--threads must be 0\\.\\.1024" choose nominal-power-study --threads -1)
+cli_case(choose_missing_task 64 "TASK" choose)
