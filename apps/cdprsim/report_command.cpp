@@ -7,6 +7,8 @@
 
 #include <fmt/core.h>
 
+#include "cdpr/io/choose_report.hpp"
+#include "cdpr/io/report.hpp"
 #include "cdpr/io/report_png.hpp"
 #include "exit_codes.hpp"
 #include "progress.hpp"
@@ -14,6 +16,20 @@
 namespace cdpr::cli {
 
 std::string write_report(const ReportOptions& options) {
+  if (io::is_choose_folder(options.dir)) {
+    // a choose folder: its front and the chosen combination, and the report of its duty run
+    const std::string out = options.out.empty()
+                                ? (std::filesystem::path(options.dir) / "report.html").string()
+                                : options.out;
+    const std::string html = io::choose_report_html(options.dir);
+    const std::filesystem::path run = std::filesystem::path(options.dir) / "chosen" / "run";
+    if (std::filesystem::exists(run / "summary.json")) {
+      io::write_text_file((run / "report.html").string(),
+                          io::report_html(io::report_data(run.string(), {options.max_samples})));
+    }
+    io::write_text_file(out, html);
+    return out;
+  }
   // a comparison takes about a second to read, its 51 PNG panels several
   Progress progress(options.progress ? (options.png.empty() ? 1 : 2) : 0);
   if (options.progress) progress.step(1, "reading " + options.dir);
@@ -37,9 +53,9 @@ ReportCommand register_report_command(CLI::App& app) {
   auto options = std::make_shared<ReportOptions>();
   CLI::App* report = app.add_subcommand(
       "report",
-      "Write a self-contained HTML report of a simulate (3-DOF or general robot), compare or cwu "
-      "result folder");
-  report->add_option("DIR", options->dir, "Result folder (simulate, compare or cwu --out)")
+      "Write a self-contained HTML report of a simulate (3-DOF or general robot), compare, cwu or "
+      "choose result folder");
+  report->add_option("DIR", options->dir, "Result folder (simulate, compare, cwu or choose --out)")
       ->required();
   report->add_option("-o,--out", options->out, "HTML file to write (default DIR/report.html)");
   report

@@ -1,14 +1,205 @@
-// The HTML report of a choose folder (docs/choose.md sec. 7).
+// The HTML report of a choose folder (docs/choose.md sec. 7): inline SVG and tables, no script.
 #include "cdpr/io/choose_report.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "cdpr/io/model_io.hpp"
+#include "cdpr/version.hpp"
 
 namespace cdpr::io {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string html(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+[[noreturn]] void refuse(const std::string& file, const std::string& message) {
+  throw FileError({{file, 1, 1, "(root)", message}});
+}
+
+Json read_json(const std::string& path) {
+  Json j = Json::parse(read_text_file(path), nullptr, false);
+  if (!j.is_object()) refuse(path, "not a JSON object");
+  return j;
+}
+
+// The cells of one CSV line (RFC 4180 quotes, as the writers emit them).
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cells.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cells.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  return cells;
+}
+
+std::string number_or(const Json& v, const char* format, const char* otherwise) {
+  return v.is_number() ? fmt::format(fmt::runtime(format), v.get<double>()) : otherwise;
+}
+
+// Feasible fraction against drive mass: every candidate with a known mass, the front ringed.
+std::string front_svg(const Json& ranking, const Json& front) {
+  constexpr double kW = 640, kH = 360, kL = 60, kB = 40, kT = 15, kR = 15;
+  double max_mass = 0;
+  for (const Json& e : ranking) {
+    if (e["mass_kg"].is_number()) max_mass = std::max(max_mass, e["mass_kg"].get<double>());
+  }
+  if (max_mass <= 0) return "<p>No candidate has a mass in the catalogue.</p>";
+  const double xmax = std::ceil(max_mass * 1.1);
+  const auto X = [&](double m) { return kL + (kW - kL - kR) * m / xmax; };
+  const auto Y = [&](double f) { return kT + (kH - kT - kB) * (1.0 - f); };
+  std::string s = fmt::format(
+      "<svg viewBox=\"0 0 {} {}\" width=\"{}\" height=\"{}\" role=\"img\" "
+      "aria-label=\"feasible fraction against drive mass\">",
+      kW, kH, kW, kH);
+  s += fmt::format(
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" "
+      "stroke=\"#888\"/>",
+      kL, kT, kW - kL - kR, kH - kT - kB);
+  for (int k = 0; k <= 4; ++k) {
+    const double f = k / 4.0;
+    s += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\" text-anchor=\"end\">{:.2f}</text>",
+                     kL - 4, Y(f) + 4, f);
+    const double m = xmax * k / 4.0;
+    s +=
+        fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\" text-anchor=\"middle\">{:.1f}</text>",
+                    X(m), kH - kB + 14, m);
+  }
+  s += fmt::format(
+      "<text x=\"{}\" y=\"{}\" font-size=\"12\" text-anchor=\"middle\">drive mass, "
+      "3 motors + gearheads [kg]</text>",
+      (kL + kW - kR) / 2, kH - 6);
+  s += fmt::format(
+      "<text x=\"14\" y=\"{}\" font-size=\"12\" transform=\"rotate(-90 14 {})\" "
+      "text-anchor=\"middle\">feasible fraction of the required box</text>",
+      (kT + kH - kB) / 2, (kT + kH - kB) / 2);
+  std::set<int> on_front;
+  for (const Json& f : front) on_front.insert(f["index"].get<int>());
+  for (const Json& e : ranking) {
+    if (!e["mass_kg"].is_number()) continue;
+    const double x = X(e["mass_kg"].get<double>()), y = Y(e["feasible_fraction"].get<double>());
+    const bool ok = e["feasible"].get<bool>();
+    const int index = e["index"].get<int>();
+    s += fmt::format(
+        "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"{}\" stroke=\"{}\" "
+        "stroke-width=\"{}\"><title>#{} {} + {} R={} m: {}</title></circle>",
+        x, y, ok ? "#2a9d3a" : "#bbb", on_front.count(index) ? "#d62728" : "#555",
+        on_front.count(index) ? 3 : 1, index, html(e["motor"].get<std::string>()),
+        html(e["gearbox"].is_string() ? e["gearbox"].get<std::string>() : "direct"),
+        e["drum_radius"].get<double>(),
+        html(ok ? "feasible" : "rejected by " + e["rejected_by"].get<std::string>()));
+  }
+  return s + "</svg>";
+}
+
+// The chosen workspace: one small map per z layer, cells coloured by class, the binding limit in
+// each cell's title.
+std::string slices_svg(const std::string& points_csv, const Json& summary) {
+  std::ifstream in(points_csv);
+  if (!in) refuse(points_csv, "cannot open the file");
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) refuse(points_csv, "no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t cz = column("z[m]"), cs = column("wrench_feasible"), ca = column("actuator"),
+                    cb = column("actuator_binding"), cw = column("binding");
+  const int M = summary["resolution"].get<int>();
+  if (M < 2) refuse(points_csv, "resolution below 2");
+  const auto Ms = static_cast<std::size_t>(M);
+  struct Cell {
+    int cls{0};  // 0 infeasible, 1 static only, 2 actuator
+    std::string why;
+  };
+  std::vector<Cell> cells;
+  std::vector<double> zs;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> c = split(line);
+    if (c.size() != header.size())
+      refuse(points_csv, "a row with " + std::to_string(c.size()) + " cells, the header has " +
+                             std::to_string(header.size()));
+    Cell cell;
+    cell.cls = c[ca] == "1" ? 2 : c[cs] == "1" ? 1 : 0;
+    cell.why = cell.cls == 2 ? "feasible" : cell.cls == 1 ? c[cb] : c[cw];
+    cells.push_back(std::move(cell));
+    if (cells.size() % (Ms * Ms) == 1) zs.push_back(std::strtod(c[cz].c_str(), nullptr));
+  }
+  if (cells.size() != Ms * Ms * Ms) {
+    refuse(points_csv, fmt::format("{} rows, expected {}^3", cells.size(), M));
+  }
+  constexpr int kCell = 14;
+  std::string s = "<div class=\"slices\">";
+  for (int iz = M - 1; iz >= 0; --iz) {
+    s += fmt::format("<figure><svg viewBox=\"0 0 {0} {0}\" width=\"{0}\" height=\"{0}\">",
+                     M * kCell);
+    for (int iy = 0; iy < M; ++iy) {
+      for (int ix = 0; ix < M; ++ix) {
+        const Cell& c = cells[static_cast<std::size_t>((iz * M + iy) * M + ix)];
+        static constexpr const char* kFill[] = {"#ddd", "#f4a261", "#2a9d3a"};
+        s += fmt::format(
+            "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" stroke=\"#fff\">"
+            "<title>{}</title></rect>",
+            ix * kCell, (M - 1 - iy) * kCell, kCell, kCell, kFill[c.cls], html(c.why));
+      }
+    }
+    s += fmt::format("</svg><figcaption>z = {:.3f} m</figcaption></figure>",
+                     zs[static_cast<std::size_t>(iz)]);
+  }
+  return s + "</div>";
+}
+
+}  // namespace
 
 bool is_choose_folder(const std::string& dir) {
   const std::filesystem::path p = std::filesystem::path(dir) / "summary.json";
@@ -18,6 +209,94 @@ bool is_choose_folder(const std::string& dir) {
   return summary.is_object() && summary.value("kind", "") == "choose";
 }
 
-std::string choose_report_html(const std::string& dir) { return dir; }
+std::string choose_report_html(const std::string& dir) {
+  const std::filesystem::path root(dir);
+  const std::string summary_path = (root / "summary.json").string();
+  const Json s = read_json(summary_path);
+  for (const char* key : {"task", "model", "ranking", "pareto_front", "chosen", "status"}) {
+    if (!s.contains(key)) refuse(summary_path, std::string("no key '") + key + "'");
+  }
+  if (s["status"] != "complete") refuse(summary_path, "status is not complete");
+  std::string h =
+      "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>cdprsim choose: " +
+      html(s["task"].get<std::string>()) +
+      "</title><style>body{font-family:sans-serif;margin:1.5em;max-width:1200px}"
+      "table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px}"
+      ".ok{color:#2a7a30}.no{color:#999}.slices{display:flex;flex-wrap:wrap;gap:8px}"
+      "figure{margin:0}figcaption{font-size:12px;text-align:center}</style></head><body>";
+  h += fmt::format("<h1>cdprsim choose: {}</h1><p>{}</p>", html(s["task"].get<std::string>()),
+                   html(s.value("description", "")));
+  h += fmt::format(
+      "<p>Model <b>{}</b>, {} candidates, {} feasible; supply {} V, v_max {} m/s, a_max {} "
+      "m/s&sup2;. cdprsim {}.</p>",
+      html(s["model"].get<std::string>()), s.value("candidates", 0), s.value("feasible", 0),
+      s.value("supply_voltage_V", 0.0), s.value("v_max_m_per_s", 0.0),
+      s.value("a_max_m_per_s2", 0.0), html(s.value("cdprsim_version", std::string(kVersion))));
+  h += "<h2>Pareto front</h2><p>Green: feasible; grey: rejected; red ring: on the front "
+       "(feasible fraction up, mass and price down). Hover a point for its verdict.</p>";
+  h += front_svg(s["ranking"], s["pareto_front"]);
+  if (s.contains("power_comparison") && s["power_comparison"].is_object()) {
+    const Json& p = s["power_comparison"];
+    h += "<h2>Nominal power</h2><table><tr><th></th><th>lower power</th><th>higher "
+         "power</th></tr>";
+    for (const char* key :
+         {"motor", "motor_power_W", "gearbox", "drum_radius", "feasible_fraction", "rejected_by",
+          "carrier_error_max_m", "torque_constant_Nm_per_A", "speed_constant_rad_per_s_per_V",
+          "rope_force_per_ampere_N_per_A", "rope_force_continuous_N", "rope_speed_no_load_m_per_s",
+          "reflected_rotor_mass_kg"}) {
+      const auto cell = [&](const Json& v) {
+        return v.is_number()   ? fmt::format("{:.4g}", v.get<double>())
+               : v.is_string() ? html(v.get<std::string>())
+                               : std::string("-");
+      };
+      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td></tr>", key,
+                       cell(p["lower_power"][key]), cell(p["higher_power"][key]));
+    }
+    h += "</table>";
+  }
+  h += "<h2>Ranking</h2><table><tr><th>rank</th><th>#</th><th>motor</th><th>gearbox</th><th>R "
+       "[m]</th><th>fraction</th><th>carrier error [mm]</th><th>mass [kg]</th><th>price "
+       "[EUR]</th><th>verdict</th></tr>";
+  for (const Json& e : s["ranking"]) {
+    const bool ok = e["feasible"].get<bool>();
+    h += fmt::format(
+        "<tr class=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.3f}</td>"
+        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+        ok ? "ok" : "no", e["rank"].get<int>(), e["index"].get<int>(),
+        html(e["motor"].get<std::string>()),
+        html(e["gearbox"].is_string() ? e["gearbox"].get<std::string>() : "direct"),
+        e["drum_radius"].get<double>(), e["feasible_fraction"].get<double>(),
+        e["duty"]["status"].get<std::string>().rfind("refused", 0) == 0
+            ? std::string("-")
+            : fmt::format("{:.1f}", 1e3 * e["duty"]["carrier_error_max_m"].get<double>()),
+        number_or(e["mass_kg"], "{:.2f}", "not in catalogue"),
+        number_or(e["price_EUR"], "{:.0f}", "not in catalogue"),
+        html(ok ? "feasible" : "rejected by " + e["rejected_by"].get<std::string>()));
+  }
+  h += "</table>";
+  if (s["chosen"].is_number()) {
+    const int k = s["chosen"].get<int>();
+    h += fmt::format("<h2>Chosen: candidate {}</h2>", k);
+    const std::string ws = (root / "chosen" / "workspace" / "summary.json").string();
+    const Json w = read_json(ws);
+    h += fmt::format(
+        "<p>Workspace at the heavier payload (frame grid {}^3): static {:.3f}, actuator {:.3f} "
+        "of the frame box. Green: feasible for the actuator criterion; orange: held statically "
+        "but outside a drive's limits (hover: the binding limit); grey: not wrench-feasible. "
+        "Layers from the top; x to the right, y up.</p>",
+        w["resolution"].get<int>(), w["fraction"]["static"].get<double>(),
+        w["fraction"]["actuator"].get<double>());
+    h += slices_svg((root / "chosen" / "workspace" / "points.csv").string(), w);
+    const Json run = read_json((root / "chosen" / "run" / "summary.json").string());
+    h += fmt::format(
+        "<p>Closed-loop duty run: carrier error max {:.1f} mm, voltage max {:.2f} V. <a "
+        "href=\"chosen/run/report.html\">Its report</a> (the seed's panels, events "
+        "shaded).</p>",
+        1e3 * run.value("carrier_error_max", 0.0), run.value("voltage_max", 0.0));
+  } else {
+    h += "<h2>Chosen</h2><p>No candidate is feasible: nothing was run.</p>";
+  }
+  return h + "</body></html>\n";
+}
 
 }  // namespace cdpr::io

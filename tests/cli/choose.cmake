@@ -26,3 +26,7 @@ cli_case(choose_unknown_builtin 2 "no built-in task 'nominal-power'" choose nomi
 cli_case(choose_bad_task 2 "bad_task.yaml:4:1: v_maxx: unknown key" choose ${DATA}/bad_task.yaml)
 cli_case(choose_threads_bad 64 "--threads must be 0\\.\\.1024" choose nominal-power-study --threads -1)
 cli_case(choose_missing_task 64 "TASK" choose)
+# report on a choose folder: the front, the chosen workspace's slices and the duty run's report
+add_test(NAME cli.choose_report
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" choose nominal-power-study --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report.html$' && grep -q 'Pareto front' \"$1/report.html\" && grep -q 'z = ' \"$1/report.html\" && grep -q 'chosen/run/report.html' \"$1/report.html\" && test -s \"$1/chosen/run/report.html\""
+          $<TARGET_FILE:cdprsim> ${OUT}/choose_report)
