@@ -36,14 +36,6 @@ constexpr const char* kNotInCatalogue = "not in catalogue";
 // Files of a choose folder (the summary first, so that it stops being a result at once).
 constexpr std::string_view kStale[] = {"summary.json", "choices.csv"};
 
-struct Options {
-  std::string task;
-  std::string out;
-  bool force{false};
-  bool json{false};
-  int threads{0};
-};
-
 Json known(const std::optional<double>& v) { return v ? Json(*v) : Json(kNotInCatalogue); }
 std::string cell(const std::optional<double>& v) {
   return v ? fmt::format("{:.6g}", *v) : std::string(kNotInCatalogue);
@@ -192,7 +184,9 @@ Json power_comparison(const std::vector<io::DriveCandidate>& candidates,
                "duty run's carrier error"}};
 }
 
-int run_choose(const Options& o) {
+}  // namespace
+
+int run_choose(const ChooseOptions& o) {
   if (o.threads < 0 || o.threads > kMaxThreads) {
     fmt::print(stderr, "cdprsim choose: --threads must be 0..{} (0: all cores), got {}\n",
                kMaxThreads, o.threads);
@@ -328,7 +322,8 @@ int run_choose(const Options& o) {
     summary["status"] = "complete";
   }
 
-  if (o.json) {
+  if (o.quiet) {
+  } else if (o.json) {
     fmt::print("{}\n", summary.dump(2));
   } else {
     fmt::print("task {}: {} candidates on {} ({} feasible)\n", io::escape_text(task.name),
@@ -359,10 +354,8 @@ int run_choose(const Options& o) {
   return any_feasible ? kExitOk : kExitInfeasible;
 }
 
-}  // namespace
-
 ChooseCommand register_choose_command(CLI::App& app) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<ChooseOptions>();
   CLI::App* cmd = app.add_subcommand(
       "choose",
       "CPR-ACM: rank motor x gearbox x drum choices from the catalogue for a task (TASK.yaml or "

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -16,6 +17,18 @@ struct ChooseCommand {
   CLI::App* command{nullptr};  ///< the `choose` subcommand (test ->parsed())
   std::function<int()> run;    ///< runs it; owns the option storage
 };
+
+struct ChooseOptions {
+  std::string task;  ///< task file or built-in name
+  std::string out;   ///< empty: no folder
+  bool force{false};
+  bool json{false};
+  bool quiet{false};  ///< print nothing (the demo)
+  int threads{0};     ///< 0: all cores
+};
+
+/// Runs the choice; returns the exit code (exceptions as the other commands: FileError, ...).
+int run_choose(const ChooseOptions& options);
 
 /// Adds the `choose` subcommand to app.
 [[nodiscard]] ChooseCommand register_choose_command(CLI::App& app);

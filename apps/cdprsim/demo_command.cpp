@@ -18,6 +18,7 @@
 #include "cdpr/model/cable_robot.hpp"
 #include "cdpr/statics/tension_distribution.hpp"
 #include "cdpr/statics/wrench_workspace.hpp"
+#include "choose_command.hpp"
 #include "cwu_command.hpp"
 #include "exit_codes.hpp"
 #include "progress.hpp"
@@ -89,6 +90,7 @@ int run_demo(const std::string& out) {
   const std::string maxon_dir = (fs::path(out) / "cpr-a-maxon").string();
   const std::string greenhouse_dir = (fs::path(out) / "greenhouse").string();
   const std::string ipanema_dir = (fs::path(out) / "ipanema1").string();
+  const std::string study_dir = (fs::path(out) / "nominal-power-study").string();
 
   RunOptions compare;
   compare.out = compare_dir;
@@ -122,10 +124,19 @@ int run_demo(const std::string& out) {
   // Issue 11's fully constrained robot: IPAnema 1 on 8 catalogue drives under computed torque in
   // pose space with the exact tension distribution.
   simulate("ipanema1", ipanema_dir);
+  // Issue 12's multivariable study: CPR-ACM on a ~150 W and a ~400 W catalogue motor, same
+  // frame, drums and task (tasks/nominal-power-study.yaml)
+  {
+    ChooseOptions study;
+    study.task = "nominal-power-study";
+    study.out = study_dir;
+    study.quiet = true;
+    worst = std::max(worst, run_choose(study));
+  }
 
   std::vector<IndexEntry> entries;
   {
-    Progress progress(7);
+    Progress progress(8);
     progress.step(1, "report compare");
     ReportOptions report;
     report.progress = false;
@@ -183,6 +194,16 @@ int run_demo(const std::string& out) {
          "tension "
          "distribution: every cable force stays inside [10, 720] N while the pose follows the "
          "reference."});
+    progress.step(8, "report nominal-power-study");
+    report.dir = study_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(),
+         "Nominal power does not decide (CPR-ACM)",
+         "cdprsim choose on the built-in task nominal-power-study: a 150 W and a 400 W maxon "
+         "motor with every gearhead the catalogue lists for them, on three drums, for the same "
+         "CPR-A task; the Pareto front, the ranking with the limit that rejected each choice, "
+         "the quantities at the rope that explain it, and the chosen drive's workspace and "
+         "closed-loop run."});
   }
   const std::string index = (fs::path(out) / "index.html").string();
   io::write_text_file(index, index_html(entries));
@@ -279,6 +300,26 @@ int run_demo(const std::string& out) {
         ws.resolution, 100 * ws.wrench_feasible.fraction, ws.wrench_feasible.volume_m3,
         100 * ws.wrench_closure.fraction);
   }
+  const Json study = Json::parse(
+      io::read_text_file((fs::path(study_dir) / "summary.json").string()), nullptr, false);
+  if (study.is_object() && study["power_comparison"].is_object()) {
+    const Json& p = study["power_comparison"];
+    const auto side = [](const Json& x) {
+      return fmt::format("{:.0f} W {} ({}, R {} m): {:.0f} % of the box{}",
+                         x["motor_power_W"].get<double>(), x["motor"].get<std::string>(),
+                         x["gearbox"].is_string() ? x["gearbox"].get<std::string>() : "direct",
+                         x["drum_radius"].get<double>(), 100 * x["feasible_fraction"].get<double>(),
+                         x["rejected_by"].is_string()
+                             ? ", rejected by " + x["rejected_by"].get<std::string>()
+                             : std::string());
+    };
+    fmt::print(
+        "nominal-power-study (cdprsim choose): {}; {}; continuous rope force {:.0f} N vs "
+        "{:.0f} N\n",
+        side(p["lower_power"]), side(p["higher_power"]),
+        p["lower_power"]["rope_force_continuous_N"].get<double>(),
+        p["higher_power"]["rope_force_continuous_N"].get<double>());
+  }
   for (const auto& e : entries) fmt::print("report: {}\n", (fs::path(out) / e.href).string());
   fmt::print("open: {}\n", fs::absolute(index).lexically_normal().string());
   return worst;
@@ -291,8 +332,8 @@ DemoCommand register_demo_command(CLI::App& app) {
   CLI::App* demo = app.add_subcommand(
       "demo",
       "Run the CPR-A..D comparison, the CWU seed case, CPR-A with "
-      "a two-cylinder drum, the greenhouse carrier and IPAnema 1; write their HTML "
-      "reports");
+      "a two-cylinder drum, the greenhouse carrier, IPAnema 1 and the nominal-power study; write "
+      "their HTML reports");
   demo->add_option("--out", *out, "Output folder (default cdprsim-demo)");
   return DemoCommand{demo, [out]() { return run_demo(*out); }};
 }

@@ -366,6 +366,9 @@ check_run(demo --out ${OUT}/demo
   --exists greenhouse/report.html --exists greenhouse/timeseries.csv
   --contains index.html "href=\"greenhouse/report.html\""
   --contains greenhouse/report.html "\"kind\":\"robot\""
+  --match "^nominal-power-study \\(cdprsim choose\\): 150 W maxon-RE40"
+  --exists nominal-power-study/report.html --exists nominal-power-study/chosen/run/report.html
+  --contains index.html "href=\"nominal-power-study/report.html\""
   -- $<TARGET_FILE:cdprsim> demo --out ${OUT}/demo)
 # progress goes to a terminal only: piped stderr holds none; under script(1) it shows
 check_run(progress_piped --out ${OUT}/progress_piped --no-match "\\[[0-9]+/[0-9]+\\]"
