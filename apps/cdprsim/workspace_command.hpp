@@ -1,6 +1,7 @@
 /// @file
 /// `cdprsim workspace MODEL [--resolution M] [--wrench-box FX FY FZ MX MY MZ] [--orientation RX RY
-/// RZ] [--out DIR] [--force] [--json] [--threads N]`: the wrench-feasible and wrench-closure
+/// RZ] [--scenario S] [--v-max V] [--a-max A] [--direction DX DY DZ]... [--out DIR] [--force]
+/// [--json] [--threads N]`: the wrench-feasible, wrench-closure and (with drives) actuator
 /// workspace of any model on a grid (docs/workspace.md). DIR gets points.csv and summary.json
 /// (written last, atomically). Exit codes: 0 ok, 2 bad model (FileError, thrown to main), 64 bad
 /// command line or a foreign --out folder, 130 interrupted.
