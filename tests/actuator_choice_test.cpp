@@ -220,6 +220,40 @@ TEST(ChooseTask, ReportedWorkspaceLimitIsReproducedBySimulate) {
   EXPECT_GT(checked, 0);
 }
 
+// The optional constraints reject by name, and a figure the catalogue lacks is never assumed.
+TEST(ChooseTask, ConstraintsRejectByNameAndUnknownPricesAreNotGuessed) {
+  std::string text = replaced(study_text(), "ambient_temperature: 25",
+                              "ambient_temperature: 25\nbudget: 1500\nmax_motor_mass: 0.9");
+  text = replaced(text, "motors: [maxon-RE40-150W-48V-148877, maxon-EC90flat-400W-30V-607930]",
+                  "motors: [maxon-RE40-150W-48V-148877, maxon-EC90flat-400W-30V-607930, "
+                  "maxon-RE65-250W-48V-353297]");
+  const ChooseTask task = parse(text);
+  const Catalogue& cat = builtin_catalogue();
+  const std::vector<DriveCandidate> c = enumerate_candidates(task, cat);
+  std::set<std::string> seen;
+  for (const DriveCandidate& d : c) {
+    if (d.drum.radius != 0.03) continue;  // one drum is enough here
+    const ChoiceResult r = evaluate_candidate(task, d);
+    const double mass = *d.motor.mass;
+    SCOPED_TRACE(d.motor_id + " + " + (d.gearbox_id.empty() ? "direct" : d.gearbox_id));
+    const auto has = [&](const std::string& check) {
+      return std::find(r.failed.begin(), r.failed.end(), check) != r.failed.end();
+    };
+    EXPECT_EQ(has("max_motor_mass"), mass > 0.9);
+    if (d.gearbox && !d.gearbox_price) {
+      // the GP 81 A pages show no price: the budget cannot be shown to hold
+      EXPECT_FALSE(r.drive_price.has_value());
+      EXPECT_TRUE(has("budget: price not in catalogue"));
+    } else {
+      ASSERT_TRUE(r.drive_price.has_value());
+      EXPECT_DOUBLE_EQ(*r.drive_price, 3 * (*d.motor_price + (d.gearbox ? *d.gearbox_price : 0.0)));
+      EXPECT_EQ(has("budget"), *r.drive_price > 1500);
+    }
+    for (const auto& f : r.failed) seen.insert(f.substr(0, f.find(':')));
+  }
+  EXPECT_TRUE(seen.count("max_motor_mass") > 0 && seen.count("budget") > 0);
+}
+
 TEST(ChooseTask, BadTasksAreRefusedAtTheirKey) {
   const std::string text = study_text();
   EXPECT_THAT(task_error(replaced(text, "v_max:", "v_maxx:")),
