@@ -16,6 +16,13 @@
 namespace cdpr::cli {
 
 std::string write_report(const ReportOptions& options) {
+  if (io::is_workspace_folder(options.dir)) {
+    const std::string out = options.out.empty()
+                                ? (std::filesystem::path(options.dir) / "report.html").string()
+                                : options.out;
+    io::write_text_file(out, io::workspace_report_html(options.dir));
+    return out;
+  }
   if (io::is_choose_folder(options.dir)) {
     // a choose folder: its front and the chosen combination, and the report of its duty run
     const std::string out = options.out.empty()
@@ -53,9 +60,11 @@ ReportCommand register_report_command(CLI::App& app) {
   auto options = std::make_shared<ReportOptions>();
   CLI::App* report = app.add_subcommand(
       "report",
-      "Write a self-contained HTML report of a simulate (3-DOF or general robot), compare, cwu or "
-      "choose result folder");
-  report->add_option("DIR", options->dir, "Result folder (simulate, compare, cwu or choose --out)")
+      "Write a self-contained HTML report of a simulate (3-DOF or general robot), compare, cwu, "
+      "workspace or choose result folder");
+  report
+      ->add_option("DIR", options->dir,
+                   "Result folder (simulate, compare, cwu, workspace or choose --out)")
       ->required();
   report->add_option("-o,--out", options->out, "HTML file to write (default DIR/report.html)");
   report

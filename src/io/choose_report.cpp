@@ -153,8 +153,11 @@ std::string slices_svg(const std::string& points_csv, const Json& summary) {
     if (it == header.end()) refuse(points_csv, "no column " + name);
     return static_cast<std::size_t>(it - header.begin());
   };
-  const std::size_t cz = column("z[m]"), cs = column("wrench_feasible"), ca = column("actuator"),
-                    cb = column("actuator_binding"), cw = column("binding");
+  // without the actuator criterion the classes are wrench-feasible (green) or not
+  const bool actuator = std::find(header.begin(), header.end(), "actuator") != header.end();
+  const std::size_t cz = column("z[m]"), cs = column("wrench_feasible"), cw = column("binding");
+  const std::size_t ca = actuator ? column("actuator") : cs;
+  const std::size_t cb = actuator ? column("actuator_binding") : cw;
   const int M = summary["resolution"].get<int>();
   if (M < 2) refuse(points_csv, "resolution below 2");
   const auto Ms = static_cast<std::size_t>(M);
@@ -200,6 +203,50 @@ std::string slices_svg(const std::string& points_csv, const Json& summary) {
 }
 
 }  // namespace
+
+bool is_workspace_folder(const std::string& dir) {
+  const std::filesystem::path p = std::filesystem::path(dir) / "summary.json";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(p, ec)) return false;
+  const auto summary = nlohmann::json::parse(read_text_file(p.string()), nullptr, false);
+  return summary.is_object() && !summary.contains("kind") && summary.contains("grid") &&
+         summary.contains("inscribed_box") && summary.contains("fraction");
+}
+
+std::string workspace_report_html(const std::string& dir) {
+  const std::filesystem::path root(dir);
+  const std::string summary_path = (root / "summary.json").string();
+  const Json w = read_json(summary_path);
+  for (const char* key : {"model", "resolution", "fraction", "files", "status"}) {
+    if (!w.contains(key)) refuse(summary_path, std::string("no key '") + key + "'");
+  }
+  if (w["status"] != "complete") refuse(summary_path, "status is not complete");
+  if (!w["files"]["points"].is_string()) refuse(summary_path, "no points file (run with --out)");
+  const bool actuator = w["fraction"]["actuator"].is_number();
+  std::string h =
+      "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>cdprsim "
+      "workspace: " +
+      html(w["model"].get<std::string>()) +
+      "</title><style>body{font-family:sans-serif;margin:1.5em;max-width:1200px}"
+      "table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px}"
+      ".slices{display:flex;flex-wrap:wrap;gap:8px}figure{margin:0}"
+      "figcaption{font-size:12px;text-align:center}</style></head><body>";
+  h += fmt::format("<h1>cdprsim workspace: {}</h1><p>{}^3 grid over the frame box, cdprsim {}.</p>",
+                   html(w["model"].get<std::string>()), w["resolution"].get<int>(),
+                   html(w.value("cdprsim_version", std::string(kVersion))));
+  h += "<table><tr><th>criterion</th><th>fraction of the frame box</th></tr>";
+  for (const auto& [name, v] : w["fraction"].items()) {
+    h += fmt::format("<tr><td>{}</td><td>{}</td></tr>", html(name),
+                     v.is_number() ? fmt::format("{:.4f}", v.get<double>()) : "-");
+  }
+  h += "</table>";
+  h += actuator ? "<p>Green: feasible for the actuator criterion; orange: wrench-feasible but "
+                  "outside a drive's limits; grey: not wrench-feasible (hover: the binding limit)."
+                : "<p>Green: wrench-feasible; grey: not (hover: the binding limit).";
+  h += " Layers from the top; x to the right, y up.</p>";
+  h += slices_svg((root / w["files"]["points"].get<std::string>()).string(), w);
+  return h + "</body></html>\n";
+}
 
 bool is_choose_folder(const std::string& dir) {
   const std::filesystem::path p = std::filesystem::path(dir) / "summary.json";
