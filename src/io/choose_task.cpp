@@ -105,6 +105,8 @@ ChooseTask parse_choose_task(std::string_view text, const std::string& file_name
   ReadContext context(file_name);
   const auto document = internal::parse_document(context, text);
   context.throw_if_errors();
+  internal::check_file_kind(context, *document, internal::FileKind::kChooseTask);
+  context.throw_if_errors();
   const MapReader root(context, *document, "",
                        {"schema_version", "task", "description", "model", "payload_mass",
                         "workspace", "min_fraction", "v_max", "a_max", "disturbance",

@@ -355,6 +355,10 @@ const KindSignature kKinds[] = {
      "a motor and gearbox catalogue",
      "`cdprsim catalogue FILE` checks it",
      {"motors", "gearboxes", "gearheads", "catalogue"}},
+    {FileKind::kChooseTask,
+     "a choose task file",
+     "`cdprsim choose` takes it",
+     {"task", "payload_mass", "drums", "candidates", "duty", "supply_voltage", "min_fraction"}},
 };
 
 // The distinctive keys of a kind that the document holds, in file order.

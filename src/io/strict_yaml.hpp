@@ -126,7 +126,7 @@ bool check_named_map(ReadContext& context, const YAML::Node& node, const std::st
 void check_schema_version(ReadContext& context, const MapReader& root, int expected);
 
 /// The kinds of cdprsim input file, told apart by their distinctive top-level keys.
-enum class FileKind { kModel, kScenario, kCwuScenario, kCatalogue };
+enum class FileKind { kModel, kScenario, kCwuScenario, kCatalogue, kChooseTask };
 
 /// Records one error at the root when the document has none of the expected kind's distinctive
 /// top-level keys but some of another kind's: what the file looks like and which command takes
