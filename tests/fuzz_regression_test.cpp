@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "cdpr/error.hpp"
+#include "cdpr/io/actuator_choice.hpp"
 #include "cdpr/io/catalogue.hpp"
 #include "cdpr/io/cwu_scenario.hpp"
 #include "cdpr/io/model_io.hpp"
@@ -32,6 +33,11 @@ const std::map<std::string, Loader>& loaders() {
        [](std::string_view t) { (void)cdpr::io::parse_scenario(t, "fuzz.yaml", CDPR_SOURCE_DIR); }},
       {"cwu", [](std::string_view t) { (void)cdpr::io::parse_cwu_scenario(t, "fuzz.yaml"); }},
       {"catalogue", [](std::string_view t) { (void)cdpr::io::parse_catalogue(t, "fuzz.yaml"); }},
+      {"choose",
+       [](std::string_view t) {
+         (void)cdpr::io::parse_choose_task(t, "fuzz.yaml", CDPR_SOURCE_DIR,
+                                           cdpr::io::builtin_catalogue());
+       }},
   };
   return table;
 }

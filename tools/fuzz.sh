@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes the four YAML loaders with libFuzzer (tests/fuzz/): configures build-fuzz with clang 14,
+# Fuzzes the five YAML loaders with libFuzzer (tests/fuzz/): configures build-fuzz with clang 14,
 # builds the harnesses, runs each for SECONDS_PER_TARGET (default 60) and fails on any crash,
 # sanitizer report, leak or timeout, printing the input that triggered it.
 #   tools/fuzz.sh [SECONDS_PER_TARGET]      env: BUILD (build-fuzz), JOBS (1), TARGETS
@@ -8,7 +8,7 @@ cd "$(git rev-parse --show-toplevel)"
 seconds=${1:-60}
 build=${BUILD:-build-fuzz}
 jobs=${JOBS:-1}
-targets=${TARGETS:-"model scenario cwu catalogue"}
+targets=${TARGETS:-"model scenario cwu catalogue choose"}
 
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_FLAGS_FUZZ=-O1 \
   -DCDPR_BUILD_FUZZERS=ON -DCDPR_BUILD_TESTS=OFF >/dev/null
