@@ -117,6 +117,7 @@ add_library(cdpr_io
   src/io/gear_yaml.cpp
   src/io/results.cpp
   src/io/robot_results.cpp
+  src/io/scenario_run.cpp
   src/io/result_folder.cpp
   src/io/series_writer.cpp
   src/io/csv_table.cpp

@@ -19,6 +19,7 @@
 #include "cdpr/io/results.hpp"
 #include "cdpr/io/safe_text.hpp"
 #include "cdpr/io/scenario.hpp"
+#include "cdpr/io/scenario_run.hpp"
 #include "cdpr/version.hpp"
 #include "exit_codes.hpp"
 #include "interrupt.hpp"
@@ -55,206 +56,55 @@ void print_events_line(const Json& summary) {
              summary["wall_time_s"].get<double>(), summary["realtime_factor"].get<double>());
 }
 
-// Forwards every sample to the folder and the progress line; keeps a copy only when the
-// constant-drum comparison needs the whole run (that scenario's memory grows with its length).
-class RunSink final : public SampleSink {
- public:
-  RunSink(SampleSink& out, RunProgress& progress, std::vector<SimulationSample>* keep)
-      : out_(out), progress_(progress), keep_(keep) {}
-  void write(const SimulationSample& sample) override {
-    out_.write(sample);
-    progress_.update(sample.t);
-    if (keep_ != nullptr) keep_->push_back(sample);
-  }
-
- private:
-  SampleSink& out_;
-  RunProgress& progress_;
-  std::vector<SimulationSample>* keep_;
-};
-
-// --repeat: the timing runs write nothing.
-class DiscardSink final : public SampleSink {
- public:
-  void write(const SimulationSample& /*sample*/) override {}
-};
-
-// Loads, checks the reference, runs one scenario into its folder. Returns the exit code;
-// *summary receives the run's summary when it ran.
+// Runs one loaded scenario into its folder (io::run_scenario()) with a progress line, and says
+// on stderr how a run that did not complete ended. Returns the exit code; *summary receives the
+// run's summary when it ran.
 int run_scenario(io::Scenario scenario, const std::string& mapping, const std::string& out_dir,
                  bool force, Json* summary, int repeat = 1) {
   if (!mapping.empty()) scenario.settings.mapping = *moment_mapping_from_string(mapping);
-  const RobotModel& model = *scenario.model;
-  const SimulationSettings& s = scenario.settings;
-  const double check_period = s.controller.period > 0 ? s.controller.period : s.output_period;
   for (const auto& warning : scenario.warnings) fmt::print(stderr, "{}\n", warning);
-  // The check is physical, so it uses the exact map whatever the run's mapping: under the
-  // seed's adapted map the tensions are the map's artefact and are flagged per step instead.
-  RequiredTension need;
-  const auto issue =
-      check_trajectory(model, scenario.drives, MomentMapping::kExact, scenario.trajectory,
-                       scenario.disturbance, check_period, s.duration, &need);
-  scenario.reference_tension = need;
-  if (issue) {
+  const std::string file = scenario.file;
+  const bool robot = scenario.robot.has_value();
+  const double t0 = scenario.trajectory.start_time();
+  const double duration = robot ? scenario.robot_settings.duration : scenario.settings.duration;
+  RunProgress progress(scenario.name, t0, duration);
+  io::ScenarioRunOptions options;
+  options.out_dir = out_dir;
+  options.force = force;
+  options.repeat = repeat;
+  options.stop = &InterruptGuard::flag();
+  options.on_sample = [&progress](double t) { progress.update(t); };
+  const io::ScenarioRunResult run = io::run_scenario(std::move(scenario), options);
+  progress.clear();
+  if (run.refused) {
+    const io::ReferenceRefusal& r = *run.refused;
     fmt::print(stderr,
                "cdprsim: {}: trajectory refused before simulating: at t = {:.4f} s, p = ({:.4f}, "
                "{:.4f}, {:.4f}) m, {}\n",
-               io::escape_text(scenario.file), issue->t, issue->position.x(), issue->position.y(),
-               issue->position.z(), issue->reason);
+               io::escape_text(file), r.t, r.position.x(), r.position.y(), r.position.z(),
+               r.reason);
     return kExitInfeasible;
   }
-  io::RunFolder folder(out_dir, scenario, force);
-  // the constant-drum comparison is sample by sample: that scenario keeps its samples
-  const bool keep = scenario.compare_constant_drums;
-  std::vector<SimulationSample> kept;
-  SimulationResult result;
-  {
-    RunProgress progress(scenario.name, scenario.trajectory.start_time(), s.duration);
-    RunSink sink(folder.sink(), progress, keep ? &kept : nullptr);
-    result = simulate(model, scenario.drives, scenario.trajectory, scenario.disturbance, s,
-                      RunHooks{&sink, &InterruptGuard::flag()});
-  }
-  result.samples = std::move(kept);
-  // --repeat: run the same (deterministic) simulation again and report the median wall time,
-  // so a timing is not that of a cold process
-  std::vector<double> walls{result.wall_time_s};
-  for (int k = 1; k < repeat && result.status != SimulationStatus::kInterrupted; ++k) {
-    DiscardSink discard;
-    walls.push_back(simulate(model, scenario.drives, scenario.trajectory, scenario.disturbance, s,
-                             RunHooks{&discard, &InterruptGuard::flag()})
-                        .wall_time_s);
-  }
-  std::sort(walls.begin(), walls.end());
-  result.wall_time_s = walls[walls.size() / 2];
-  const Json comparison =
-      result.status == SimulationStatus::kInterrupted
-          ? Json()
-          : io::constant_drum_comparison(scenario, result);  // null unless asked
-  *summary = folder.finish(result, comparison);
-  if (result.status == SimulationStatus::kInterrupted) {
-    fmt::print(stderr,
-               "cdprsim: {}: interrupted at t = {:.6f} s; the rows up to it and summary.json "
-               "(status interrupted) in {}\n",
-               io::escape_text(scenario.file), result.stop_time, io::escape_text(out_dir));
-    return kExitInterrupted;
-  }
-  if (result.status == SimulationStatus::kBlowUp) {
-    fmt::print(stderr,
-               "cdprsim: {}: numerical blow-up at t = {:.6f} s; partial results and repro.yaml "
-               "in {}\n",
-               io::escape_text(scenario.file), result.blow_up_time, out_dir);
-    return kExitNumerical;
-  }
-  if (result.status == SimulationStatus::kOutOfRope) {
-    fmt::print(stderr, "cdprsim: {}: run stopped at t = {:.6f} s: {}; partial results in {}\n",
-               io::escape_text(scenario.file), result.stop_time, result.stop_reason, out_dir);
-    return kExitInfeasible;
-  }
-  return kExitOk;
-}
-
-// Forwards a general robot's samples to its folder and the progress line; a hanging carrier's
-// also to `track`, which compares them with its point-mass twin's.
-class RobotRunSink final : public RobotSampleSink {
- public:
-  RobotRunSink(RobotSampleSink& out, RunProgress& progress, RobotSampleSink* track)
-      : out_(out), progress_(progress), track_(track) {}
-  void write(const RobotSample& sample) override {
-    out_.write(sample);
-    progress_.update(sample.t);
-    if (track_ != nullptr) track_->write(sample);
-  }
-
- private:
-  RobotSampleSink& out_;
-  RunProgress& progress_;
-  RobotSampleSink* track_;
-};
-
-// The twin's positions at the recorded instants, then the body's deviation from them: the
-// twin runs first, so memory holds one position a sample.
-class TwinTrack final : public RobotSampleSink {
- public:
-  void write(const RobotSample& s) override {
-    if (comparing) {
-      if (next_ < path_.size()) {
-        a_max = std::max(a_max, (s.pose.position - path_[next_]).norm());
-        // where the camera would be on the twin's path at rest orientation: A_twin + R_rest c
-        const Vec3 rest = path_[next_] + (s.camera_ref - s.position_ref);
-        camera_max = std::max(camera_max, (s.camera - rest).norm());
-      }
-      ++next_;
-    } else {
-      path_.push_back(s.pose.position);
-    }
-  }
-  bool comparing{false};
-  double a_max{0.0};       ///< max |A - A_twin| over the samples [m]
-  double camera_max{0.0};  ///< max |camera - (A_twin + R_rest c)| [m]
-
- private:
-  std::vector<Vec3> path_;
-  std::size_t next_{0};
-};
-
-// A general robot's run (a rigid-body carrier, or more than 3 winches) into its folder.
-int run_robot_scenario(const io::Scenario& scenario, const std::string& out_dir, bool force,
-                       Json* summary) {
-  for (const auto& warning : scenario.warnings) fmt::print(stderr, "{}\n", warning);
-  const CableRobot& robot = *scenario.robot;
-  const CablePlant plant = make_cable_plant(robot, scenario.robot_drives);
-  // the reference must stay inside the frame box: checked at every control instant
-  const RobotSimulationSettings& s = scenario.robot_settings;
-  const double period = s.controller.period > 0 ? s.controller.period : s.output_period;
-  const long n = static_cast<long>(std::ceil(s.duration / period - 1e-9));
-  const Box& box = robot.box();
-  for (long k = 0; k <= n; ++k) {
-    const double t =
-        scenario.trajectory.start_time() + std::min(static_cast<double>(k) * period, s.duration);
-    const Vec3 p = scenario.trajectory.sample(t).position;
-    if (p.x() < 0 || p.x() > box.d || p.y() < 0 || p.y() > box.s || p.z() < -box.v || p.z() > 0) {
+  *summary = run.summary;
+  switch (run.status) {
+    case SimulationStatus::kCompleted:
+      return kExitOk;
+    case SimulationStatus::kInterrupted:
       fmt::print(stderr,
-                 "cdprsim: {}: trajectory refused before simulating: at t = {:.4f} s, p = "
-                 "({:.4f}, {:.4f}, {:.4f}) m, the reference leaves the workspace box\n",
-                 io::escape_text(scenario.file), t, p.x(), p.y(), p.z());
+                 "cdprsim: {}: interrupted at t = {:.6f} s; the rows up to it and summary.json "
+                 "(status interrupted) in {}\n",
+                 io::escape_text(file), run.stop_time, io::escape_text(out_dir));
+      return kExitInterrupted;
+    case SimulationStatus::kBlowUp:
+      fmt::print(stderr,
+                 "cdprsim: {}: numerical blow-up at t = {:.6f} s; partial results{} in {}\n",
+                 io::escape_text(file), robot ? run.stop_time : run.blow_up_time,
+                 robot ? "" : " and repro.yaml", io::escape_text(out_dir));
+      return kExitNumerical;
+    case SimulationStatus::kOutOfRope:
+      fmt::print(stderr, "cdprsim: {}: run stopped at t = {:.6f} s: {}; partial results in {}\n",
+                 io::escape_text(file), run.stop_time, run.stop_reason, io::escape_text(out_dir));
       return kExitInfeasible;
-    }
-  }
-  io::RobotRunFolder folder(out_dir, scenario, force);
-  // a hanging carrier runs next to its point-mass twin: what the swing changes
-  std::optional<TwinTrack> twin;
-  RobotSimulationResult twin_result;
-  if (robot.hanging_point()) {
-    twin.emplace();
-    const CableRobot point = robot.point_mass_twin();
-    const CablePlant twin_plant = make_cable_plant(point, scenario.robot_drives);
-    twin_result = simulate_robot(point, twin_plant, scenario.trajectory, scenario.disturbance, s,
-                                 *twin, &InterruptGuard::flag());
-    twin->comparing = true;
-  }
-  RobotSimulationResult result;
-  {
-    RunProgress progress(scenario.name, scenario.trajectory.start_time(), s.duration);
-    RobotRunSink sink(folder.sink(), progress, twin ? &*twin : nullptr);
-    result = simulate_robot(robot, plant, scenario.trajectory, scenario.disturbance, s, sink,
-                            &InterruptGuard::flag());
-  }
-  const Json comparison =
-      twin && twin_result.status == SimulationStatus::kCompleted
-          ? io::point_mass_comparison_json(result, twin_result, twin->a_max, twin->camera_max)
-          : Json();
-  *summary = folder.finish(result, comparison);
-  if (result.status == SimulationStatus::kInterrupted) {
-    fmt::print(stderr,
-               "cdprsim: {}: interrupted at t = {:.6f} s; the rows up to it and summary.json "
-               "(status interrupted) in {}\n",
-               io::escape_text(scenario.file), result.stop_time, io::escape_text(out_dir));
-    return kExitInterrupted;
-  }
-  if (result.status == SimulationStatus::kBlowUp) {
-    fmt::print(stderr, "cdprsim: {}: numerical blow-up at t = {:.6f} s; partial results in {}\n",
-               io::escape_text(scenario.file), result.stop_time, io::escape_text(out_dir));
-    return kExitNumerical;
   }
   return kExitOk;
 }
@@ -322,7 +172,7 @@ int run_simulate(const RunOptions& options) {
                  io::escape_text(scenario.robot->name()));
       return kExitUsage;
     }
-    const int code = run_robot_scenario(scenario, out, options.force, &summary);
+    const int code = run_scenario(std::move(scenario), "", out, options.force, &summary);
     if (summary.is_null()) return code;
     if (options.json) {
       fmt::print("{}\n", summary.dump(2));

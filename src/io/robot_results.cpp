@@ -8,6 +8,7 @@
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/results.hpp"
+#include "cdpr/io/scenario_run.hpp"
 #include "cdpr/version.hpp"
 #include "shortest_double.hpp"
 
@@ -119,25 +120,25 @@ Json point_mass_comparison_json(const RobotSimulationResult& body,
           {"twin_tension_max", finite_or_null(twin.tension_max)}};
 }
 
-Json RobotRunFolder::finish(const RobotSimulationResult& result, const Json& point_mass) {
-  const SeriesInfo series = writer_->close();
-  const CableRobot& robot = *scenario_.robot;
+Json robot_summary_json(const Scenario& scenario, const RobotSimulationResult& result,
+                        const Json& point_mass) {
+  const CableRobot& robot = *scenario.robot;
   const double simulated = result.stop_time > 0.0 && result.status != SimulationStatus::kCompleted
-                               ? result.stop_time - scenario_.trajectory.start_time()
-                               : scenario_.robot_settings.duration;
+                               ? result.stop_time - scenario.trajectory.start_time()
+                               : scenario.robot_settings.duration;
   Json out;
   out["cdprsim_version"] = kVersion;
   out["kind"] = "robot";
-  out["scenario"] = scenario_.name;
-  out["scenario_file"] = scenario_.file;
-  out["scenario_hash"] = text_hash(scenario_.text);
+  out["scenario"] = scenario.name;
+  out["scenario_file"] = scenario.file;
+  out["scenario_hash"] = text_hash(scenario.text);
   out["model"] = robot.name();
-  out["model_hash"] = text_hash(scenario_.model_text);
+  out["model_hash"] = text_hash(scenario.model_text);
   out["dof"] = robot.dof();
   out["cables"] = robot.num_cables();
   out["winches"] = robot.num_winches();
   out["status"] = to_string(result.status);
-  out["control_law"] = to_string(scenario_.robot_settings.controller.law);
+  out["control_law"] = to_string(scenario.robot_settings.controller.law);
   // every figure below is over every step point, not over the recorded samples
   out["position_error_max"] = result.position_error_max.value;
   out["t_position_error_max"] = result.position_error_max.t;
@@ -156,7 +157,7 @@ Json RobotRunFolder::finish(const RobotSimulationResult& result, const Json& poi
   Json events = events_json(result.events);
   const std::vector<std::string>& names = robot.winch_names();
   out["limits"] = actuator_limits_json(
-      names, scenario_.robot_drives,
+      names, scenario.robot_drives,
       [&](LimitKind kind, int i) -> const LimitTrace& {
         return result.limits[static_cast<std::size_t>(kind)][static_cast<std::size_t>(i)];
       },
@@ -178,6 +179,12 @@ Json RobotRunFolder::finish(const RobotSimulationResult& result, const Json& poi
     out["stop"] = {{"t", result.stop_time}, {"reason", to_string(result.status)}};
   }
   if (!point_mass.is_null()) out["point_mass_comparison"] = point_mass;
+  return out;
+}
+
+Json RobotRunFolder::finish(const RobotSimulationResult& result, const Json& point_mass) {
+  const SeriesInfo series = writer_->close();
+  Json out = robot_summary_json(scenario_, result, point_mass);
   out["series"] = series_json(series);
   // last and atomic: a folder with a summary.json is complete
   write_file_atomic(in_dir(dir_, "summary.json"), out.dump(2) + "\n");

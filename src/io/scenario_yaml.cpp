@@ -82,14 +82,17 @@ WinchVector read_gains(ReadContext& context, const MapReader& map, std::string_v
 
 // The model: a built-in name or a path relative to the scenario.
 void read_model(ReadContext& context, const MapReader& root, const std::string& base_dir,
-                Scenario& scenario) {
+                const ModelText* given, Scenario& scenario) {
   const auto reference = root.string("model", true);
   if (!reference) return;
   try {
     // the text is kept so a result folder carries the model it ran (model.yaml)
     std::string text;
     std::string name = *reference;
-    if (const auto builtin = builtin_model_text(*reference); !builtin.empty()) {
+    if (given != nullptr) {
+      text = given->text;
+      name = given->file_name;
+    } else if (const auto builtin = builtin_model_text(*reference); !builtin.empty()) {
       text = std::string(builtin);
       name = "builtin:" + *reference;
     } else {
@@ -533,8 +536,10 @@ void read_settings(ReadContext& context, const MapReader& root, Scenario& scenar
 
 }  // namespace
 
-Scenario parse_scenario(std::string_view text, const std::string& file_name,
-                        const std::string& base_dir) {
+namespace {
+
+Scenario parse_scenario_with(std::string_view text, const std::string& file_name,
+                             const std::string& base_dir, const ModelText* model) {
   ReadContext context(file_name);
   const auto document = internal::parse_document(context, text);
   context.throw_if_errors();
@@ -555,7 +560,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
     context.error(root.get("name", true), "name", "must not be empty");
   }
   scenario.description = root.string("description", false).value_or("");
-  read_model(context, root, base_dir, scenario);
+  read_model(context, root, base_dir, model, scenario);
   read_actuators(context, root, scenario);
   read_trajectory(context, root, base_dir, scenario);
   read_disturbance(context, root, base_dir, scenario);
@@ -658,6 +663,18 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
   context.throw_if_errors();
   if (scenario.model) choose_pretension(scenario);
   return scenario;
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view text, const std::string& file_name,
+                        const std::string& base_dir) {
+  return parse_scenario_with(text, file_name, base_dir, nullptr);
+}
+
+Scenario parse_scenario(std::string_view text, const std::string& file_name,
+                        const std::string& base_dir, const ModelText& model) {
+  return parse_scenario_with(text, file_name, base_dir, &model);
 }
 
 Scenario load_scenario(const std::string& name_or_path) {

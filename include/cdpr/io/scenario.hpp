@@ -62,6 +62,16 @@ struct Scenario {
 [[nodiscard]] Scenario parse_scenario(std::string_view text, const std::string& file_name,
                                       const std::string& base_dir);
 
+/// A model's text in place of the one the scenario's `model:` names (a sweep's variant of it).
+struct ModelText {
+  std::string text;
+  std::string file_name;  ///< used in diagnostics and in Scenario::model_text's origin
+};
+/// parse_scenario() with the model read from `model` instead of the `model:` reference (which
+/// must still be there). Throws FileError.
+[[nodiscard]] Scenario parse_scenario(std::string_view text, const std::string& file_name,
+                                      const std::string& base_dir, const ModelText& model);
+
 /// A built-in scenario name or a path to a scenario file.
 [[nodiscard]] Scenario load_scenario(const std::string& name_or_path);
 
