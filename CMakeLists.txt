@@ -118,6 +118,8 @@ add_library(cdpr_io
   src/io/results.cpp
   src/io/robot_results.cpp
   src/io/scenario_run.cpp
+  src/io/sweep_study.cpp
+  src/io/sweep_run.cpp
   src/io/result_folder.cpp
   src/io/series_writer.cpp
   src/io/csv_table.cpp
@@ -134,14 +136,14 @@ set_target_properties(cdpr_io PROPERTIES EXPORT_NAME io)
 target_compile_features(cdpr_io PUBLIC cxx_std_20)
 target_include_directories(cdpr_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(cdpr_io PUBLIC cdpr_core nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp::yaml-cpp fmt::fmt Boost::headers ZLIB::ZLIB Threads::Threads cdpr_warnings)
+  PRIVATE yaml-cpp::yaml-cpp fmt::fmt Boost::headers ZLIB::ZLIB Threads::Threads TBB::tbb cdpr_warnings)
 
 # The command-line tool.
 add_executable(cdprsim apps/cdprsim/main.cpp apps/cdprsim/commands.cpp
   apps/cdprsim/general_ik.cpp
   apps/cdprsim/simulate_command.cpp apps/cdprsim/cwu_command.cpp apps/cdprsim/report_command.cpp
   apps/cdprsim/demo_command.cpp apps/cdprsim/progress.cpp apps/cdprsim/interrupt.cpp
-  apps/cdprsim/workspace_command.cpp)
+  apps/cdprsim/workspace_command.cpp apps/cdprsim/sweep_command.cpp)
 target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt cdpr_warnings)
 
 if(CDPR_BUILD_TESTS)

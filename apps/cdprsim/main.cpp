@@ -11,6 +11,7 @@
 #include "cdpr/version.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "sweep_command.hpp"
 #include "workspace_command.hpp"
 
 int main(int argc, char** argv) {
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   });
   const auto run = register_commands(app);
   const WorkspaceCommand workspace = register_workspace_command(app);
+  const SweepCommand sweep = register_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitUsage;
   }
   try {
+    if (sweep.command->parsed()) return sweep.run();
     return workspace.command->parsed() ? workspace.run() : run();
   } catch (const cdpr::io::FileError& e) {
     fmt::print(stderr, "{}\n", e.what());  // Diagnostic::str() escaped each line

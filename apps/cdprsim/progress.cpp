@@ -75,4 +75,40 @@ void RunProgress::clear() {
   if (enabled_) erase(shown_);
 }
 
+CountProgress::CountProgress(std::string label, bool enabled)
+    : label_(std::move(label)),
+      enabled_(enabled),
+      start_(std::chrono::steady_clock::now()),
+      next_(start_) {}
+
+CountProgress::CountProgress(std::string label)
+    : CountProgress(std::move(label), isatty(STDERR_FILENO) == 1) {}
+
+CountProgress::~CountProgress() { clear(); }
+
+std::string CountProgress::line(long done, long total, long resumed, double elapsed) const {
+  // the rate of this process's runs only: resumed ones took no time here
+  const long mine = done - resumed;
+  std::string eta = "?";
+  if (mine > 0) {
+    eta = fmt::format("{:.0f} s",
+                      elapsed * static_cast<double>(total - done) / static_cast<double>(mine));
+  }
+  const double percent =
+      total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0;
+  return fmt::format("{}: {} of {} runs ({:.0f} %), ETA {}", label_, done, total, percent, eta);
+}
+
+void CountProgress::update(long done, long total, long resumed) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now < next_ && done < total) return;
+  next_ = now + std::chrono::milliseconds(200);
+  redraw(line(done, total, resumed, std::chrono::duration<double>(now - start_).count()), shown_);
+}
+
+void CountProgress::clear() {
+  if (enabled_) erase(shown_);
+}
+
 }  // namespace cdpr::cli

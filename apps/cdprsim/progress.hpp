@@ -55,4 +55,27 @@ class RunProgress {
   std::size_t shown_{0};
 };
 
+/// `\r<label>: 12 of 40 runs (30 %), ETA 25 s` on stderr for a batch of runs (a sweep): shown
+/// only when stderr is a terminal, redrawn at most 5 times a second; thread-compatible (the
+/// caller serialises update()).
+class CountProgress {
+ public:
+  CountProgress(std::string label, bool enabled);
+  explicit CountProgress(std::string label);  ///< enabled if stderr is a TTY
+  ~CountProgress();
+  CountProgress(const CountProgress&) = delete;
+  CountProgress& operator=(const CountProgress&) = delete;
+  /// `done` of `total` finished, `resumed` of them before this process started (not timed).
+  void update(long done, long total, long resumed = 0);
+  void clear();
+  /// The line after `elapsed` seconds of wall time (for tests).
+  [[nodiscard]] std::string line(long done, long total, long resumed, double elapsed) const;
+
+ private:
+  std::string label_;
+  bool enabled_;
+  std::chrono::steady_clock::time_point start_, next_;
+  std::size_t shown_{0};
+};
+
 }  // namespace cdpr::cli
