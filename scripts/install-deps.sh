@@ -13,6 +13,7 @@ packages=(
   python3-numpy python3-scipy python3-yaml
   gnuplot-nox chromium
   clang-14 libclang-rt-14-dev llvm-14
+  slurm-wlm munge
 )
 # Node.js from Debian only if none is installed already (e.g. a newer one from elsewhere)
 command -v node >/dev/null || packages+=(nodejs)

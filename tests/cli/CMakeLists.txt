@@ -554,3 +554,4 @@ add_test(NAME cli.compare_sigint
 set_tests_properties(cli.compare_sigint PROPERTIES TIMEOUT 90)
 include(${CMAKE_CURRENT_SOURCE_DIR}/inputs.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/workspace.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)

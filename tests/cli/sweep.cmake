@@ -1,0 +1,32 @@
+# `cdprsim sweep` (docs/sweep.md): the table, determinism across --jobs, shards and their merge,
+# the Slurm script, an interruption and its resume, refused input. Included from
+# tests/cli/CMakeLists.txt (cli_case, check_run, DATA, OUT).
+set(SWEEP_STUDY ${DATA}/sweep-study.yaml)
+check_run(sweep_files --out ${OUT}/sweep_files
+  --header results.csv "run,model.carrier.mass,controller.kp,carrier_error_max,tension_min,status,events,message"
+  --lines results.csv 5
+  --exists .cdprsim
+  --exists runs/run-000003/summary.json
+  --json-eq index.json kind sweep
+  --json-eq index.json complete true
+  --json-eq index.json runs 4
+  --json-eq index.json status_counts.completed 4
+  --match "^sweep cli-mass-kp: 4 runs \\(4 completed\\). results: "
+  -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_STUDY} --out ${OUT}/sweep_files)
+# the same table on 1 and 2 threads, and from two shards merged
+add_test(NAME cli.sweep_jobs_and_shards_identical
+  COMMAND bash -c "rm -rf \"$2\" && mkdir -p \"$2\" && \"$0\" sweep \"$1\" --out \"$2/j1\" --jobs 1 >/dev/null && \"$0\" sweep \"$1\" --out \"$2/j2\" --jobs 2 >/dev/null && cmp \"$2/j1/results.csv\" \"$2/j2/results.csv\" && \"$0\" sweep \"$1\" --out \"$2/s1\" --shard 1/2 >/dev/null && \"$0\" sweep \"$1\" --out \"$2/s2\" --shard 2/2 >/dev/null && \"$0\" sweep merge \"$2/s2\" \"$2/s1\" --out \"$2/m\" >/dev/null && cmp \"$2/j1/results.csv\" \"$2/m/results.csv\" && cmp \"$2/j1/index.json\" \"$2/m/index.json\""
+  $<TARGET_FILE:cdprsim> ${SWEEP_STUDY} ${OUT}/sweep_identical)
+add_test(NAME cli.sweep_interrupt_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_interrupt.sh ${OUT}/sweep_interrupt
+  $<TARGET_FILE:cdprsim> ${DATA}/sweep-long-study.yaml)
+add_test(NAME cli.sweep_slurm_script
+  COMMAND bash -c "rm -rf \"$2\" && \"$0\" sweep slurm \"$1\" --shards 3 --cpus 2 --out \"$2\" | grep -q '^submit: sbatch .*/sweep.sbatch$' && grep -q '^#SBATCH --array=1-3$' \"$2/sweep.sbatch\" && grep -q -- '--shard \"$shard\"/3 --jobs .*:-2}\" --resume$' \"$2/sweep.sbatch\" && bash -n \"$2/sweep.sbatch\""
+  $<TARGET_FILE:cdprsim> ${SWEEP_STUDY} ${OUT}/sweep_slurm)
+# refused input: a bad study (2, located), a bad command line (64), a foreign or unfinished folder
+cli_case(sweep_bad_study 2 "sweep-bad-study\\.yaml:5:3: parameters\\.controller\\.kpp: no key 'kpp' under 'controller'" sweep ${DATA}/sweep-bad-study.yaml --out ${OUT}/sweep_bad)
+cli_case(sweep_bad_shard 64 "--shard '3/2': i must be in 1\\.\\.N" sweep ${SWEEP_STUDY} --out ${OUT}/sweep_shard --shard 3/2)
+cli_case(sweep_no_out 64 "--out DIR is required" sweep ${SWEEP_STUDY})
+cli_case(sweep_no_study 64 "give a STUDY file" sweep --out ${OUT}/sweep_none)
+cli_case(sweep_foreign_out 64 "not empty and is not a cdprsim result" sweep ${SWEEP_STUDY} --out ${DATA})
+cli_case(sweep_merge_not_sweep 2 "not a sweep index|index\\.json" sweep merge ${DATA} --out ${OUT}/sweep_merge_bad)
