@@ -644,16 +644,40 @@ Study load_study(const std::string& path) {
   return parse_study(text, path, std::filesystem::path(path).parent_path().string());
 }
 
+namespace {
+
+// The base's trees, parsed once per thread and cloned for each variant: yaml-cpp's scanner is
+// a third of a variant's load, its Clone() a small part of that. Per thread because yaml-cpp
+// nodes share state even when only read.
+struct BaseTrees {
+  std::string scenario_text, model_text;
+  YAML::Node scenario, model;
+};
+
+const BaseTrees& base_trees(const Study& study) {
+  thread_local BaseTrees trees;
+  if (trees.scenario_text != study.scenario_text || trees.model_text != study.model_text) {
+    trees.scenario_text = study.scenario_text;
+    trees.model_text = study.model_text;
+    trees.scenario.reset(YAML::Load(study.scenario_text));
+    trees.model.reset(YAML::Load(study.model_text));
+  }
+  return trees;
+}
+
+}  // namespace
+
 Variant make_variant(const Study& study, long run) {
   const std::vector<std::string> values = study.values(run);
-  YAML::Node scenario = YAML::Load(study.scenario_text);
+  const BaseTrees& base = base_trees(study);
+  YAML::Node scenario = YAML::Clone(base.scenario);
   YAML::Node model;
   bool model_loaded = false;
   std::vector<std::string> parts;
   for (std::size_t p = 0; p < study.parameters.size(); ++p) {
     const StudyParameter& parameter = study.parameters[p];
     if (parameter.in_model && !model_loaded) {
-      model.reset(YAML::Load(study.model_text));
+      model.reset(YAML::Clone(base.model));
       model_loaded = true;
     }
     YAML::Node target;

@@ -1,0 +1,81 @@
+// Sweep throughput on the paper case (cpr-a, 3.5 s at 0.5 ms RK4): runs per second of a whole
+// `cdprsim sweep` (variants, loaders, runs, journal, table, index) on 1 and 2 threads, the run
+// alone, and the per-run overhead of the sweep (make the variant's texts and load them).
+// docs/validation.md sec. 11 quotes the figures.
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include "cdpr/io/scenario.hpp"
+#include "cdpr/io/scenario_run.hpp"
+#include "cdpr/io/sweep.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// carrier mass x kp: 2 x 4 = 8 runs of the paper case
+constexpr const char* kStudy =
+    "schema_version: 1\n"
+    "name: bench-mass-kp\n"
+    "base: cpr-a\n"
+    "parameters:\n"
+    "  model.carrier.mass: [18.0, 22.0]\n"
+    "  controller.kp: {range: [300, 500], count: 4}\n"
+    "metrics: [carrier_error_max, tension_min, voltage_max]\n";
+
+void BM_SweepPaperCase(benchmark::State& state) {
+  const cdpr::io::Study study = cdpr::io::parse_study(kStudy, "bench-study.yaml", "");
+  const fs::path dir =
+      fs::temp_directory_path() / ("cdpr-bench-sweep-" + std::to_string(::getpid()));
+  cdpr::io::SweepOptions options;
+  options.out_dir = dir.string();
+  options.jobs = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    fs::remove_all(dir);
+    benchmark::DoNotOptimize(cdpr::io::run_sweep(study, options));
+  }
+  fs::remove_all(dir);
+  const auto runs = static_cast<double>(state.iterations() * study.runs());
+  state.counters["runs_per_s"] = benchmark::Counter(runs, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SweepPaperCase)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// One paper-case run as a sweep makes it, without the sweep around it.
+void BM_PaperCaseRun(benchmark::State& state) {
+  const cdpr::io::Scenario scenario = cdpr::io::load_scenario("cpr-a");
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cdpr::io::run_scenario(scenario, {}));
+  }
+}
+BENCHMARK(BM_PaperCaseRun)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The sweep's own work a run: the variant's scenario and model texts and their strict load
+// (the loader's pretension choice and settings checks included).
+void BM_SweepVariantLoad(benchmark::State& state) {
+  const cdpr::io::Study study = cdpr::io::parse_study(kStudy, "bench-study.yaml", "");
+  long run = 0;
+  for (auto _ : state) {
+    const cdpr::io::Variant v = cdpr::io::make_variant(study, run);
+    benchmark::DoNotOptimize(cdpr::io::parse_scenario(
+        v.scenario_text, "variant", "", cdpr::io::ModelText{v.model_text, "variant model"}));
+    run = (run + 1) % study.runs();
+  }
+}
+BENCHMARK(BM_SweepVariantLoad)->Unit(benchmark::kMicrosecond);
+
+// The variant's texts alone: the base's YAML trees with the run's values, emitted.
+void BM_SweepVariantTexts(benchmark::State& state) {
+  const cdpr::io::Study study = cdpr::io::parse_study(kStudy, "bench-study.yaml", "");
+  long run = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cdpr::io::make_variant(study, run));
+    run = (run + 1) % study.runs();
+  }
+}
+BENCHMARK(BM_SweepVariantTexts)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
