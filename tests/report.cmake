@@ -41,4 +41,5 @@ report_browser_case(cwu cwu cwu)
 report_browser_case(drums drums simulate)
 report_browser_case(robot robot robot)
 report_browser_case(robot_ipanema1 robot-ipanema1 robot slack_rope)
+report_browser_case(sweep sweep sweep)
 

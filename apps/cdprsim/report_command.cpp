@@ -7,6 +7,7 @@
 
 #include <fmt/core.h>
 
+#include "cdpr/io/model_io.hpp"
 #include "cdpr/io/report_png.hpp"
 #include "exit_codes.hpp"
 #include "progress.hpp"
@@ -21,6 +22,21 @@ std::string write_report(const ReportOptions& options) {
   const std::string out = options.out.empty()
                               ? (std::filesystem::path(options.dir) / "report.html").string()
                               : options.out;
+  if (data["kind"] == "sweep") {
+    if (!options.png.empty()) {
+      throw io::FileError({{options.dir, 1, 1, "(root)",
+                            "--png draws a run's panels; a sweep folder's kept runs have their "
+                            "own: cdprsim report DIR/runs/run-NNNNNN --png OUT"}});
+    }
+    // the kept runs' reports first: the sweep page links them
+    for (const auto& kept : data["sweep"]["kept"]) {
+      const std::string run =
+          (std::filesystem::path(options.dir) / kept["dir"].get<std::string>()).string();
+      io::write_text_file(
+          (std::filesystem::path(options.dir) / kept["report"].get<std::string>()).string(),
+          io::report_html(io::report_data(run, {options.max_samples})));
+    }
+  }
   io::write_text_file(out, io::report_html(data));
   if (!options.png.empty()) {
     if (options.progress) progress.step(2, "drawing the PNG panels with gnuplot");
@@ -37,8 +53,8 @@ ReportCommand register_report_command(CLI::App& app) {
   auto options = std::make_shared<ReportOptions>();
   CLI::App* report = app.add_subcommand(
       "report",
-      "Write a self-contained HTML report of a simulate (3-DOF or general robot), compare or cwu "
-      "result folder");
+      "Write a self-contained HTML report of a simulate (3-DOF or general robot), compare, cwu "
+      "or sweep result folder");
   report->add_option("DIR", options->dir, "Result folder (simulate, compare or cwu --out)")
       ->required();
   report->add_option("-o,--out", options->out, "HTML file to write (default DIR/report.html)");

@@ -23,6 +23,7 @@
 #include "cdpr/io/results.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/series_writer.hpp"
+#include "cdpr/io/sweep.hpp"
 #include "cdpr/version.hpp"
 
 namespace cdpr::internal {
@@ -570,6 +571,8 @@ std::string_view to_string(ReportKind kind) noexcept {
       return "cwu";
     case ReportKind::kRobot:
       return "robot";
+    case ReportKind::kSweep:
+      return "sweep";
   }
   return "simulate";
 }
@@ -579,6 +582,10 @@ ReportKind detect_report_kind(const std::string& dir) {
   if (!fs::exists(dir, ec)) throw FileError({{dir, 1, 1, "(root)", "no such result folder"}});
   if (!fs::is_directory(dir, ec)) {
     throw FileError({{dir, 1, 1, "(root)", "not a folder (give the folder a run wrote)"}});
+  }
+  if (fs::exists(path_in(dir, "index.json"), ec) &&
+      read_json_object(path_in(dir, "index.json")).value("kind", "") == "sweep") {
+    return ReportKind::kSweep;
   }
   if (fs::exists(path_in(dir, "comparison.json"), ec)) return ReportKind::kCompare;
   const std::string summary = path_in(dir, "summary.json");
@@ -623,18 +630,25 @@ Json report_data(const std::string& dir, const ReportOptions& options) {
       runs.push_back(run_json(path_in(dir, fs::path(folder).filename().string().c_str()),
                               ReportKind::kSimulate, options));
     }
-  } else {
+  } else if (kind != ReportKind::kSweep) {
     runs.push_back(run_json(dir, kind, options));
   }
   Json out;
   out["format"] = kReportFormat;
   out["kind"] = to_string(kind);
-  out["title"] = title_of(kind, runs);
+  Json sweep = kind == ReportKind::kSweep ? sweep_report_json(dir) : Json();
+  out["title"] =
+      kind == ReportKind::kSweep
+          ? fmt::format("cdprsim sweep: {} ({} runs on {})",
+                        sweep["index"]["study"].value("name", "?"), sweep["index"].value("runs", 0),
+                        sweep["index"]["study"].value("base", "?"))
+          : title_of(kind, runs);
   out["generator"] = std::string("cdprsim ") + kVersion;
   out["source_folder"] = dir;
   out["max_samples"] = options.max_samples;
   out["comparison"] = std::move(comparison);
   out["runs"] = std::move(runs);
+  if (kind == ReportKind::kSweep) out["sweep"] = std::move(sweep);
   return out;
 }
 

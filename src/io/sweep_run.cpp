@@ -545,6 +545,69 @@ nlohmann::ordered_json read_sweep_index(const std::string& dir) {
   return index;
 }
 
+Json sweep_report_json(const std::string& dir) {
+  const Json index = read_sweep_index(dir);
+  const std::string path = in_dir(dir, index["results"]["file"].get<std::string>());
+  std::istringstream in(read_text_file(path));
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> columns = csv_cells(line);
+  const Json& study = index["study"];
+  std::set<std::string> numeric;
+  for (const auto& p : study["parameters"]) {
+    if (p.value("numeric", false)) numeric.insert(p["path"].get<std::string>());
+  }
+  for (const auto& m : study["metrics"]) numeric.insert(m.get<std::string>());
+  Json rows = Json::array();
+  int line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const std::vector<std::string> cells = csv_cells(line);
+    if (cells.size() != columns.size()) {
+      throw FileError({{path, line_number, 1, "(row)",
+                        fmt::format("{} cells, the header has {}", cells.size(), columns.size())}});
+    }
+    Json row = Json::array();
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      // a number column's cell is a number or empty (a failed run); anything else is text
+      double x = 0.0;
+      std::size_t used = 0;
+      bool number = false;
+      if ((c == 0 || numeric.count(columns[c]) > 0) && !cells[c].empty()) {
+        try {
+          x = std::stod(cells[c], &used);
+          number = used == cells[c].size();
+        } catch (const std::exception&) {
+          number = false;
+        }
+      }
+      if (number) {
+        row.push_back(x);
+      } else if (cells[c].empty()) {
+        row.push_back(nullptr);
+      } else {
+        row.push_back(cells[c]);
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  Json kept = Json::array();
+  for (const auto& entry : index["kept"]) {
+    const std::string rel = entry["dir"].get<std::string>();
+    kept.push_back({{"run", entry["run"]}, {"dir", rel}, {"report", rel + "/report.html"}});
+  }
+  Json parameters = Json::array(), metrics = Json::array();
+  for (const auto& p : study["parameters"]) parameters.push_back(p["path"]);
+  for (const auto& m : study["metrics"]) metrics.push_back(m);
+  return {{"index", index},
+          {"columns", columns},
+          {"parameters", parameters},
+          {"metrics", metrics},
+          {"rows", rows},
+          {"kept", kept},
+          {"study_yaml", read_text_file(in_dir(dir, kStudyCopy))}};
+}
+
 SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir) {
   if (dirs.empty()) throw InvalidArgument("sweep merge: name at least one shard folder");
   std::vector<Json> indices;

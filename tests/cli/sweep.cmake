@@ -30,3 +30,14 @@ cli_case(sweep_no_out 64 "--out DIR is required" sweep ${SWEEP_STUDY})
 cli_case(sweep_no_study 64 "give a STUDY file" sweep --out ${OUT}/sweep_none)
 cli_case(sweep_foreign_out 64 "not empty and is not a cdprsim result" sweep ${SWEEP_STUDY} --out ${DATA})
 cli_case(sweep_merge_not_sweep 2 "not a sweep index|index\\.json" sweep merge ${DATA} --out ${OUT}/sweep_merge_bad)
+# the sweep page: results for the browser test (tests/report.cmake), the kept run's own report
+report_results(sweep sweep ${SWEEP_STUDY} --out ${REPORTS}/sweep)
+add_test(NAME cli.report_sweep
+  COMMAND bash -c "\"$0\" report \"$1\" | grep -q 'report\\.html$' && test -s \"$1/runs/run-000003/report.html\" && grep -q '\"kind\":\"sweep\"' \"$1/report.html\" && grep -q 'runs/run-000003/report.html' \"$1/report.html\""
+  $<TARGET_FILE:cdprsim> ${REPORTS}/sweep)
+set_tests_properties(cli.report_sweep PROPERTIES FIXTURES_REQUIRED report_results_sweep
+                     FIXTURES_SETUP report_html_sweep)
+# a table changed after the sweep is refused (its index records rows, bytes and CRC-32)
+add_test(NAME cli.report_sweep_tampered
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && echo '9,1,2,3,4,completed,,' >> \"$1/results.csv\" && bash \"$3\" 2 'results\\.csv.*does not match index\\.json' \"$0\" report \"$1\""
+  $<TARGET_FILE:cdprsim> ${OUT}/sweep_tampered ${SWEEP_STUDY} ${EXPECT})

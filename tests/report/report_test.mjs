@@ -13,14 +13,15 @@ import { createRequire } from "node:module";
 
 const USAGE =
   "usage: node tests/report/report_test.mjs --chromium PATH --screenshots DIR " +
-  "[--expect-kind simulate|compare|cwu|robot] [--expect-events KIND]... [--node-modules DIR] " +
+  "[--expect-kind simulate|compare|cwu|robot|sweep] [--expect-events KIND]... [--node-modules DIR] " +
   "[--timeout MS] FILE.html...";
 
 // Minimum chart counts per kind: six panels a-f; compare adds three q overlays; cwu has
 // Figs. 24-29 as twelve charts.
 // robot (a general robot's run) has eleven: position, errors, orientation, tilt, camera point,
 // cable forces, winch angles, voltages, currents, torques, energy residual.
-const MIN_PLOTS = { simulate: 6, compare: 9, cwu: 12, robot: 11 };
+// sweep (a parameter study) has one scatter plot per numeric parameter and metric, at least one.
+const MIN_PLOTS = { simulate: 6, compare: 9, cwu: 12, robot: 11, sweep: 1 };
 // Chromium flags that keep it from reaching for the network on this closed machine.
 const CHROMIUM_ARGS = [
   "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -55,7 +56,7 @@ function parseArgs(argv) {
   if (!opts.chromium) usage("--chromium is required");
   if (!opts.screenshots) usage("--screenshots is required");
   if (!opts.files.length) usage("no FILE.html given");
-  if (opts.kind && !(opts.kind in MIN_PLOTS)) usage("--expect-kind must be simulate, compare, cwu or robot");
+  if (opts.kind && !(opts.kind in MIN_PLOTS)) usage("--expect-kind must be simulate, compare, cwu, robot or sweep");
   if (!(opts.timeout > 0)) usage("--timeout must be a positive number of milliseconds");
   if (!existsSync(opts.chromium)) usage("no Chromium at " + opts.chromium);
   for (const f of opts.files) if (!existsSync(f)) usage("no such file " + f);
@@ -148,7 +149,31 @@ async function testFile(browser, file, opts) {
           `cdprReport.plots ${rep.plots}, .cdpr-plot ${dom.plots}`);
     check(file, "every .cdpr-plot holds a canvas", dom.plots > 0 && dom.withoutCanvas.length === 0,
           dom.withoutCanvas.join(", "));
-    if (check(file, "at least one .cdpr-anim", dom.anims >= 1 && rep.animations >= 1,
+    if (kind === "sweep") {
+      // the table has a row per run and sorts on a header click; lines and kept links exist
+      const sweep = await page.evaluate(() => {
+        const data = JSON.parse(document.getElementById("cdpr-data").textContent).sweep;
+        const firstRun = () => document.querySelector(".cdpr-sweep-table tbody tr")?.dataset.run;
+        const before = firstRun();
+        const th = [...document.querySelectorAll(".cdpr-sweep-table th")];
+        const metric = th[data.columns.indexOf(data.metrics[0])];
+        metric.click();
+        const asc = firstRun();
+        metric.click();
+        const desc = firstRun();
+        return {
+          rows: document.querySelectorAll(".cdpr-sweep-table tbody tr").length, expected: data.rows.length,
+          before, asc, desc, sorted: metric.dataset.sorted,
+          lines: document.querySelectorAll(".cdpr-parallel .cdpr-pc-line").length,
+          kept: document.querySelectorAll("a.cdpr-kept").length, keptExpected: data.kept.length,
+        };
+      });
+      check(file, "sweep: a table row per run", sweep.rows === sweep.expected && sweep.rows > 0, JSON.stringify(sweep));
+      check(file, "sweep: a header click sorts, a second reverses", sweep.sorted === "desc" && sweep.asc !== sweep.desc,
+            `first run ${sweep.before} -> ${sweep.asc} -> ${sweep.desc}`);
+      check(file, "sweep: a parallel-coordinate line per completed run", sweep.lines > 0, `${sweep.lines} lines`);
+      check(file, "sweep: the kept runs link to their reports", sweep.kept >= sweep.keptExpected, `${sweep.kept} links`);
+    } else if (check(file, "at least one .cdpr-anim", dom.anims >= 1 && rep.animations >= 1,
               `${dom.anims} in the DOM, cdprReport.animations ${rep.animations}`)) {
       const anim = page.locator(".cdpr-anim").first();
       const parts = await anim.evaluate((el) => ({

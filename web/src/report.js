@@ -4,7 +4,7 @@
   "use strict";
 
   const FORMAT = "cdprsim-report/1";
-  const KINDS = ["simulate", "compare", "cwu", "robot"];
+  const KINDS = ["simulate", "compare", "cwu", "robot", "sweep"];
   // Curve colours, one per axis / motor / configuration (colour-blind friendly set).
   const PALETTE = ["#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9", "#8c564b", "#555555"];
   // Shading of event intervals on the time axes (docs/scenario-format.md sec. 7).
@@ -92,6 +92,14 @@
     need(data && typeof data === "object", "DATA is not a JSON object");
     need(data.format === FORMAT, `DATA.format is ${JSON.stringify(data.format)}, expected "${FORMAT}"`);
     need(KINDS.includes(data.kind), `DATA.kind is ${JSON.stringify(data.kind)}, expected one of ${KINDS.join(", ")}`);
+    if (data.kind === "sweep") {
+      const w = data.sweep;
+      need(w && Array.isArray(w.columns) && Array.isArray(w.rows), "DATA.sweep (columns, rows) is missing (sweep report)");
+      need(Array.isArray(w.parameters) && Array.isArray(w.metrics) && Array.isArray(w.kept), "DATA.sweep: parameters, metrics or kept missing");
+      w.rows.forEach((r, i) => need(Array.isArray(r) && r.length === w.columns.length, `DATA.sweep.rows[${i}] has ${r && r.length} cells, the table ${w.columns.length} columns`));
+      for (const c of w.parameters.concat(w.metrics, ["run", "status"])) need(w.columns.includes(c), `DATA.sweep names column ${c}, not in the table`);
+      return;
+    }
     need(Array.isArray(data.runs) && data.runs.length > 0, "DATA.runs is missing or empty");
     if (data.kind !== "compare") need(data.runs.length === 1, `a ${data.kind} report holds one run, got ${data.runs.length}`);
     if (data.kind === "compare") {
@@ -1064,7 +1072,9 @@
 
   function header(data) {
     const runs = data.runs;
-    const statuses = [...new Set(runs.map((r) => r.summary.status || "–"))];
+    const statuses = data.kind === "sweep"
+      ? Object.entries(data.sweep.index.status_counts || {}).filter(([, n]) => n > 0).map(([k]) => k)
+      : [...new Set(runs.map((r) => r.summary.status || "–"))];
     const strides = [...new Set(runs.map((r) => r.stride))];
     const head = el("header", { class: "cdpr-header" },
       el("h1", {}, data.title || "cdprsim report"),
@@ -1582,6 +1592,157 @@
     window.cdprReport = { ready: false, error: msg, kind: null, plots: 0, animations: 0 };
   }
 
+  // ------------------------------------------------------------------------------------------
+  // sweep: a parameter study's table (docs/sweep.md): sortable table, parameter-metric
+  // scatter plots, a parallel-coordinate plot, links to the kept runs' reports
+
+  const isNum = (v) => typeof v === "number" && Number.isFinite(v);
+
+  function sweepSummary(w) {
+    const ix = w.index, st = ix.study || {};
+    const counts = Object.entries(ix.status_counts || {}).filter(([, n]) => n > 0).map(([k, n]) => `${n} ${k}`).join(", ");
+    return el("section", { class: "cdpr-summary" },
+      el("p", {}, `Study ${st.name} on ${st.base_file} (${st.model_kind === "robot" ? "general robot" : "3-DOF point mass"}), ` +
+        `${st.design} design, ${ix.runs} runs${ix.complete ? "" : " (incomplete)"}: ${counts || "none"}. ` +
+        `Parameters: ${w.parameters.join(", ")}. Metrics: ${w.metrics.join(", ")}.`),
+      el("p", {}, "Every run has its row, whatever its status; failed runs have empty metric cells and say why in `message`. " +
+        "Click a column header to sort; the kept runs link to their own reports."));
+  }
+
+  function sweepTable(w) {
+    const kept = new Map(w.kept.map((k) => [k.run, k.report]));
+    const statusCol = w.columns.indexOf("status");
+    const table = el("table", { class: "cdpr-table cdpr-sweep-table" });
+    const tbody = el("tbody");
+    let order = { col: 0, dir: 1 };
+    const cell = (v) => (v == null ? "" : isNum(v) ? fmt(v, 5) : String(v));
+    function fill() {
+      const rows = w.rows.slice().sort((a, b) => {
+        const x = a[order.col], y = b[order.col];
+        if (x == null && y == null) return 0;
+        if (x == null) return 1;   // empty cells last either way
+        if (y == null) return -1;
+        const c = isNum(x) && isNum(y) ? x - y : String(x).localeCompare(String(y));
+        return c * order.dir || a[0] - b[0];
+      });
+      tbody.textContent = "";
+      for (const r of rows) {
+        const tr = el("tr", { class: "cdpr-sweep-row" + (r[statusCol] === "completed" ? "" : " cdpr-warn"), "data-run": r[0] });
+        r.forEach((v, k) => {
+          const link = k === 0 && kept.has(r[0]) ? el("a", { href: kept.get(r[0]), class: "cdpr-kept" }, cell(v)) : cell(v);
+          tr.append(el("td", { title: v == null ? "" : String(v) }, link));
+        });
+        tbody.append(tr);
+      }
+    }
+    const head = el("tr");
+    w.columns.forEach((c, k) => {
+      head.append(el("th", {
+        class: "cdpr-sortable", "data-col": k, title: "sort by " + c,
+        onclick: () => {
+          order = { col: k, dir: order.col === k ? -order.dir : 1 };
+          head.querySelectorAll("th").forEach((th) => th.removeAttribute("data-sorted"));
+          head.children[k].setAttribute("data-sorted", order.dir > 0 ? "asc" : "desc");
+          fill();
+        },
+      }, c));
+    });
+    table.append(el("thead", {}, head), tbody);
+    fill();
+    return el("section", {}, el("h2", {}, "Results table"), el("div", { class: "cdpr-table-wrap" }, table));
+  }
+
+  // The numeric columns among the parameters and metrics (a column with a number in some row).
+  function numericColumns(w, names) {
+    return names.filter((c) => { const k = w.columns.indexOf(c); return w.rows.some((r) => isNum(r[k])); });
+  }
+
+  // One scatter plot: metric against parameter, a point per completed run.
+  function scatter(parent, w, px, my) {
+    const kx = w.columns.indexOf(px), ky = w.columns.indexOf(my);
+    const pts = w.rows.filter((r) => isNum(r[kx]) && isNum(r[ky])).map((r) => [r[kx], r[ky]]).sort((a, b) => a[0] - b[0]);
+    const box = el("figure", { class: "cdpr-plot cdpr-scatter", "data-panel": `${px} / ${my}` });
+    box.append(el("figcaption", {}, `${my} against ${px}`));
+    const holder = el("div", { class: "cdpr-plot-body" });
+    box.append(holder);
+    parent.append(box);
+    const opts = {
+      width: 380, height: 250,
+      scales: { x: { time: false }, y: { range: yRange } },
+      legend: { show: false },
+      series: [{ label: px }, { label: my, stroke: PALETTE[0], fill: PALETTE[0], paths: () => null, points: { show: true, size: 7, fill: PALETTE[0] } }],
+      axes: [
+        { label: px, labelSize: 18, size: 36, grid: { stroke: "#ececec" }, values: (u, v) => ticks(v) },
+        { label: my, labelSize: 18, size: 64, grid: { stroke: "#ececec" }, values: (u, v) => ticks(v) },
+      ],
+    };
+    charts.push(new uPlot(opts, [pts.map((p) => p[0]), pts.map((p) => p[1])], holder));
+  }
+
+  // Parallel coordinates (Inselberg 1985): one vertical axis per parameter and metric, scaled to
+  // its range; one line per completed run, coloured by the first metric.
+  function parallelPlot(w, names, colourBy) {
+    const NS = "http://www.w3.org/2000/svg";
+    const svgEl = (tag, attrs) => { const e = document.createElementNS(NS, tag); for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v); return e; };
+    const W = Math.max(600, 150 * names.length), H = 320, top = 30, bottom = 40, left = 60, right = 60;
+    const svg = svgEl("svg", { width: W, height: H, class: "cdpr-parallel", role: "img", "aria-label": "parallel coordinates" });
+    const cols = names.map((c) => w.columns.indexOf(c));
+    const range = cols.map((k) => {
+      const v = w.rows.map((r) => r[k]).filter(isNum);
+      const lo = Math.min(...v), hi = Math.max(...v);
+      return [lo, hi > lo ? hi : lo + 1];
+    });
+    const xs = names.map((_, i) => left + (names.length > 1 ? (i * (W - left - right)) / (names.length - 1) : 0));
+    const y = (i, v) => top + (1 - (v - range[i][0]) / (range[i][1] - range[i][0])) * (H - top - bottom);
+    const rgb = (f) => {
+      const t = Math.min(1, Math.max(0, f)) * (RAMP.length - 1), i = Math.min(RAMP.length - 2, Math.floor(t)), a = t - i;
+      return `rgb(${RAMP[i].map((c, j) => Math.round(c + a * (RAMP[i + 1][j] - c))).join(",")})`;
+    };
+    for (const r of w.rows) {
+      if (!cols.every((k) => isNum(r[k]))) continue;
+      const d = cols.map((k, i) => `${i ? "L" : "M"}${xs[i].toFixed(1)},${y(i, r[k]).toFixed(1)}`).join(" ");
+      const ci = Math.min(colourBy, cols.length - 1);
+      const f = (r[cols[ci]] - range[ci][0]) / (range[ci][1] - range[ci][0]);
+      const line = svgEl("path", { d, fill: "none", stroke: rgb(f), "stroke-width": 1.5, "stroke-opacity": 0.8, class: "cdpr-pc-line", "data-run": r[0] });
+      const title = document.createElementNS(NS, "title");
+      title.textContent = `run ${r[0]}`;
+      line.append(title);
+      svg.append(line);
+    }
+    names.forEach((c, i) => {
+      svg.append(svgEl("line", { x1: xs[i], x2: xs[i], y1: top, y2: H - bottom, stroke: "#444", "stroke-width": 1 }));
+      const label = svgEl("text", { x: xs[i], y: H - bottom + 18, "text-anchor": "middle", "font-size": 12 });
+      label.textContent = c;
+      svg.append(label);
+      for (const [v, yy] of [[range[i][1], top - 8], [range[i][0], H - bottom + 32]]) {
+        const t = svgEl("text", { x: xs[i], y: yy, "text-anchor": "middle", "font-size": 11, fill: "#555" });
+        t.textContent = fmt(v, 4);
+        svg.append(t);
+      }
+    });
+    return el("section", {}, el("h2", {}, "Parallel coordinates (parameters, then metrics; colour: " + (names[Math.min(colourBy, names.length - 1)] || "–") + ")"), svg);
+  }
+
+  function sweepPage(data) {
+    const w = data.sweep;
+    app.append(sweepSummary(w));
+    app.append(sweepTable(w));
+    const ps = numericColumns(w, w.parameters), ms = numericColumns(w, w.metrics);
+    if (ps.length && ms.length) {
+      const grid = el("div", { class: "cdpr-scatter-grid" });
+      app.append(el("section", {}, el("h2", {}, "Metrics against parameters (completed runs)"), grid));
+      for (const m of ms) for (const p of ps) scatter(grid, w, p, m);
+    }
+    if (ps.length + ms.length >= 2) app.append(parallelPlot(w, ps.concat(ms), ms.length ? ps.length : 0));
+    if (w.kept.length) {
+      app.append(el("section", {}, el("h2", {}, "Kept runs"),
+        el("ul", {}, w.kept.map((k) => el("li", {}, el("a", { href: k.report, class: "cdpr-kept" }, `run ${k.run}`), ` (${k.dir})`)))));
+    }
+    const sec = el("section", { class: "cdpr-texts" });
+    sec.append(el("details", {}, el("summary", {}, "Study file"), el("pre", {}, w.study_yaml || "")));
+    app.append(sec);
+  }
+
   function main() {
     const node = document.getElementById("cdpr-data");
     need(node, "no <script id=\"cdpr-data\"> element in the file");
@@ -1596,9 +1757,10 @@
     if (data.kind === "simulate") simulatePage(data);
     else if (data.kind === "compare") comparePage(data);
     else if (data.kind === "robot") robotPage(data);
+    else if (data.kind === "sweep") sweepPage(data);
     else cwuPage(data);
     app.append(licences());
-    app.append(el("footer", { class: "cdpr-footer" }, `${data.generator || "cdprsim"} · ${data.format} · ${data.runs.length} run(s)`));
+    app.append(el("footer", { class: "cdpr-footer" }, `${data.generator || "cdprsim"} · ${data.format} · ${data.kind === "sweep" ? data.sweep.rows.length : data.runs.length} run(s)`));
     // Ready once the browser has laid out and painted the first frame.
     requestAnimationFrame(() => setTimeout(() => {
       window.cdprReport = { ready: true, kind: data.kind, plots: charts.length, animations: anims.length };

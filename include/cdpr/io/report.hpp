@@ -12,8 +12,9 @@
 namespace cdpr::io {
 
 /// simulate: a 3-DOF point-mass run; robot: a general robot's run (a rigid-body carrier, or more
-/// winches; summary.json `"kind": "robot"`).
-enum class ReportKind { kSimulate, kCompare, kCwu, kRobot };
+/// winches; summary.json `"kind": "robot"`); sweep: a parameter study's table (index.json
+/// `"kind": "sweep"`, docs/sweep.md).
+enum class ReportKind { kSimulate, kCompare, kCwu, kRobot, kSweep };
 
 [[nodiscard]] std::string_view to_string(ReportKind kind) noexcept;
 
@@ -24,9 +25,10 @@ struct ReportOptions {
   int max_samples{kDefaultReportSamples};  ///< decimation limit per run (>= 2)
 };
 
-/// What the folder holds: comparison.json => compare; summary.json with `"kind": "robot"` =>
-/// robot; with winch_type => cwu; else simulate. Throws FileError for a missing folder, one
-/// without summary.json/comparison.json, or a summary whose `kind` is not "robot".
+/// What the folder holds: index.json of kind sweep => sweep; comparison.json => compare;
+/// summary.json with `"kind": "robot"` => robot; with winch_type => cwu; else simulate. Throws
+/// FileError for a missing folder, one without summary.json/comparison.json, or a summary whose
+/// `kind` is not "robot".
 [[nodiscard]] ReportKind detect_report_kind(const std::string& dir);
 
 /// The DATA JSON of the folder. Throws FileError naming the file (and CSV line) for a missing or

@@ -143,6 +143,12 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
 /// records. Throws FileError.
 [[nodiscard]] nlohmann::ordered_json read_sweep_index(const std::string& dir);
 
+/// The `sweep` block of a sweep folder's report data (docs/report-format.md): index.json
+/// (checked as read_sweep_index() does), the table's columns and cells (numbers as numbers,
+/// empty cells null), which columns are parameters and metrics, and each kept run's folder and
+/// report (`runs/run-NNNNNN/report.html`, written next to the sweep's). Throws FileError.
+[[nodiscard]] nlohmann::ordered_json sweep_report_json(const std::string& dir);
+
 struct SlurmOptions {
   int shards{1};
   std::string out_dir;     ///< the shard folders' parent (absolute in the script)
