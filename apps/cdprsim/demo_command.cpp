@@ -23,6 +23,7 @@
 #include "progress.hpp"
 #include "report_command.hpp"
 #include "simulate_command.hpp"
+#include "sweep_command.hpp"
 
 namespace cdpr::cli {
 namespace {
@@ -122,10 +123,14 @@ int run_demo(const std::string& out) {
   // Issue 11's fully constrained robot: IPAnema 1 on 8 catalogue drives under computed torque in
   // pose space with the exact tension distribution.
   simulate("ipanema1", ipanema_dir);
+  // Issue 13's parameter study: carrier mass x kp on the paper case, on every core.
+  const std::string sweep_dir = (fs::path(out) / "sweep-mass-kp").string();
+  std::string sweep_line;
+  worst = std::max(worst, run_demo_sweep(sweep_dir, &sweep_line));
 
   std::vector<IndexEntry> entries;
   {
-    Progress progress(7);
+    Progress progress(8);
     progress.step(1, "report compare");
     ReportOptions report;
     report.progress = false;
@@ -183,6 +188,14 @@ int run_demo(const std::string& out) {
          "tension "
          "distribution: every cable force stays inside [10, 720] N while the pose follows the "
          "reference."});
+    progress.step(8, "report sweep-mass-kp");
+    report.dir = sweep_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(),
+         "Parameter study: carrier mass x kp on CPR-A",
+         "Four variants of the paper case (carrier mass 18 and 22 kg, position gain 300 and 500 "
+         "V/rad) run by cdprsim sweep: the sortable results table, each metric against each "
+         "parameter, the parallel coordinates, and the report of the kept run."});
   }
   const std::string index = (fs::path(out) / "index.html").string();
   io::write_text_file(index, index_html(entries));
@@ -279,6 +292,7 @@ int run_demo(const std::string& out) {
         ws.resolution, 100 * ws.wrench_feasible.fraction, ws.wrench_feasible.volume_m3,
         100 * ws.wrench_closure.fraction);
   }
+  if (!sweep_line.empty()) fmt::print("{}\n", sweep_line);
   for (const auto& e : entries) fmt::print("report: {}\n", (fs::path(out) / e.href).string());
   fmt::print("open: {}\n", fs::absolute(index).lexically_normal().string());
   return worst;
@@ -291,8 +305,8 @@ DemoCommand register_demo_command(CLI::App& app) {
   CLI::App* demo = app.add_subcommand(
       "demo",
       "Run the CPR-A..D comparison, the CWU seed case, CPR-A with "
-      "a two-cylinder drum, the greenhouse carrier and IPAnema 1; write their HTML "
-      "reports");
+      "a two-cylinder drum, the greenhouse carrier, IPAnema 1 and a carrier mass x kp sweep; "
+      "write their HTML reports");
   demo->add_option("--out", *out, "Output folder (default cdprsim-demo)");
   return DemoCommand{demo, [out]() { return run_demo(*out); }};
 }

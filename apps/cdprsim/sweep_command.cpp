@@ -1,6 +1,7 @@
 // sweep, sweep merge, sweep slurm: parameter studies on all cores and on a Slurm cluster.
 #include "sweep_command.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -139,6 +140,45 @@ int run_slurm(const Options& o) {
 }
 
 }  // namespace
+
+int run_demo_sweep(const std::string& dir, std::string* line) {
+  static constexpr const char* kStudy =
+      "# cdprsim demo: carrier mass x position gain on the paper case (docs/sweep.md)\n"
+      "schema_version: 1\n"
+      "name: demo-mass-kp\n"
+      "base: cpr-a\n"
+      "parameters:\n"
+      "  model.carrier.mass: [18.0, 22.0]    # [kg]\n"
+      "  controller.kp: {range: [300, 500], count: 2}    # [V/rad]\n"
+      "metrics: [carrier_error_max, tension_min, voltage_max, energy.gear_loss_J]\n"
+      "keep: [3]\n";
+  const io::Study study = io::parse_study(kStudy, "demo-mass-kp.yaml", "");
+  const InterruptGuard interrupt;
+  io::SweepOptions options;
+  options.out_dir = dir;
+  options.resume = true;  // an interrupted demo continues its sweep
+  options.stop = &InterruptGuard::flag();
+  const io::SweepOutcome outcome = io::run_sweep(study, options);
+  if (!outcome.complete) return kExitInterrupted;
+  if (line != nullptr) {
+    // the carrier error's range over the runs, from the table's index-checked report data
+    const nlohmann::ordered_json sweep = io::sweep_report_json(dir);
+    const auto k = static_cast<std::size_t>(
+        std::find(sweep["columns"].begin(), sweep["columns"].end(), "carrier_error_max") -
+        sweep["columns"].begin());
+    double lo = 1e300, hi = -1e300;
+    for (const auto& row : sweep["rows"]) {
+      if (!row[k].is_number()) continue;
+      lo = std::min(lo, row[k].get<double>());
+      hi = std::max(hi, row[k].get<double>());
+    }
+    *line = fmt::format(
+        "sweep carrier mass 18..22 kg x kp 300..500 V/rad on cpr-a: {} runs ({}), max carrier "
+        "error {:.3f}..{:.3f} mm (cdprsim sweep)",
+        outcome.total, counts_text(outcome), 1e3 * lo, 1e3 * hi);
+  }
+  return kExitOk;
+}
 
 SweepCommand register_sweep_command(CLI::App& app) {
   auto o = std::make_shared<Options>();

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -19,5 +20,10 @@ struct SweepCommand {
 
 /// Adds the `sweep` subcommand (with `merge` and `slurm`) to app.
 [[nodiscard]] SweepCommand register_sweep_command(CLI::App& app);
+
+/// The demo's study: carrier mass x kp on the paper case (cpr-a), 2 x 2 runs on every core,
+/// into dir (run 3 kept). Returns the exit code; *line (if given) receives one line of its
+/// figures for the demo's table.
+int run_demo_sweep(const std::string& dir, std::string* line);
 
 }  // namespace cdpr::cli

@@ -366,6 +366,9 @@ check_run(demo --out ${OUT}/demo
   --exists greenhouse/report.html --exists greenhouse/timeseries.csv
   --contains index.html "href=\"greenhouse/report.html\""
   --contains greenhouse/report.html "\"kind\":\"robot\""
+  --match "^sweep carrier mass 18\\.\\.22 kg x kp 300\\.\\.500 V/rad on cpr-a: 4 runs \\(4 completed\\)"
+  --exists sweep-mass-kp/results.csv --exists sweep-mass-kp/runs/run-000003/report.html
+  --contains index.html "href=\"sweep-mass-kp/report.html\""
   -- $<TARGET_FILE:cdprsim> demo --out ${OUT}/demo)
 # progress goes to a terminal only: piped stderr holds none; under script(1) it shows
 check_run(progress_piped --out ${OUT}/progress_piped --no-match "\\[[0-9]+/[0-9]+\\]"
