@@ -42,7 +42,14 @@ void BM_SweepPaperCase(benchmark::State& state) {
   const auto runs = static_cast<double>(state.iterations() * study.runs());
   state.counters["runs_per_s"] = benchmark::Counter(runs, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SweepPaperCase)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+// process CPU time (all threads): with other jobs on the cores the wall-clock ratio alone does
+// not show whether the runs scale; the CPU a run costs on 1 and 2 threads does
+BENCHMARK(BM_SweepPaperCase)
+    ->Arg(1)
+    ->Arg(2)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // One paper-case run as a sweep makes it, without the sweep around it.
 void BM_PaperCaseRun(benchmark::State& state) {

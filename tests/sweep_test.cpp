@@ -131,6 +131,10 @@ TEST_F(Sweep, StudyErrorsNameFileLineColumnAndKey) {
                         "3-DOF run (did you mean 'carrier_error_max'?)"));
   EXPECT_THAT(study_error("parameters:\n  controller.kp: [1, 2]\nmetrics: [wall_time_s]\n"),
               HasSubstr("is a timing of the machine"));
+  EXPECT_THAT(study_error("parameters:\n  controller.kp: [1, 2]\nmetrics: [status]\n"),
+              HasSubstr("metrics[0]: 'status' is a column of every table"));
+  EXPECT_THAT(study_error("parameters:\n  model: [cpr-a]\nmetrics: [model]\n"),
+              HasSubstr("'model' is a parameter's column"));
   EXPECT_THAT(study_error("parameters:\n  controller.kp: {range: [1, 2]}\nmetrics: [steps]\n"),
               HasSubstr("parameters.controller.kp.count: missing required key"));
   EXPECT_THAT(study_error("parameters:\n  controller.kp: [1, 2]\nmetrics: [steps]\nkeep: [2]\n"),
@@ -371,7 +375,8 @@ TEST_F(Sweep, SlurmScriptIsAJobArrayOfResumableShards) {
 }
 
 // The summary keys a study may name are those the runs write: every top-level key of a real
-// 3-DOF and a real general-robot summary is accepted as a metric.
+// 3-DOF and a real general-robot summary is accepted as a metric (but the timings, and status
+// and events, which every table has as columns).
 TEST_F(Sweep, EverySummaryKeyIsAValidMetric) {
   for (const char* base : {"short.yaml", "greenhouse"}) {
     io::Scenario scenario = io::load_scenario(base[0] == 's' ? (dir_ / base).string() : base);
@@ -381,7 +386,10 @@ TEST_F(Sweep, EverySummaryKeyIsAValidMetric) {
     std::string metrics = "metrics: [";
     bool first = true;
     for (const auto& [key, value] : r.summary.items()) {
-      if (key == "wall_time_s" || key == "realtime_factor") continue;
+      // timings are refused; status and events are the table's own columns
+      if (key == "wall_time_s" || key == "realtime_factor" || key == "status" || key == "events") {
+        continue;
+      }
       metrics += (first ? "" : ", ") + key;
       first = false;
     }

@@ -588,6 +588,19 @@ Study parse_study(std::string_view text, const std::string& file_name,
         context.error(metrics[k], at, "'" + excerpt(*name) + "' is listed twice");
         continue;
       }
+      // the table names each column once: its own columns and the parameters' come first
+      const bool own =
+          *name == "run" || *name == "status" || *name == "events" || *name == "message";
+      const bool parameter = std::any_of(study.parameters.begin(), study.parameters.end(),
+                                         [&](const StudyParameter& p) { return p.path == *name; });
+      if (own || parameter) {
+        context.error(metrics[k], at,
+                      fmt::format("'{}' is {}: the table's header names each column once", *name,
+                                  own ? "a column of every table (the run's number, status, events "
+                                        "and message)"
+                                      : "a parameter's column"));
+        continue;
+      }
       try {
         const std::vector<KeyStep> steps = parse_key_path(*name);
         const std::string& top = steps[0].key;
