@@ -94,6 +94,16 @@ TEST(SweepKeyPath, StepsOfKeysAndIndices) {
   }
 }
 
+// The keys a summary may hold include every key it must hold.
+TEST(SweepSummaryKeys, IncludeTheRequiredOnes) {
+  for (const auto kind : {io::SummaryKind::kSimulate, io::SummaryKind::kRobot}) {
+    const auto all = io::summary_keys(kind);
+    for (const std::string_view key : io::required_summary_keys(kind)) {
+      EXPECT_NE(std::find(all.begin(), all.end(), key), all.end()) << key;
+    }
+  }
+}
+
 TEST(SweepShard, SlicesCoverEveryRunOnce) {
   for (const long runs : {1L, 7L, 100L}) {
     for (const int count : {1, 3, 8}) {
@@ -381,12 +391,17 @@ TEST_F(Sweep, EverySummaryKeyIsAValidMetric) {
   for (const char* base : {"short.yaml", "greenhouse"}) {
     io::Scenario scenario = io::load_scenario(base[0] == 's' ? (dir_ / base).string() : base);
     if (scenario.robot) scenario.robot_settings.duration = 0.05;
+    const io::SummaryKind kind =
+        scenario.robot ? io::SummaryKind::kRobot : io::SummaryKind::kSimulate;
     const io::ScenarioRunResult r = io::run_scenario(std::move(scenario), {});
     ASSERT_FALSE(r.refused);
     std::string metrics = "metrics: [";
     bool first = true;
     for (const auto& [key, value] : r.summary.items()) {
       // timings are refused; status and events are the table's own columns
+      EXPECT_NE(std::find(io::summary_keys(kind).begin(), io::summary_keys(kind).end(), key),
+                io::summary_keys(kind).end())
+          << base << ": " << key;
       if (key == "wall_time_s" || key == "realtime_factor" || key == "status" || key == "events") {
         continue;
       }

@@ -168,6 +168,99 @@ std::span<const std::string_view> required_summary_keys(SummaryKind kind) {
   return kSimulate;
 }
 
+std::span<const std::string_view> summary_keys(SummaryKind kind) {
+  // as summary_json() and robot_summary_json() write them (sweep_test checks these against real
+  // runs), the last ones only for some runs; the series block only in a folder
+  static constexpr std::array<std::string_view, 39> kSimulate = {"cdprsim_version",
+                                                                 "scenario",
+                                                                 "scenario_file",
+                                                                 "scenario_hash",
+                                                                 "model",
+                                                                 "model_hash",
+                                                                 "moment_mapping",
+                                                                 "status",
+                                                                 "carrier_error_max",
+                                                                 "t_carrier_error_max",
+                                                                 "carrier_error_rms",
+                                                                 "motor_error_max",
+                                                                 "voltage_max",
+                                                                 "current_max",
+                                                                 "tension_min",
+                                                                 "t_tension_min",
+                                                                 "tension_max",
+                                                                 "t_tension_max",
+                                                                 "events",
+                                                                 "event_detail",
+                                                                 "pretension",
+                                                                 "limits",
+                                                                 "steps",
+                                                                 "rhs_evaluations",
+                                                                 "samples",
+                                                                 "step_points",
+                                                                 "simulated_time_s",
+                                                                 "wall_time_s",
+                                                                 "realtime_factor",
+                                                                 "energy",
+                                                                 "gear_efficiency",
+                                                                 "initial_state",
+                                                                 "reference",
+                                                                 "closed_loop_modes",
+                                                                 "actuators",
+                                                                 "constant_drum_comparison",
+                                                                 "stop",
+                                                                 "blow_up",
+                                                                 "series"};
+  static constexpr std::array<std::string_view, 40> kRobot = {"cdprsim_version",
+                                                              "kind",
+                                                              "scenario",
+                                                              "scenario_file",
+                                                              "scenario_hash",
+                                                              "model",
+                                                              "model_hash",
+                                                              "dof",
+                                                              "cables",
+                                                              "winches",
+                                                              "status",
+                                                              "control_law",
+                                                              "position_error_max",
+                                                              "t_position_error_max",
+                                                              "orientation_error_max",
+                                                              "t_orientation_error_max",
+                                                              "tilt_max",
+                                                              "t_tilt_max",
+                                                              "camera_error_max",
+                                                              "t_camera_error_max",
+                                                              "center_of_mass",
+                                                              "voltage_max",
+                                                              "current_max",
+                                                              "tension_min",
+                                                              "tension_max",
+                                                              "tension_bounds",
+                                                              "limits",
+                                                              "events",
+                                                              "event_detail",
+                                                              "energy",
+                                                              "quaternion_norm_error_max",
+                                                              "steps",
+                                                              "step_points",
+                                                              "samples",
+                                                              "simulated_time_s",
+                                                              "wall_time_s",
+                                                              "realtime_factor",
+                                                              "stop",
+                                                              "point_mass_comparison",
+                                                              "series"};
+  switch (kind) {
+    case SummaryKind::kSimulate:
+      return kSimulate;
+    case SummaryKind::kRobot:
+      return kRobot;
+    case SummaryKind::kCwu:
+      break;
+  }
+  return required_summary_keys(SummaryKind::kCwu);
+}
+
 std::span<const std::string_view> required_summary_keys(bool cwu) {
   return required_summary_keys(cwu ? SummaryKind::kCwu : SummaryKind::kSimulate);
 }

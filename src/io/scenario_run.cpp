@@ -17,43 +17,34 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// Forwards the samples to the folder (if any) and the caller's callback; keeps a copy only when
-// the constant-drum comparison needs the whole run (that scenario's memory grows with its
-// length).
-class ForwardSink final : public SampleSink {
+// Forwards the samples to the folder (if any), the caller's callback and a second sink (if
+// any): the 3-DOF run's copy for the constant-drum comparison, or a hanging carrier's twin track.
+template <typename Sink, typename Sample>
+class Tee final : public Sink {
  public:
-  ForwardSink(SampleSink* out, const std::function<void(double)>& on_sample,
-              std::vector<SimulationSample>* keep)
-      : out_(out), on_sample_(on_sample), keep_(keep) {}
-  void write(const SimulationSample& sample) override {
+  Tee(Sink* out, const std::function<void(double)>& on_sample, Sink* also)
+      : out_(out), on_sample_(on_sample), also_(also) {}
+  void write(const Sample& sample) override {
     if (out_ != nullptr) out_->write(sample);
     if (on_sample_) on_sample_(sample.t);
-    if (keep_ != nullptr) keep_->push_back(sample);
+    if (also_ != nullptr) also_->write(sample);
   }
 
  private:
-  SampleSink* out_;
+  Sink* out_;
   const std::function<void(double)>& on_sample_;
-  std::vector<SimulationSample>* keep_;
+  Sink* also_;
 };
 
-// The same for a general robot's samples; a hanging carrier's also go to `track`, which compares
-// them with its point-mass twin's.
-class RobotForwardSink final : public RobotSampleSink {
+// Keeps every sample: only when the constant-drum comparison needs the whole run (that
+// scenario's memory grows with its length).
+class KeepSink final : public SampleSink {
  public:
-  RobotForwardSink(RobotSampleSink* out, const std::function<void(double)>& on_sample,
-                   RobotSampleSink* track)
-      : out_(out), on_sample_(on_sample), track_(track) {}
-  void write(const RobotSample& sample) override {
-    if (out_ != nullptr) out_->write(sample);
-    if (on_sample_) on_sample_(sample.t);
-    if (track_ != nullptr) track_->write(sample);
-  }
+  explicit KeepSink(std::vector<SimulationSample>& out) : out_(out) {}
+  void write(const SimulationSample& sample) override { out_.push_back(sample); }
 
  private:
-  RobotSampleSink* out_;
-  const std::function<void(double)>& on_sample_;
-  RobotSampleSink* track_;
+  std::vector<SimulationSample>& out_;
 };
 
 // The twin's positions at the recorded instants, then the body's deviation from them: the
@@ -109,8 +100,9 @@ ScenarioRunResult run_point_mass(Scenario scenario, const ScenarioRunOptions& op
   std::vector<SimulationSample> kept;
   SimulationResult result;
   {
-    ForwardSink sink(folder ? &folder->sink() : nullptr, options.on_sample,
-                     scenario.compare_constant_drums ? &kept : nullptr);
+    KeepSink keep(kept);
+    Tee<SampleSink, SimulationSample> sink(folder ? &folder->sink() : nullptr, options.on_sample,
+                                           scenario.compare_constant_drums ? &keep : nullptr);
     result = simulate(model, scenario.drives, scenario.trajectory, scenario.disturbance, s,
                       RunHooks{&sink, options.stop});
   }
@@ -178,8 +170,8 @@ ScenarioRunResult run_robot(const Scenario& scenario, const ScenarioRunOptions& 
   }
   RobotSimulationResult result;
   {
-    RobotForwardSink sink(folder ? &folder->sink() : nullptr, options.on_sample,
-                          twin ? &*twin : nullptr);
+    Tee<RobotSampleSink, RobotSample> sink(folder ? &folder->sink() : nullptr, options.on_sample,
+                                           twin ? &*twin : nullptr);
     result = simulate_robot(robot, plant, scenario.trajectory, scenario.disturbance, s, sink,
                             options.stop);
   }

@@ -11,6 +11,7 @@
 
 #include "cdpr/error.hpp"
 #include "cdpr/io/model_io.hpp"
+#include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/safe_text.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/sweep.hpp"
@@ -23,85 +24,6 @@ namespace {
 using internal::MapReader;
 using internal::ReadContext;
 
-// The top-level keys summary_json() and robot_summary_json() write (sweep_test checks these
-// lists against real runs' summaries), then the ones they write only for some runs.
-constexpr std::string_view kPointMassKeys[] = {"cdprsim_version",
-                                               "scenario",
-                                               "scenario_file",
-                                               "scenario_hash",
-                                               "model",
-                                               "model_hash",
-                                               "moment_mapping",
-                                               "status",
-                                               "carrier_error_max",
-                                               "t_carrier_error_max",
-                                               "carrier_error_rms",
-                                               "motor_error_max",
-                                               "voltage_max",
-                                               "current_max",
-                                               "tension_min",
-                                               "t_tension_min",
-                                               "tension_max",
-                                               "t_tension_max",
-                                               "events",
-                                               "event_detail",
-                                               "pretension",
-                                               "limits",
-                                               "steps",
-                                               "rhs_evaluations",
-                                               "samples",
-                                               "step_points",
-                                               "simulated_time_s",
-                                               "wall_time_s",
-                                               "realtime_factor",
-                                               "energy",
-                                               "gear_efficiency",
-                                               "initial_state",
-                                               "reference",
-                                               "closed_loop_modes",
-                                               "actuators",
-                                               "constant_drum_comparison",
-                                               "stop",
-                                               "blow_up"};
-constexpr std::string_view kRobotKeys[] = {"cdprsim_version",
-                                           "kind",
-                                           "scenario",
-                                           "scenario_file",
-                                           "scenario_hash",
-                                           "model",
-                                           "model_hash",
-                                           "dof",
-                                           "cables",
-                                           "winches",
-                                           "status",
-                                           "control_law",
-                                           "position_error_max",
-                                           "t_position_error_max",
-                                           "orientation_error_max",
-                                           "t_orientation_error_max",
-                                           "tilt_max",
-                                           "t_tilt_max",
-                                           "camera_error_max",
-                                           "t_camera_error_max",
-                                           "center_of_mass",
-                                           "voltage_max",
-                                           "current_max",
-                                           "tension_min",
-                                           "tension_max",
-                                           "tension_bounds",
-                                           "limits",
-                                           "events",
-                                           "event_detail",
-                                           "energy",
-                                           "quaternion_norm_error_max",
-                                           "steps",
-                                           "step_points",
-                                           "samples",
-                                           "simulated_time_s",
-                                           "wall_time_s",
-                                           "realtime_factor",
-                                           "stop",
-                                           "point_mass_comparison"};
 // Figures of the machine, not of the run: a table that holds them differs with --jobs.
 constexpr std::string_view kTimingKeys[] = {"wall_time_s", "realtime_factor"};
 
@@ -573,8 +495,7 @@ Study parse_study(std::string_view text, const std::string& file_name,
     }
   }
   const std::span<const std::string_view> keys =
-      study.robot ? std::span<const std::string_view>(kRobotKeys)
-                  : std::span<const std::string_view>(kPointMassKeys);
+      summary_keys(study.robot ? SummaryKind::kRobot : SummaryKind::kSimulate);
   const YAML::Node metrics = root.get("metrics", true);
   if (metrics.IsDefined() && (!metrics.IsSequence() || metrics.size() == 0)) {
     context.error(metrics, "metrics", "expected a list of summary.json key paths");
@@ -610,6 +531,10 @@ Study parse_study(std::string_view text, const std::string& file_name,
                         "'" + top +
                             "' is a timing of the machine: the table holds results only "
                             "(byte-identical for any --jobs)");
+        } else if (top == "series") {
+          context.error(metrics[k], at,
+                        "'series' describes a result folder's timeseries.csv: a sweep's runs "
+                        "write none (only the kept ones, in runs/)");
         } else if (std::find(keys.begin(), keys.end(), top) == keys.end()) {
           const std::string hint = internal::suggest(top, keys);
           context.error(metrics[k], at,

@@ -53,6 +53,10 @@ enum class SummaryKind { kSimulate, kCwu, kRobot };
 [[nodiscard]] std::span<const std::string_view> required_summary_keys(SummaryKind kind);
 /// The same, for a simulate (false) or cwu (true) folder.
 [[nodiscard]] std::span<const std::string_view> required_summary_keys(bool cwu);
+/// Every top-level key a summary.json of that kind may hold: the required ones, the others
+/// summary_json() and robot_summary_json() write, and those of some runs only (`stop`,
+/// `blow_up`, the comparisons). cwu: the required keys.
+[[nodiscard]] std::span<const std::string_view> summary_keys(SummaryKind kind);
 /// The top-level keys of a compare folder's comparison.json.
 [[nodiscard]] std::span<const std::string_view> required_comparison_keys();
 /// The keys of the `series` block.
