@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -169,92 +170,58 @@ std::span<const std::string_view> required_summary_keys(SummaryKind kind) {
 }
 
 std::span<const std::string_view> summary_keys(SummaryKind kind) {
-  // as summary_json() and robot_summary_json() write them (sweep_test checks these against real
-  // runs), the last ones only for some runs; the series block only in a folder
-  static constexpr std::array<std::string_view, 39> kSimulate = {"cdprsim_version",
-                                                                 "scenario",
-                                                                 "scenario_file",
-                                                                 "scenario_hash",
-                                                                 "model",
-                                                                 "model_hash",
-                                                                 "moment_mapping",
-                                                                 "status",
-                                                                 "carrier_error_max",
-                                                                 "t_carrier_error_max",
-                                                                 "carrier_error_rms",
-                                                                 "motor_error_max",
-                                                                 "voltage_max",
-                                                                 "current_max",
-                                                                 "tension_min",
-                                                                 "t_tension_min",
-                                                                 "tension_max",
-                                                                 "t_tension_max",
-                                                                 "events",
-                                                                 "event_detail",
-                                                                 "pretension",
-                                                                 "limits",
-                                                                 "steps",
-                                                                 "rhs_evaluations",
-                                                                 "samples",
-                                                                 "step_points",
-                                                                 "simulated_time_s",
-                                                                 "wall_time_s",
-                                                                 "realtime_factor",
-                                                                 "energy",
-                                                                 "gear_efficiency",
-                                                                 "initial_state",
-                                                                 "reference",
-                                                                 "closed_loop_modes",
-                                                                 "actuators",
-                                                                 "constant_drum_comparison",
-                                                                 "stop",
-                                                                 "blow_up",
-                                                                 "series"};
-  static constexpr std::array<std::string_view, 40> kRobot = {"cdprsim_version",
-                                                              "kind",
-                                                              "scenario",
-                                                              "scenario_file",
-                                                              "scenario_hash",
-                                                              "model",
-                                                              "model_hash",
-                                                              "dof",
-                                                              "cables",
-                                                              "winches",
-                                                              "status",
-                                                              "control_law",
-                                                              "position_error_max",
-                                                              "t_position_error_max",
-                                                              "orientation_error_max",
-                                                              "t_orientation_error_max",
-                                                              "tilt_max",
-                                                              "t_tilt_max",
-                                                              "camera_error_max",
-                                                              "t_camera_error_max",
-                                                              "center_of_mass",
-                                                              "voltage_max",
-                                                              "current_max",
-                                                              "tension_min",
-                                                              "tension_max",
-                                                              "tension_bounds",
-                                                              "limits",
-                                                              "events",
-                                                              "event_detail",
-                                                              "energy",
-                                                              "quaternion_norm_error_max",
-                                                              "steps",
-                                                              "step_points",
-                                                              "samples",
-                                                              "simulated_time_s",
-                                                              "wall_time_s",
-                                                              "realtime_factor",
-                                                              "stop",
-                                                              "point_mass_comparison",
-                                                              "series"};
+  // the keys summary_json() and robot_summary_json() write beyond the required ones, the last
+  // ones only for some runs (sweep_test checks the whole lists against real runs' summaries)
+  static constexpr std::string_view kSimulateMore[] = {"scenario_hash",
+                                                       "model_hash",
+                                                       "t_carrier_error_max",
+                                                       "current_max",
+                                                       "t_tension_min",
+                                                       "t_tension_max",
+                                                       "event_detail",
+                                                       "pretension",
+                                                       "limits",
+                                                       "rhs_evaluations",
+                                                       "step_points",
+                                                       "wall_time_s",
+                                                       "realtime_factor",
+                                                       "energy",
+                                                       "gear_efficiency",
+                                                       "initial_state",
+                                                       "reference",
+                                                       "closed_loop_modes",
+                                                       "actuators",
+                                                       "constant_drum_comparison",
+                                                       "stop",
+                                                       "blow_up"};
+  static constexpr std::string_view kRobotMore[] = {"scenario_hash",
+                                                    "model_hash",
+                                                    "control_law",
+                                                    "t_position_error_max",
+                                                    "t_orientation_error_max",
+                                                    "t_tilt_max",
+                                                    "t_camera_error_max",
+                                                    "limits",
+                                                    "event_detail",
+                                                    "quaternion_norm_error_max",
+                                                    "step_points",
+                                                    "wall_time_s",
+                                                    "realtime_factor",
+                                                    "stop",
+                                                    "point_mass_comparison"};
+  const auto join = [](SummaryKind k, std::span<const std::string_view> more) {
+    const auto required = required_summary_keys(k);
+    std::vector<std::string_view> keys(required.begin(), required.end());
+    keys.insert(keys.end(), more.begin(), more.end());
+    return keys;
+  };
+  static const std::vector<std::string_view> simulate = join(SummaryKind::kSimulate, kSimulateMore);
+  static const std::vector<std::string_view> robot = join(SummaryKind::kRobot, kRobotMore);
   switch (kind) {
     case SummaryKind::kSimulate:
-      return kSimulate;
+      return simulate;
     case SummaryKind::kRobot:
-      return kRobot;
+      return robot;
     case SummaryKind::kCwu:
       break;
   }
