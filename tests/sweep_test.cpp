@@ -324,6 +324,7 @@ TEST_F(Sweep, ShardsMergeIntoTheUnshardedTableBitForBit) {
   EXPECT_THROW(
       (void)io::merge_sweeps({dirs[0], dirs[0], dirs[1], dirs[2], dirs[3]}, (dir_ / "m3").string()),
       io::FileError);
+  EXPECT_THROW((void)io::merge_sweeps(dirs, dirs[1]), io::FolderRefused);
   // a table changed after the run no longer matches its index
   std::ofstream(dir_ / "shard-2/results.csv", std::ios::app) << "9,1,2,3\n";
   EXPECT_THROW((void)io::merge_sweeps(dirs, (dir_ / "m4").string()), io::FileError);

@@ -610,6 +610,14 @@ Json sweep_report_json(const std::string& dir) {
 
 SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir) {
   if (dirs.empty()) throw InvalidArgument("sweep merge: name at least one shard folder");
+  // the merged folder is cleared before the shards' tables are read: it must be none of them
+  std::error_code error;
+  const fs::path out = fs::weakly_canonical(out_dir, error);
+  for (const auto& dir : dirs) {
+    if (!error && fs::weakly_canonical(dir, error) == out) {
+      throw FolderRefused("sweep merge: --out " + out_dir + " is one of the shard folders");
+    }
+  }
   std::vector<Json> indices;
   for (const auto& dir : dirs) {
     Json index = read_sweep_index(dir);
