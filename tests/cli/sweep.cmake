@@ -41,3 +41,12 @@ set_tests_properties(cli.report_sweep PROPERTIES FIXTURES_REQUIRED report_result
 add_test(NAME cli.report_sweep_tampered
   COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && echo '9,1,2,3,4,completed,,' >> \"$1/results.csv\" && bash \"$3\" 2 'results\\.csv.*does not match index\\.json' \"$0\" report \"$1\""
   $<TARGET_FILE:cdprsim> ${OUT}/sweep_tampered ${SWEEP_STUDY} ${EXPECT})
+# progress with an ETA on a terminal only (script(1) gives the sweep one); piped: none
+if(SCRIPT_PROGRAM)
+  add_test(NAME cli.sweep_progress_tty
+    COMMAND bash ${EXPECT} 0 "sweep cli-mass-kp: 4 of 4 runs \\(100 %\\), ETA 0 s" ${SCRIPT_PROGRAM} -qec
+            "rm -rf ${OUT}/sweep_progress_tty && $<TARGET_FILE:cdprsim> sweep ${SWEEP_STUDY} --out ${OUT}/sweep_progress_tty >/dev/null"
+            /dev/null)
+endif()
+check_run(sweep_progress_piped --out ${OUT}/sweep_progress_piped --no-match "ETA"
+  -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_STUDY} --out ${OUT}/sweep_progress_piped)
