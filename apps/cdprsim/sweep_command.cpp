@@ -71,6 +71,7 @@ int run_sweep_command(const Options& o) {
   options.shard = shard;
   options.resume = o.resume;
   options.stop = &InterruptGuard::flag();
+  options.on_start = [&](long earlier, long /*total*/) { resumed = earlier; };
   options.on_run = [&](long done, long total) { progress.update(done, total, resumed); };
   options.on_warning = [&](const std::string& message) {
     progress.clear();
@@ -78,7 +79,6 @@ int run_sweep_command(const Options& o) {
   };
   const io::SweepOutcome outcome = io::run_sweep(study, options);
   progress.clear();
-  resumed = outcome.resumed;
   const std::string where =
       shard.count > 1 ? fmt::format(" (shard {}/{})", shard.index, shard.count) : "";
   if (!outcome.complete) {

@@ -462,6 +462,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& options) {
   bool interrupted = false;
   const long total = end - first;
   long finished = static_cast<long>(rows.size());
+  if (options.on_start) options.on_start(finished, total);
   const int jobs = options.jobs > 0 ? options.jobs : tbb::info::default_concurrency();
   tbb::task_arena arena(jobs);
   arena.execute([&] {

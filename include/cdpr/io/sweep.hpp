@@ -116,6 +116,9 @@ struct SweepOptions {
   Shard shard;
   bool resume{false};  ///< continue the folder's unfinished sweep (or start one)
   const std::atomic<bool>* stop{nullptr};
+  /// Called once before the runs: rows found from an earlier sweep (--resume) of this shard's
+  /// total.
+  std::function<void(long resumed, long total)> on_start;
   /// Called after each run (from any thread, serialised): runs done of this shard's total.
   std::function<void(long done, long total)> on_run;
   /// Called for a variant the loaders refused, with its located message (serialised).
