@@ -449,8 +449,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& options) {
   if (journal == nullptr) {
     throw FileError({{journal_path, 0, 0, "(file)", "cannot open the journal for appending"}});
   }
-  SweepOutcome outcome;
-  outcome.resumed = static_cast<long>(rows.size());
+  const auto resumed = static_cast<long>(rows.size());
   std::set<long> done;
   for (const Row& r : rows) done.insert(r.run);
   std::vector<long> todo;
@@ -459,7 +458,6 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& options) {
   }
   std::mutex mutex;
   bool write_failed = false;
-  bool interrupted = false;
   const long total = end - first;
   long finished = static_cast<long>(rows.size());
   if (options.on_start) options.on_start(finished, total);
@@ -475,10 +473,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& options) {
                           Row row = run_one(study, todo[i], dir, options.stop, &warning, &stopped);
                           const std::lock_guard<std::mutex> lock(mutex);
                           if (!warning.empty() && options.on_warning) options.on_warning(warning);
-                          if (stopped) {  // redone on resume
-                            interrupted = true;
-                            continue;
-                          }
+                          if (stopped) continue;  // no row: redone on resume
                           const std::string line = row.line + "\n";
                           // one write and a flush a row: a kill leaves at most a torn last line
                           if (std::fwrite(line.data(), 1, line.size(), journal) != line.size() ||
@@ -495,14 +490,13 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& options) {
   if (write_failed || !closed) {
     throw FileError({{journal_path, 0, 0, "(file)", "writing the journal failed (disk full?)"}});
   }
-  (void)interrupted;
   std::vector<long> kept;
   for (const long run : study.keep) {
     if (run >= first && run < end) kept.push_back(run);
   }
   SweepOutcome written = write_table(dir, header, study_json(study), std::move(rows), options.shard,
                                      runs, total, kept);
-  written.resumed = outcome.resumed;
+  written.resumed = resumed;
   return written;
 }
 

@@ -135,7 +135,6 @@ void read_list(ReadContext& context, const YAML::Node& node, const std::string& 
 // The distribution keys of a parameter: uniform (low, high), log_uniform (low > 0), normal
 // (mean, sd > 0).
 void read_distribution(ReadContext& context, const MapReader& m, StudyParameter& p) {
-  const std::string path = m.path();
   p.distribution = m.string("distribution", true).value_or("");
   if (p.distribution == "uniform" || p.distribution == "log_uniform") {
     for (const char* key : {"mean", "sd"}) {
@@ -164,7 +163,6 @@ void read_distribution(ReadContext& context, const MapReader& m, StudyParameter&
         m.get("distribution", false), m.child_path("distribution"),
         "unknown distribution '" + excerpt(p.distribution) + "' (uniform, normal, log_uniform)");
   }
-  (void)path;
 }
 
 // One parameter's values: a list, a range, or a distribution (docs/sweep.md sec. 2).
@@ -448,7 +446,7 @@ Study parse_study(std::string_view text, const std::string& file_name,
   study.hash = text_hash(text);
   study.name =
       root.string("name", false).value_or(std::filesystem::path(file_name).stem().string());
-  (void)root.string("description", false);
+  (void)root.string("description", false);  // checked (a string), not used
   read_base(context, root, base_dir, study);
   read_design(context, root, study);
   const YAML::Node parameters = root.get("parameters", true);
