@@ -168,6 +168,47 @@ TEST_F(Sweep, StudyErrorsNameFileLineColumnAndKey) {
   }
 }
 
+// Malformed studies are FileErrors, never another exception or a crash.
+TEST_F(Sweep, MalformedStudiesAreFileErrors) {
+  const char* bodies[] = {
+      "parameters: [controller.kp]\nmetrics: [steps]\n",
+      "parameters: {? [a, b] : [1]}\nmetrics: [steps]\n",
+      "parameters: {controller.kp: {range: [1]}}\nmetrics: [steps]\n",
+      "parameters: {controller.kp: {range: [a, b], count: 2}}\nmetrics: [steps]\n",
+      "parameters: {controller.kp: {range: [1, 2], count: 1e9}}\nmetrics: [steps]\n",
+      "parameters: {controller.kp: {range: [2, 1], count: 2}}\nmetrics: [steps]\n",
+      "parameters: {controller.kp: [[1, 2]]}\nmetrics: [steps]\n",
+      "parameters: {controller.kp: []}\nmetrics: [steps]\n",
+      "parameters: {controller.kp: {values: [1]}}\nmetrics: [steps]\n",
+      "parameters: {controller.kp: {distribution: cauchy, count: 2, seed: 1}}\nmetrics: [steps]\n",
+      "parameters: {controller.kp: [1]}\nmetrics: {a: 1}\n",
+      "parameters: {controller.kp: [1]}\nmetrics: [[steps]]\n",
+      "parameters: {controller.kp: [1]}\nmetrics: [steps.]\n",
+      "parameters: {controller.kp: [1]}\nmetrics: [steps]\nkeep: all\n",
+      "parameters: {controller.kp: [1]}\nmetrics: [steps]\ndesign: {type: latin_hypercube}\n",
+      "parameters: {controller.kp: [1]}\nmetrics: [steps]\ndesign: [grid]\n",
+      "parameters: {'controller..kp': [1]}\nmetrics: [steps]\n",
+      "parameters: {controller.kp[0]: [1]}\nmetrics: [steps]\n",
+      "parameters: {model.: [1]}\nmetrics: [steps]\n",
+      "parameters: {schema_version: [1]}\nmetrics: [steps]\n",
+      "parameters:\n  controller.kp: [1]\nmetrics: [steps]\nbase: cpr-b\n",
+      "[1, 2, 3]\n",
+      "parameters:\n  controller.kp: {range: [1, 2], count: 1000000}\n  controller.kv: {range: [1, "
+      "2], count: 1000000}\n  trajectory.v_max: {range: [0.1, 0.2], count: 1000000}\n  "
+      "duration: {range: [1, 2], count: 1000000}\nmetrics: [steps]\n",
+  };
+  for (const char* body : bodies) {
+    try {
+      (void)study(body);
+      ADD_FAILURE() << "accepted: " << body;
+    } catch (const io::FileError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("study.yaml:")) << body;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not a FileError (" << e.what() << "): " << body;
+    }
+  }
+}
+
 TEST_F(Sweep, GridRunsInNestedLoopOrderWithExactEnds) {
   const io::Study s = study(kMassKp);
   ASSERT_EQ(s.runs(), 6);

@@ -409,7 +409,12 @@ std::vector<KeyStep> parse_key_path(std::string_view path) {
 long Study::runs() const {
   if (design != StudyDesign::kGrid) return samples;
   long n = 1;
-  for (const auto& p : parameters) n *= static_cast<long>(p.levels.size());
+  for (const auto& p : parameters) {
+    const auto k = static_cast<long>(p.levels.size());
+    // saturates instead of overflowing: parse_study() refuses grids above 1e8 runs
+    if (k > 0 && n > std::numeric_limits<long>::max() / k) return std::numeric_limits<long>::max();
+    n *= k;
+  }
   return n;
 }
 
@@ -450,7 +455,10 @@ Study parse_study(std::string_view text, const std::string& file_name,
   read_base(context, root, base_dir, study);
   read_design(context, root, study);
   const YAML::Node parameters = root.get("parameters", true);
-  if (parameters.IsDefined() && internal::check_named_map(context, parameters, "parameters")) {
+  if (parameters.IsDefined() && !parameters.IsMap()) {
+    context.error(parameters, "parameters", "expected a mapping of key paths to their values");
+  } else if (parameters.IsDefined() &&
+             internal::check_named_map(context, parameters, "parameters")) {
     if (parameters.size() == 0) context.error(parameters, "parameters", "name at least one");
     const YAML::Node scenario_tree =
         study.scenario_text.empty() ? YAML::Node() : YAML::Load(study.scenario_text);
@@ -552,7 +560,9 @@ Study parse_study(std::string_view text, const std::string& file_name,
   const long runs = study.runs();
   if (study.design == StudyDesign::kGrid && runs > 100000000) {
     context.error(parameters, "parameters",
-                  fmt::format("the grid has {} runs: at most 100000000", runs));
+                  fmt::format("the grid has {} runs: at most 100000000",
+                              runs == std::numeric_limits<long>::max() ? std::string("over 9e18")
+                                                                       : std::to_string(runs)));
   }
   const YAML::Node keep = root.get("keep", false);
   if (keep.IsDefined() && !keep.IsSequence()) {
