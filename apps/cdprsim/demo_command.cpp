@@ -24,6 +24,7 @@
 #include "progress.hpp"
 #include "report_command.hpp"
 #include "simulate_command.hpp"
+#include "sweep_command.hpp"
 
 namespace cdpr::cli {
 namespace {
@@ -133,10 +134,14 @@ int run_demo(const std::string& out) {
     study.quiet = true;
     worst = std::max(worst, run_choose(study));
   }
+  // Issue 13's parameter study: carrier mass x kp on the paper case, on every core.
+  const std::string sweep_dir = (fs::path(out) / "sweep-mass-kp").string();
+  std::string sweep_line;
+  worst = std::max(worst, run_demo_sweep(sweep_dir, &sweep_line));
 
   std::vector<IndexEntry> entries;
   {
-    Progress progress(8);
+    Progress progress(9);
     progress.step(1, "report compare");
     ReportOptions report;
     report.progress = false;
@@ -204,6 +209,14 @@ int run_demo(const std::string& out) {
          "CPR-A task; the Pareto front, the ranking with the limit that rejected each choice, "
          "the quantities at the rope that explain it, and the chosen drive's workspace and "
          "closed-loop run."});
+    progress.step(9, "report sweep-mass-kp");
+    report.dir = sweep_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(),
+         "Parameter study: carrier mass x kp on CPR-A",
+         "Four variants of the paper case (carrier mass 18 and 22 kg, position gain 300 and 500 "
+         "V/rad) run by cdprsim sweep: the sortable results table, each metric against each "
+         "parameter, the parallel coordinates, and the report of the kept run."});
   }
   const std::string index = (fs::path(out) / "index.html").string();
   io::write_text_file(index, index_html(entries));
@@ -320,6 +333,7 @@ int run_demo(const std::string& out) {
         p["lower_power"]["rope_force_continuous_N"].get<double>(),
         p["higher_power"]["rope_force_continuous_N"].get<double>());
   }
+  if (!sweep_line.empty()) fmt::print("{}\n", sweep_line);
   for (const auto& e : entries) fmt::print("report: {}\n", (fs::path(out) / e.href).string());
   fmt::print("open: {}\n", fs::absolute(index).lexically_normal().string());
   return worst;
@@ -332,8 +346,8 @@ DemoCommand register_demo_command(CLI::App& app) {
   CLI::App* demo = app.add_subcommand(
       "demo",
       "Run the CPR-A..D comparison, the CWU seed case, CPR-A with "
-      "a two-cylinder drum, the greenhouse carrier, IPAnema 1 and the nominal-power study; write "
-      "their HTML reports");
+      "a two-cylinder drum, the greenhouse carrier, IPAnema 1, the nominal-power study and a "
+      "carrier mass x kp sweep; write their HTML reports");
   demo->add_option("--out", *out, "Output folder (default cdprsim-demo)");
   return DemoCommand{demo, [out]() { return run_demo(*out); }};
 }

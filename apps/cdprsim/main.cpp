@@ -12,6 +12,7 @@
 #include "choose_command.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "sweep_command.hpp"
 #include "workspace_command.hpp"
 
 int main(int argc, char** argv) {
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   const auto run = register_commands(app);
   const WorkspaceCommand workspace = register_workspace_command(app);
   const ChooseCommand choose = register_choose_command(app);
+  const SweepCommand sweep = register_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (choose.command->parsed()) return choose.run();
+    if (sweep.command->parsed()) return sweep.run();
     return workspace.command->parsed() ? workspace.run() : run();
   } catch (const cdpr::io::FileError& e) {
     fmt::print(stderr, "{}\n", e.what());  // Diagnostic::str() escaped each line

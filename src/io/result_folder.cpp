@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -166,6 +167,65 @@ std::span<const std::string_view> required_summary_keys(SummaryKind kind) {
       break;
   }
   return kSimulate;
+}
+
+std::span<const std::string_view> summary_keys(SummaryKind kind) {
+  // the keys summary_json() and robot_summary_json() write beyond the required ones, the last
+  // ones only for some runs (sweep_test checks the whole lists against real runs' summaries)
+  static constexpr std::string_view kSimulateMore[] = {"scenario_hash",
+                                                       "model_hash",
+                                                       "t_carrier_error_max",
+                                                       "current_max",
+                                                       "t_tension_min",
+                                                       "t_tension_max",
+                                                       "event_detail",
+                                                       "pretension",
+                                                       "limits",
+                                                       "rhs_evaluations",
+                                                       "step_points",
+                                                       "wall_time_s",
+                                                       "realtime_factor",
+                                                       "energy",
+                                                       "gear_efficiency",
+                                                       "initial_state",
+                                                       "reference",
+                                                       "closed_loop_modes",
+                                                       "actuators",
+                                                       "constant_drum_comparison",
+                                                       "stop",
+                                                       "blow_up"};
+  static constexpr std::string_view kRobotMore[] = {"scenario_hash",
+                                                    "model_hash",
+                                                    "control_law",
+                                                    "t_position_error_max",
+                                                    "t_orientation_error_max",
+                                                    "t_tilt_max",
+                                                    "t_camera_error_max",
+                                                    "limits",
+                                                    "event_detail",
+                                                    "quaternion_norm_error_max",
+                                                    "step_points",
+                                                    "wall_time_s",
+                                                    "realtime_factor",
+                                                    "stop",
+                                                    "point_mass_comparison"};
+  const auto join = [](SummaryKind k, std::span<const std::string_view> more) {
+    const auto required = required_summary_keys(k);
+    std::vector<std::string_view> keys(required.begin(), required.end());
+    keys.insert(keys.end(), more.begin(), more.end());
+    return keys;
+  };
+  static const std::vector<std::string_view> simulate = join(SummaryKind::kSimulate, kSimulateMore);
+  static const std::vector<std::string_view> robot = join(SummaryKind::kRobot, kRobotMore);
+  switch (kind) {
+    case SummaryKind::kSimulate:
+      return simulate;
+    case SummaryKind::kRobot:
+      return robot;
+    case SummaryKind::kCwu:
+      break;
+  }
+  return required_summary_keys(SummaryKind::kCwu);
 }
 
 std::span<const std::string_view> required_summary_keys(bool cwu) {

@@ -369,6 +369,9 @@ check_run(demo --out ${OUT}/demo
   --match "^nominal-power-study \\(cdprsim choose\\): 150 W maxon-RE40"
   --exists nominal-power-study/report.html --exists nominal-power-study/chosen/run/report.html
   --contains index.html "href=\"nominal-power-study/report.html\""
+  --match "^sweep carrier mass 18\\.\\.22 kg x kp 300\\.\\.500 V/rad on cpr-a: 4 runs \\(4 completed\\)"
+  --exists sweep-mass-kp/results.csv --exists sweep-mass-kp/runs/run-000003/report.html
+  --contains index.html "href=\"sweep-mass-kp/report.html\""
   -- $<TARGET_FILE:cdprsim> demo --out ${OUT}/demo)
 # progress goes to a terminal only: piped stderr holds none; under script(1) it shows
 check_run(progress_piped --out ${OUT}/progress_piped --no-match "\\[[0-9]+/[0-9]+\\]"
@@ -558,3 +561,4 @@ set_tests_properties(cli.compare_sigint PROPERTIES TIMEOUT 90)
 include(${CMAKE_CURRENT_SOURCE_DIR}/inputs.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/workspace.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/choose.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
