@@ -59,7 +59,8 @@ add_library(cdpr_core
   src/core/cable_geometry.cpp
   src/core/tension_distribution.cpp
   src/core/pose_solver.cpp
-  src/core/wrench_workspace.cpp)
+  src/core/wrench_workspace.cpp
+  src/tracking/online_trajectory.cpp)
 add_library(cdpr::core ALIAS cdpr_core)
 set_target_properties(cdpr_core PROPERTIES EXPORT_NAME core)
 target_compile_features(cdpr_core PUBLIC cxx_std_20)
