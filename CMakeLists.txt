@@ -60,7 +60,9 @@ add_library(cdpr_core
   src/core/tension_distribution.cpp
   src/core/pose_solver.cpp
   src/core/wrench_workspace.cpp
-  src/tracking/online_trajectory.cpp)
+  src/tracking/online_trajectory.cpp
+  src/tracking/object_track.cpp
+  src/tracking/tracker.cpp)
 add_library(cdpr::core ALIAS cdpr_core)
 set_target_properties(cdpr_core PROPERTIES EXPORT_NAME core)
 target_compile_features(cdpr_core PUBLIC cxx_std_20)
@@ -83,7 +85,8 @@ cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinScenarios
   FILES scenarios/rscpr.yaml scenarios/rfcpr.yaml scenarios/cpr-a.yaml scenarios/cpr-b.yaml
         scenarios/cpr-c.yaml scenarios/cpr-d.yaml scenarios/cpr-a-two-cylinder.yaml
-        scenarios/cpr-a-maxon.yaml scenarios/greenhouse.yaml scenarios/ipanema1.yaml)
+        scenarios/cpr-a-maxon.yaml scenarios/greenhouse.yaml scenarios/ipanema1.yaml
+        scenarios/track-player.yaml)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_cwu_scenarios.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinCwuScenarios
   FILES scenarios/cwu/seed-two-cylinder.yaml scenarios/cwu/standard-drum.yaml
@@ -113,6 +116,7 @@ add_library(cdpr_io
   src/io/actuator_yaml.cpp
   src/io/actuator_catalogue.cpp
   src/io/scenario_yaml.cpp
+  src/io/tracking_yaml.cpp
   src/io/cwu_scenario.cpp
   src/io/winch_yaml.cpp
   src/io/gear_yaml.cpp
@@ -141,7 +145,7 @@ add_executable(cdprsim apps/cdprsim/main.cpp apps/cdprsim/commands.cpp
   apps/cdprsim/general_ik.cpp
   apps/cdprsim/simulate_command.cpp apps/cdprsim/cwu_command.cpp apps/cdprsim/report_command.cpp
   apps/cdprsim/demo_command.cpp apps/cdprsim/progress.cpp apps/cdprsim/interrupt.cpp
-  apps/cdprsim/workspace_command.cpp)
+  apps/cdprsim/workspace_command.cpp apps/cdprsim/track_command.cpp)
 target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt cdpr_warnings)
 
 if(CDPR_BUILD_TESTS)

@@ -270,7 +270,7 @@ TEST(ScenarioIo, EveryBuiltinLoads) {
   const auto names = io::builtin_scenario_names();
   ASSERT_EQ(names, (std::vector<std::string>{"rscpr", "rfcpr", "cpr-a", "cpr-b", "cpr-c", "cpr-d",
                                              "cpr-a-two-cylinder", "cpr-a-maxon", "greenhouse",
-                                             "ipanema1"}));
+                                             "ipanema1", "track-player"}));
   for (const auto& name : names) {
     const io::Scenario s = io::load_scenario(name);
     if (name == "ipanema1") {
@@ -288,6 +288,13 @@ TEST(ScenarioIo, EveryBuiltinLoads) {
       EXPECT_EQ(s.robot_drives.size(), 3U);
       EXPECT_EQ(s.robot_settings.controller.kp, WinchVector::Constant(3, 400.0));
       EXPECT_EQ(s.robot_settings.duration, 3.5);
+      continue;
+    }
+    if (name == "track-player") {
+      // a tracking scenario (docs/tracking.md): its reference is made online
+      ASSERT_TRUE(s.tracking.has_value());
+      EXPECT_EQ(s.tracking->object_type, "player");
+      EXPECT_NEAR(s.settings.duration, 20.0 + io::kAutoSettleTime, 1e-12);
       continue;
     }
     EXPECT_EQ(s.file, "builtin:" + name);

@@ -28,6 +28,7 @@
 #include "general_ik.hpp"
 #include "report_command.hpp"
 #include "simulate_command.hpp"
+#include "track_command.hpp"
 
 namespace cdpr::cli {
 namespace {
@@ -495,10 +496,12 @@ std::function<int()> register_commands(CLI::App& app) {
   const CwuCommand cwu = register_cwu_command(app);
   const ReportCommand report = register_report_command(app);
   const DemoCommand demo = register_demo_command(app);
+  const TrackCommand track = register_track_command(app);
 
   return [&app, state, models, show, validate, ik, fk, simulate, compare, scenarios, catalogue, cwu,
-          report, demo]() -> int {
+          report, demo, track]() -> int {
     if (cwu.command->parsed()) return cwu.run();
+    if (track.command->parsed()) return track.run();
     if (report.command->parsed()) return report.run();
     if (demo.command->parsed()) return demo.run();
     if (simulate->parsed()) return run_simulate(state->simulate);

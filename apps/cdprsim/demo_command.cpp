@@ -23,6 +23,7 @@
 #include "progress.hpp"
 #include "report_command.hpp"
 #include "simulate_command.hpp"
+#include "track_command.hpp"
 
 namespace cdpr::cli {
 namespace {
@@ -122,10 +123,20 @@ int run_demo(const std::string& out) {
   // Issue 11's fully constrained robot: IPAnema 1 on 8 catalogue drives under computed torque in
   // pose space with the exact tension distribution.
   simulate("ipanema1", ipanema_dir);
+  // Issue 14's tracking: a camera following a player, the online reference in the closed loop.
+  const std::string track_dir = (fs::path(out) / "track-player").string();
+  Json track_summary;
+  {
+    TrackOptions track;
+    track.scenario = "track-player";
+    track.out = track_dir;
+    track.quiet = true;
+    worst = std::max(worst, run_track(track, &track_summary));
+  }
 
   std::vector<IndexEntry> entries;
   {
-    Progress progress(7);
+    Progress progress(8);
     progress.step(1, "report compare");
     ReportOptions report;
     report.progress = false;
@@ -183,6 +194,15 @@ int run_demo(const std::string& out) {
          "tension "
          "distribution: every cable force stays inside [10, 720] N while the pose follows the "
          "reference."});
+    progress.step(8, "report track-player");
+    report.dir = track_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(),
+         "A camera following a player (cdprsim track)",
+         "CPR-A follows a player's seeded random runs: the jerk-limited reference is replanned "
+         "every control period inside the closed loop, a pan/tilt gimbal aims the camera; the "
+         "3-D view shows the player's path on the floor and the camera's view cone, the charts "
+         "the view error and the lag when the player outruns v_max."});
   }
   const std::string index = (fs::path(out) / "index.html").string();
   io::write_text_file(index, index_html(entries));
@@ -266,6 +286,15 @@ int run_demo(const std::string& out) {
         nested(ipanema_summary, "orientation_error_max", nullptr),
         nested(ipanema_summary, "tension_min", nullptr),
         nested(ipanema_summary, "tension_max", nullptr));
+  }
+  if (track_summary.is_object() && track_summary.contains("tracking")) {
+    const Json& t = track_summary["tracking"];
+    fmt::print(
+        "track-player (camera following a player on CPR-A): view error max {:.3f} rad, lag max "
+        "{:.3f} m ({:.2f} s faster than v_max), carrier error max {:.2f} mm\n",
+        t["view_error_max"].get<double>(), t["lag_max"].get<double>(),
+        t["target_faster_time_s"].get<double>(),
+        1e3 * track_summary["carrier_error_max"].get<double>());
   }
   {
     // the wrench-feasible workspace of the same robot (cdprsim workspace ipanema1)

@@ -79,10 +79,10 @@ class DiscardSink final : public SampleSink {
   void write(const SimulationSample& /*sample*/) override {}
 };
 
-// Loads, checks the reference, runs one scenario into its folder. Returns the exit code;
-// *summary receives the run's summary when it ran.
+}  // namespace
+
 int run_scenario(io::Scenario scenario, const std::string& mapping, const std::string& out_dir,
-                 bool force, Json* summary, int repeat = 1) {
+                 bool force, Json* summary, int repeat, const RunExtras* extras) {
   if (!mapping.empty()) scenario.settings.mapping = *moment_mapping_from_string(mapping);
   const RobotModel& model = *scenario.model;
   const SimulationSettings& s = scenario.settings;
@@ -103,7 +103,9 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
                issue->position.z(), issue->reason);
     return kExitInfeasible;
   }
-  io::RunFolder folder(out_dir, scenario, force);
+  io::RunFolder folder(out_dir, scenario, force,
+                       extras != nullptr ? extras->columns : std::vector<std::string>{});
+  ReferenceSource* source = extras != nullptr ? extras->reference : nullptr;
   // the constant-drum comparison is sample by sample: that scenario keeps its samples
   const bool keep = scenario.compare_constant_drums;
   std::vector<SimulationSample> kept;
@@ -112,13 +114,15 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
     RunProgress progress(scenario.name, scenario.trajectory.start_time(), s.duration);
     RunSink sink(folder.sink(), progress, keep ? &kept : nullptr);
     result = simulate(model, scenario.drives, scenario.trajectory, scenario.disturbance, s,
-                      RunHooks{&sink, &InterruptGuard::flag()});
+                      RunHooks{&sink, &InterruptGuard::flag(), source});
   }
   result.samples = std::move(kept);
   // --repeat: run the same (deterministic) simulation again and report the median wall time,
   // so a timing is not that of a cold process
   std::vector<double> walls{result.wall_time_s};
-  for (int k = 1; k < repeat && result.status != SimulationStatus::kInterrupted; ++k) {
+  // (a reference source holds the run's state: it runs once)
+  for (int k = 1;
+       k < repeat && source == nullptr && result.status != SimulationStatus::kInterrupted; ++k) {
     DiscardSink discard;
     walls.push_back(simulate(model, scenario.drives, scenario.trajectory, scenario.disturbance, s,
                              RunHooks{&discard, &InterruptGuard::flag()})
@@ -130,7 +134,8 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
       result.status == SimulationStatus::kInterrupted
           ? Json()
           : io::constant_drum_comparison(scenario, result);  // null unless asked
-  *summary = folder.finish(result, comparison);
+  *summary = folder.finish(result, comparison,
+                           extras != nullptr && extras->summary ? extras->summary() : Json());
   if (result.status == SimulationStatus::kInterrupted) {
     fmt::print(stderr,
                "cdprsim: {}: interrupted at t = {:.6f} s; the rows up to it and summary.json "
@@ -152,6 +157,8 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
   }
   return kExitOk;
 }
+
+namespace {
 
 // Forwards a general robot's samples to its folder and the progress line; a hanging carrier's
 // also to `track`, which compares them with its point-mass twin's.
@@ -311,6 +318,13 @@ int run_simulate(const RunOptions& options) {
   // the scenario's name is text from a file: one safe path component under the default root
   const std::string out =
       options.out.empty() ? "cdprsim-out/" + io::safe_path_component(scenario.name) : options.out;
+  if (scenario.tracking) {
+    fmt::print(stderr,
+               "cdprsim simulate: {}: a tracking scenario (it has a tracking block): run it with "
+               "cdprsim track\n",
+               io::escape_text(scenario.file));
+    return kExitModelError;
+  }
   if (!confirm_run(scenario, options.yes)) return kExitConfirm;
   const InterruptGuard interrupt;
   Json summary;

@@ -3,9 +3,13 @@
 /// seed's CPR-A..D comparison in both moment maps. `demo` reuses run_compare().
 #pragma once
 
+#include <functional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "cdpr/io/scenario.hpp"
 
 namespace cdpr::cli {
 
@@ -21,6 +25,20 @@ struct RunOptions {
   bool yes{false};    ///< run even above the size thresholds (RunEstimate) without asking
   int repeat{1};
 };
+
+/// What a run adds to a scenario's plain run (cdprsim track): a reference source, its columns
+/// at the end of timeseries.csv, and summary keys made after the run (merged into summary.json).
+struct RunExtras {
+  ReferenceSource* reference{nullptr};
+  std::vector<std::string> columns;
+  std::function<nlohmann::ordered_json()> summary;
+};
+
+/// One 3-DOF scenario: the check of its reference, the run into out_dir, the status messages.
+/// Returns the exit code; *summary receives the run's summary when it ran.
+int run_scenario(io::Scenario scenario, const std::string& mapping, const std::string& out_dir,
+                 bool force, nlohmann::ordered_json* summary, int repeat = 1,
+                 const RunExtras* extras = nullptr);
 
 /// `simulate`: returns the exit code.
 int run_simulate(const RunOptions& options);

@@ -75,9 +75,10 @@ class ClosedLoop {
 
   ClosedLoop(const RobotModel& model, const DriveTrains& drives, const Trajectory& trajectory,
              const Disturbance& disturbance, const SimulationSettings& settings,
-             SimulationResult& result, SampleSink* sink)
+             SimulationResult& result, SampleSink* sink, ReferenceSource* source)
       : result_(result),
         sink_(sink),
+        source_(source),
         model_(model),
         drives_(drives),
         trajectory_(trajectory),
@@ -99,6 +100,11 @@ class ClosedLoop {
                                       scratch_.torques(i), scratch_.winch_accel(i),
                                       scratch_.current(i), scratch_.winch_rates(i));
     });
+  }
+
+  // The reference at t: the run's ReferenceSource, else the trajectory.
+  [[nodiscard]] TrajectorySample reference(double t) const {
+    return source_ != nullptr ? source_->sample(t) : trajectory_.sample(t);
   }
 
   // Run tensions without the rig's loop tensions: what tension_feasibility() takes.
@@ -126,7 +132,8 @@ class ClosedLoop {
     ++st.step_points;
     error_sq_time_ += last_error_ * last_error_ * dt;
     const DynamicsState s = unpack(x);
-    const TrajectorySample ref = trajectory_.sample(t);
+    if (source_ != nullptr) source_->observe(t, s.position, s.velocity);
+    const TrajectorySample ref = reference(t);
     const double error = (s.position - ref.position).norm();
     if (error > st.carrier_error_max) {
       st.carrier_error_max = error;
@@ -265,7 +272,7 @@ class ClosedLoop {
 
   // Voltage of the PD law (+ feedforward) at time t, saturated; sets Event bits in *flags.
   Vec3 control(double t, const DynamicsState& s, unsigned* flags) const {
-    const TrajectorySample ref = trajectory_.sample(t);
+    const TrajectorySample ref = reference(t);
     const Vec3 ff =
         settings_.controller.feedforward ? feedforward(t, ref).voltage : Vec3::Zero().eval();
     Vec3 theta_rate;
@@ -280,8 +287,8 @@ class ClosedLoop {
     if (any_inductance_) {
       // wide enough that an acceleration step of the reference gives a bounded L di/dt
       constexpr double h = 1e-4;
-      const TrajectorySample a = trajectory_.sample(t - h);
-      const TrajectorySample b = trajectory_.sample(t + h);
+      const TrajectorySample a = reference(t - h);
+      const TrajectorySample b = reference(t + h);
       const Vec3 ia = inverse_dynamics(model_, drives_, settings_.mapping, a.position, a.velocity,
                                        a.acceleration, Vec3::Zero())
                           .current;
@@ -368,7 +375,7 @@ class ClosedLoop {
       residual_ =
           stored_energy(model_, drives_, s, scratch_.winch_rates) - energy0_ - (x[9] - x[10]);
     }
-    const TrajectorySample ref = trajectory_.sample(t);
+    const TrajectorySample ref = reference(t);
     const InverseDynamicsResult ideal = inverse_dynamics(
         model_, drives_, settings_.mapping, ref.position, ref.velocity, ref.acceleration, force);
     out.t = t;
@@ -392,10 +399,12 @@ class ClosedLoop {
     out.energy_residual = residual_;  // observe()'s, of this very instant
     out.events = sample_bits_ | flags;
     sample_bits_ = 0;
+    if (source_ != nullptr) (void)source_->columns(t, s.position, out.source_columns);
   }
 
   // The kernel's hooks (closed_loop_kernel.hpp).
   void control_tick(double t, const State& x, bool /*last*/) {
+    if (source_ != nullptr) source_->control_tick(t);
     unsigned flags = 0;
     held_voltage = control(t, unpack(x), &flags);
     add_tick_flags(flags, t);
@@ -447,7 +456,8 @@ class ClosedLoop {
 
  private:
   SimulationResult& result_;
-  SampleSink* sink_;  ///< null: samples kept in result_
+  SampleSink* sink_;         ///< null: samples kept in result_
+  ReferenceSource* source_;  ///< null: the reference is trajectory_
   SimulationSample sample_;
   internal::HeldSample<SimulationSample> held_;
   const RobotModel& model_;
@@ -706,9 +716,13 @@ SimulationResult simulate(const RobotModel& model, const DriveTrains& drives,
                           const Trajectory& trajectory, const Disturbance& disturbance,
                           const SimulationSettings& settings, const RunHooks& hooks) {
   validate_simulation_settings(model, drives, settings);
+  require(hooks.reference == nullptr || settings.controller.period > 0, [] {
+    return "a reference source replans at control ticks: it needs a control period > 0";
+  });
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult result;
-  ClosedLoop loop(model, drives, trajectory, disturbance, settings, result, hooks.sink);
+  ClosedLoop loop(model, drives, trajectory, disturbance, settings, result, hooks.sink,
+                  hooks.reference);
   const bool continuous = settings.controller.period == 0.0;
   loop.continuous_ = continuous;
 

@@ -456,6 +456,10 @@ Json run_json(const std::string& dir, ReportKind kind, const ReportOptions& opti
     run["geometry"] = geometry_json(robot);
     run["winch"] = nullptr;
     check.header = timeseries_header(robot);
+    // a tracking run (cdprsim track) ends its rows with the tracker's columns
+    if (summary.contains("tracking")) {
+      for (const auto& c : Tracker::column_names()) check.header += "," + c;
+    }
     check.unbounded_columns = timeseries_unbounded_columns(robot);
   }
 

@@ -418,12 +418,13 @@ Json summary_json(const Scenario& scenario, const SimulationResult& result,
   return out;
 }
 
-RunFolder::RunFolder(std::string dir, const Scenario& scenario, bool force)
+RunFolder::RunFolder(std::string dir, const Scenario& scenario, bool force,
+                     const std::vector<std::string>& source_columns)
     : dir_((prepare_result_folder(dir, force, kStaleRunFiles), std::move(dir))),
       scenario_(scenario),
-      writer_(write_sources(dir_, scenario), *scenario.model) {}
+      writer_(write_sources(dir_, scenario), *scenario.model, "timeseries.csv", source_columns) {}
 
-Json RunFolder::finish(const SimulationResult& result, const Json& comparison) {
+Json RunFolder::finish(const SimulationResult& result, const Json& comparison, const Json& extra) {
   background_.finish();  // every sample in the file, or its write error
   const SeriesInfo series = writer_.close();
   const RobotModel& model = *scenario_.model;
@@ -440,6 +441,7 @@ Json RunFolder::finish(const SimulationResult& result, const Json& comparison) {
     write_file(in_dir(dir_, "repro.yaml"), repro + scenario_.text);
   }
   Json summary = summary_json(scenario_, result, comparison);
+  if (!extra.is_null()) summary.merge_patch(extra);
   if (result.status == SimulationStatus::kInterrupted && !summary.contains("stop")) {
     summary["stop"] = {{"t", result.stop_time}, {"reason", "interrupted (SIGINT or SIGTERM)"}};
   }

@@ -14,6 +14,7 @@
 #include "cdpr/io/scenario.hpp"
 #include "embedded_table.hpp"
 #include "strict_yaml.hpp"
+#include "tracking_yaml.hpp"
 
 namespace cdpr::internal {
 extern const std::pair<std::string_view, std::string_view> kBuiltinScenarios[];
@@ -394,6 +395,14 @@ void choose_pretension(Scenario& scenario) {
       lo, hi);
 }
 
+// How long the reference moves: the trajectory's duration, or the tracked object's.
+double reference_duration(const Scenario& scenario) {
+  if (scenario.tracking) {
+    return scenario.tracking->track.end_time() - scenario.tracking->track.start_time();
+  }
+  return scenario.trajectory.duration();
+}
+
 // `duration`: a number of seconds, or `auto` for the trajectory's end plus kAutoSettleTime. A
 // number that stops before the trajectory's end is kept, with a warning.
 void read_duration(ReadContext& context, const MapReader& root, Scenario& scenario) {
@@ -402,11 +411,11 @@ void read_duration(ReadContext& context, const MapReader& root, Scenario& scenar
   if (!node.IsDefined()) return;
   if (node.IsScalar() && node.Tag() != "!" && node.Scalar() == "auto") {  // unquoted only
     scenario.duration_auto = true;
-    s.duration = scenario.trajectory.duration() + kAutoSettleTime;
+    s.duration = reference_duration(scenario) + kAutoSettleTime;
     return;
   }
   s.duration = internal::read_number(context, node, "duration").value_or(0.0);
-  const double end = scenario.trajectory.duration();  // counted from the trajectory's start
+  const double end = reference_duration(scenario);  // counted from the trajectory's start
   if (s.duration > 0 && s.duration < end * (1 - 1e-12)) {
     scenario.warnings.push_back(
         Diagnostic{context.file(), node.Mark().line + 1, node.Mark().column + 1, "duration",
@@ -544,7 +553,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
       context, *document, "",
       {"schema_version", "name", "description", "model", "moment_mapping", "actuators",
        "trajectory", "disturbance", "controller", "integrator", "duration", "output",
-       "initial_state", "initial_position", "compare_constant_drums"});
+       "initial_state", "initial_position", "compare_constant_drums", "tracking"});
   context.throw_if_errors();
   internal::check_schema_version(context, root, kScenarioSchemaVersion);
   Scenario scenario;
@@ -557,9 +566,14 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name,
   scenario.description = root.string("description", false).value_or("");
   read_model(context, root, base_dir, scenario);
   read_actuators(context, root, scenario);
-  read_trajectory(context, root, base_dir, scenario);
+  if (root.has("tracking")) {
+    internal::read_tracking(context, root, base_dir, scenario);  // the reference is made online
+  } else {
+    read_trajectory(context, root, base_dir, scenario);
+  }
   read_disturbance(context, root, base_dir, scenario);
   read_settings(context, root, scenario);
+  internal::finish_tracking(context, scenario);
   if (root.has("compare_constant_drums")) {
     scenario.compare_constant_drums =
         internal::read_bool(context, root.get("compare_constant_drums", false),

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <pthread.h>
 
+#include "cdpr/error.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/results.hpp"
 #include "crc32.hpp"
@@ -106,12 +107,19 @@ SeriesInfo SeriesFile::close() {
 }
 
 TimeseriesWriter::TimeseriesWriter(const std::string& dir, const RobotModel& model,
-                                   std::string name)
-    : file_(dir, std::move(name)), last_t_(std::numeric_limits<double>::quiet_NaN()) {
-  const auto numbers = static_cast<std::size_t>(timeseries_number_columns(model));
+                                   std::string name, const std::vector<std::string>& source_columns)
+    : file_(dir, std::move(name)),
+      source_columns_(static_cast<int>(source_columns.size())),
+      last_t_(std::numeric_limits<double>::quiet_NaN()) {
+  if (source_columns_ > kMaxSourceColumns) {
+    throw InvalidArgument("at most " + std::to_string(kMaxSourceColumns) + " source columns");
+  }
+  const auto numbers = static_cast<std::size_t>(timeseries_number_columns(model) + source_columns_);
   // + the scratch room shortest_double() may write past the last cell
   max_row_bytes_ = numbers * (kMaxDoubleChars + 1) + 2 * kNumEventKinds + 1 + 48;
-  file_.write_line(timeseries_header(model));
+  std::string header = timeseries_header(model);
+  for (const auto& c : source_columns) header += "," + c;
+  file_.write_line(header);
 }
 
 void TimeseriesWriter::write(const SimulationSample& s) {
@@ -140,6 +148,9 @@ void TimeseriesWriter::write(const SimulationSample& s) {
   for (int e = 0; e < kNumEventKinds; ++e) {
     *out++ = ',';
     *out++ = ((s.events >> e) & 1U) != 0 ? '1' : '0';
+  }
+  for (int c = 0; c < source_columns_; ++c) {
+    out = put(out, s.source_columns[static_cast<std::size_t>(c)]);
   }
   *out++ = '\n';
   file_.commit(out);

@@ -125,6 +125,8 @@ double solve(F&& f, double lo, double hi) noexcept {
 
 AxisState AxisProfile::at(double tau) const noexcept {
   AxisState e = start_;
+  // before the start (a central difference at a tick): the first phase's polynomial backwards
+  if (tau < 0.0) integrate(e, phases_ > 0 ? jerk_[0] : 0.0, tau);
   double left = std::max(0.0, tau);
   for (int k = 0; k < phases_ && left > 0.0; ++k) {
     const double dt = std::min(left, duration_[static_cast<std::size_t>(k)]);

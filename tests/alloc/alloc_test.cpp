@@ -602,3 +602,56 @@ TEST(WorkspaceAllocation, ClassifyDoesNotAllocate) {
 
 }  // namespace
 }  // namespace cdpr
+
+namespace cdpr {
+namespace {
+
+// The online generator (issue 14) runs every control period: an update, a sample and the
+// advance to the next tick touch no heap, nor does the whole Tracker tick (placement, gimbal),
+// nor a closed-loop run with it beyond what the run without it allocates.
+TEST(TrackingAllocation, GeneratorUpdateDoesNotAllocate) {
+  const io::Scenario scenario = io::load_scenario("track-player");
+  ASSERT_TRUE(scenario.tracking);
+  const TrackingSettings& settings = scenario.tracking->settings;
+  OnlineTrajectory generator(settings.limits, Vec3(1.0, 1.0, -0.6));
+  Tracker tracker(scenario.tracking->track, settings);
+  double sum = 0.0;
+  arm();
+  for (int k = 0; k < 20000; ++k) {
+    const double t = 1e-3 * k;
+    const double s = std::sin(0.7 * t), c = std::cos(1.3 * t);
+    generator.update(Vec3(1.3 + 0.6 * s, 1.0 + 0.4 * c, -0.6), Vec3(0.42 * c, -0.52 * s, 0.0));
+    sum += generator.sample(5e-4)[0].v;
+    generator.advance(1e-3);
+    tracker.control_tick(t);
+    tracker.observe(t, tracker.sample(t).position, Vec3::Zero());
+    sum += tracker.gimbal(t)[0];
+  }
+  const AllocCounts counts = disarm();
+  EXPECT_EQ(counts.total(), 0) << counts.new_calls << " operator new and " << counts.malloc_calls
+                               << " malloc calls";
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
+TEST(TrackingAllocation, ClosedLoopRunDoesNotAllocatePerStep) {
+  const io::Scenario scenario = io::load_scenario("track-player");
+  auto allocations = [&](double duration) {
+    SimulationSettings s = scenario.settings;
+    s.duration = duration;
+    Tracker tracker(scenario.tracking->track, scenario.tracking->settings);
+    arm();
+    const SimulationResult r =
+        simulate(*scenario.model, scenario.drives, scenario.trajectory, scenario.disturbance, s,
+                 RunHooks{nullptr, nullptr, &tracker});
+    const AllocCounts counts = disarm();
+    EXPECT_EQ(r.status, SimulationStatus::kCompleted);
+    return counts.total();
+  };
+  const long short_run = allocations(0.5);
+  const long long_run = allocations(3.0);
+  EXPECT_EQ(short_run, long_run) << "allocations grow with the number of steps";
+  EXPECT_LE(long_run, 2) << "only the sample buffer should be allocated";
+}
+
+}  // namespace
+}  // namespace cdpr

@@ -554,3 +554,27 @@ add_test(NAME cli.compare_sigint
 set_tests_properties(cli.compare_sigint PROPERTIES TIMEOUT 90)
 include(${CMAKE_CURRENT_SOURCE_DIR}/inputs.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/workspace.cmake)
+
+# issue 14: cdprsim track (docs/tracking.md): the contract keys and columns, the report of a
+# tracking folder, and bad input
+check_run(track_player --out ${OUT}/track_player
+  --match "view error max [0-9.]+ rad"
+  --match "the object outran v_max for [0-9.]+ s"
+  --contains timeseries.csv "x_ref[m],y_ref[m],z_ref[m]"
+  --contains timeseries.csv ",obj_x[m],obj_y[m],target_x[m],target_y[m],target_z[m],pan[rad],tilt[rad],view_error[rad],lag[m]"
+  --json-keys summary.json "limits,view_error_max,tracking,series"
+  --json-gt summary.json limits.v_max.0 0
+  --json-gt summary.json limits.a_max.1 0
+  --json-gt summary.json limits.j_max.2 0
+  --json-gt summary.json view_error_max 0
+  --json-gt summary.json tracking.lag_max 0
+  --json-gt summary.json tracking.target_faster_time_s 0
+  --json-eq summary.json tracking.object player
+  --exists report.html
+  --contains report.html "\"obj_x[m]\""
+  -- bash -c "$<TARGET_FILE:cdprsim> track track-player --out ${OUT}/track_player && $<TARGET_FILE:cdprsim> report ${OUT}/track_player")
+cli_case(track_bad_limits 2 "track_bad.yaml:12:12: tracking.limits.a_max: must be > 0 m/s\\^2 on every axis"
+  track ${DATA}/track_bad.yaml --out ${OUT}/track_bad_limits)
+cli_case(track_no_block 2 "no tracking block" track cpr-a --out ${OUT}/track_no_block)
+cli_case(simulate_tracking 2 "a tracking scenario .*run it with cdprsim track"
+  simulate track-player --out ${OUT}/simulate_tracking)

@@ -12,7 +12,9 @@ namespace cdpr::test {
 inline std::vector<std::string> seed_scenario_names() {
   std::vector<std::string> names;
   for (const std::string& name : io::builtin_scenario_names()) {
-    if (io::load_scenario(name).model) names.push_back(name);
+    // a tracking scenario (cdprsim track) makes its reference online: not a fixed-reference run
+    const io::Scenario s = io::load_scenario(name);
+    if (s.model && !s.tracking) names.push_back(name);
   }
   return names;
 }

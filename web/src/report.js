@@ -759,6 +759,42 @@
     for (const sg of segs) { const k = sg.anchor; sg.slot = perAnchor.get(k) || 0; perAnchor.set(k, sg.slot + 1); }
     for (const sg of segs) sg.slots = perAnchor.get(sg.anchor);
 
+    // tracking runs: the object on the floor (z = floor_z), the gimbal angles of the camera
+    const trk = run.summary && run.summary.tracking ? run.summary.tracking : null;
+    const objX = col(run, "obj_x[m]"), objY = col(run, "obj_y[m]");
+    const pan = col(run, "pan[rad]"), tilt = col(run, "tilt[rad]");
+    const tracking = !!(trk && objX && objY && pan && tilt);
+    const floorZ = trk && Number.isFinite(Number(trk.floor_z)) ? Number(trk.floor_z) : -v;
+    // The view cone is drawn with this half-angle (a display choice: the scenario gives no lens).
+    const CONE_HALF_ANGLE = 0.35;
+    function drawTracking(ctx, P, index) {
+      const zs = objX.map(() => floorZ);
+      ctx.strokeStyle = "rgba(230, 159, 0, 0.45)"; ctx.lineWidth = 1.2; ctx.setLineDash([4, 3]);
+      path(ctx, P, objX, objY, zs, t.length - 1); ctx.setLineDash([]);
+      ctx.strokeStyle = "#e69f00"; ctx.lineWidth = 2.2; path(ctx, P, objX, objY, zs, index);
+      const o = P([objX[index], objY[index], floorZ]);
+      ctx.fillStyle = "#e69f00"; ctx.strokeStyle = "#fff"; ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.arc(o[0], o[1], 6, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+      // the cone: apex at the carrier, axis (sin tilt cos pan, sin tilt sin pan, -cos tilt),
+      // its rays cut by the floor plane (or drawn 1.5 frame heights long where they miss it)
+      const apex = [cx[index], cy[index], cz[index]];
+      const a = [Math.sin(tilt[index]) * Math.cos(pan[index]), Math.sin(tilt[index]) * Math.sin(pan[index]), -Math.cos(tilt[index])];
+      const u = norm(Math.abs(a[2]) < 0.9 ? cross(a, [0, 0, 1]) : cross(a, [1, 0, 0])), w2 = cross(a, u);
+      const rim = [];
+      for (let k = 0; k < 24; k++) {
+        const phi = 2 * Math.PI * k / 24, c = Math.cos(CONE_HALF_ANGLE), sn = Math.sin(CONE_HALF_ANGLE);
+        const dir = [0, 1, 2].map((j) => c * a[j] + sn * (Math.cos(phi) * u[j] + Math.sin(phi) * w2[j]));
+        const reach = dir[2] < -1e-6 ? Math.min((floorZ - apex[2]) / dir[2], 3 * v) : 1.5 * v;
+        rim.push([apex[0] + reach * dir[0], apex[1] + reach * dir[1], apex[2] + reach * dir[2]]);
+      }
+      const A = P(apex), R2 = rim.map((q) => P(q));
+      ctx.fillStyle = "rgba(0, 158, 115, 0.12)"; ctx.strokeStyle = "rgba(0, 158, 115, 0.8)"; ctx.lineWidth = 1.2;
+      ctx.beginPath(); R2.forEach((q, k) => (k ? ctx.lineTo(q[0], q[1]) : ctx.moveTo(q[0], q[1]))); ctx.closePath(); ctx.fill(); ctx.stroke();
+      for (const k of [0, 6, 12, 18]) { ctx.beginPath(); ctx.moveTo(A[0], A[1]); ctx.lineTo(R2[k][0], R2[k][1]); ctx.stroke(); }
+      const axisEnd = P([apex[0] + 0.4 * a[0], apex[1] + 0.4 * a[1], apex[2] + 0.4 * a[2]]);
+      ctx.strokeStyle = "#009e73"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(A[0], A[1]); ctx.lineTo(axisEnd[0], axisEnd[1]); ctx.stroke();
+    }
+
     const box = el("div", { class: "cdpr-anim cdpr-anim3d" });
     const canvas = el("canvas", { class: "cdpr-canvas", "aria-label": "3-D view of the robot; drag to orbit, wheel to zoom" });
     const readout = el("div", { class: "cdpr-readout" });
@@ -839,6 +875,8 @@
       // the camera point (centre of mass): its reference path (dashed) and its path up to now
       if (camRef) { ctx.strokeStyle = "rgba(213, 94, 0, 0.55)"; ctx.lineWidth = 1.2; ctx.setLineDash([3, 4]); path(ctx, P, camRef[0], camRef[1], camRef[2], t.length - 1); ctx.setLineDash([]); }
       if (camPath) { ctx.strokeStyle = "#d55e00"; ctx.lineWidth = 1.8; path(ctx, P, camPath[0], camPath[1], camPath[2], index); }
+      // a tracking run (cdprsim track): the object's path on the floor and the camera's view cone
+      if (tracking) drawTracking(ctx, P, index);
       // shadow of the carrier on the floor and its plumb line
       const pc = [cx[index], cy[index], cz[index]];
       const R = rotation(index);
@@ -890,7 +928,8 @@
         (hasRef ? `   |p − p°| = ${(1e3 * Math.hypot(pc[0] - ref[0][index], pc[1] - ref[1][index], pc[2] - ref[2][index])).toFixed(2)} mm` : "") +
         (rpy ? `   roll, pitch, yaw = (${rpy.map((c) => c[index].toFixed(4)).join(", ")}) rad` : "") +
         (cNow && cRef ? `   |c − c°| = ${(1e3 * Math.hypot(cNow[0] - cRef[0], cNow[1] - cRef[1], cNow[2] - cRef[2])).toFixed(2)} mm` : "") +
-        `   slack ${body ? "cables" : "ropes"}: ${slackNow}`;
+        `   slack ${body ? "cables" : "ropes"}: ${slackNow}` +
+        (tracking ? `   view error ${fmt(col(run, "view_error[rad]")[index])} rad, lag ${fmt(col(run, "lag[m]")[index])} m` : "");
     }
 
     // The body at pose (R, pc) through the projector P (returns [x, y, depth]): hull faces far to
@@ -1055,8 +1094,43 @@
     const anim = view3d(part, run, (time) => list.forEach((u) => u._cdprMark(time)));
     part.append(el("h2", {}, "Time series (seed Figs. 14-17, panels a-f)"), eventList(run));
     list = sixPanels(part, run);
+    if (run.summary.tracking) list = list.concat(trackingSection(part, run));
     list.forEach((u) => { u._cdprMark(col(run, "t[s]")[0]); u._cdprSeek = anim.seek; });
     return { destroy() { destroyCharts(list); destroyAnim(anim); part.remove(); } };
+  }
+
+  // A tracking run (cdprsim track, docs/tracking.md): its figures and charts of the object,
+  // the reference, the gimbal, the view error and the lag.
+  function trackingSection(parent, run) {
+    const s = run.summary, k = s.tracking, lim = s.limits || {};
+    const t = col(run, "t[s]");
+    const list3 = (x) => (Array.isArray(x) ? x.map((y) => fmt(y)).join(", ") : "–");
+    parent.append(el("h2", {}, "Tracking (cdprsim track)"));
+    parent.append(el("div", { class: "cdpr-figs cdpr-tracking" },
+      figure("view error max", k.view_error_max, "rad", false, `rms ${fmt(k.view_error_rms)} rad, at t = ${fmt(k.t_view_error_max)} s`),
+      figure("lag max", k.lag_max, "m", false, `at t = ${fmt(k.t_lag_max)} s; final ${fmt(k.lag_final)} m`),
+      figure("object faster than v_max", k.target_faster_time_s, "s", k.target_faster_time_s > 0, `target speed up to ${fmt(k.target_speed_max)} m/s`),
+      figure("reference within limits", k.within_limits ? "yes" : "NO", "", !k.within_limits,
+             `v_max ${list3(lim.v_max)} m/s, a_max ${list3(lim.a_max)} m/s², j_max ${list3(lim.j_max)} m/s³`)));
+    const grid = el("div", { class: "cdpr-grid" });
+    parent.append(grid);
+    const bands = eventBands(run), key = "run-" + run.name, list = [];
+    const add = (panel, title, yLabel, series) => list.push(makeChart(grid, { panel, title, yLabel, t, series, bands, syncKey: key }));
+    const c = (i) => PALETTE[i % PALETTE.length];
+    add("track-xy", "object, placement target (dashed) and carrier reference on x and y", "position [m]", [
+      { label: "object x", values: col(run, "obj_x[m]"), colour: c(0) },
+      { label: "target x", values: col(run, "target_x[m]"), colour: c(0), ref: true },
+      { label: "x_ref", values: col(run, "x_ref[m]"), colour: c(1) },
+      { label: "object y", values: col(run, "obj_y[m]"), colour: c(2) },
+      { label: "target y", values: col(run, "target_y[m]"), colour: c(2), ref: true },
+      { label: "y_ref", values: col(run, "y_ref[m]"), colour: c(3) }]);
+    add("track-error", "view error (angle between the optical axis and the object) and lag", "view error [rad] / lag [m]", [
+      { label: "view error [rad]", values: col(run, "view_error[rad]"), colour: c(4) },
+      { label: "lag [m]", values: col(run, "lag[m]"), colour: c(5) }]);
+    add("track-gimbal", "gimbal pan and tilt", "angle [rad]", [
+      { label: "pan", values: col(run, "pan[rad]"), colour: c(6) },
+      { label: "tilt", values: col(run, "tilt[rad]"), colour: c(7) }]);
+    return list;
   }
 
   // ------------------------------------------------------------------------------------------

@@ -51,12 +51,16 @@ namespace cdpr::io {
 /// interrupted run). Throws FolderRefused or FileError.
 class RunFolder {
  public:
-  RunFolder(std::string dir, const Scenario& scenario, bool force = false);
+  /// `source_columns`: a ReferenceSource's columns at the end of every row (TimeseriesWriter).
+  RunFolder(std::string dir, const Scenario& scenario, bool force = false,
+            const std::vector<std::string>& source_columns = {});
   /// Receives the samples (pass it in RunHooks::sink).
   [[nodiscard]] SampleSink& sink() noexcept { return background_; }
-  /// Returns the summary as written.
+  /// Returns the summary as written; the keys of a non-null `extra` are merged into it
+  /// (objects key by key, e.g. cdprsim track's `tracking` and `limits.v_max`).
   nlohmann::ordered_json finish(const SimulationResult& result,
-                                const nlohmann::ordered_json& comparison = {});
+                                const nlohmann::ordered_json& comparison = {},
+                                const nlohmann::ordered_json& extra = {});
   [[nodiscard]] const std::string& dir() const noexcept { return dir_; }
 
  private:

@@ -13,6 +13,7 @@
 #include "cdpr/model/robot_model.hpp"
 #include "cdpr/sim/robot_simulation.hpp"
 #include "cdpr/sim/simulator.hpp"
+#include "cdpr/tracking/tracker.hpp"
 
 namespace cdpr::io {
 
@@ -21,6 +22,14 @@ inline constexpr int kScenarioSchemaVersion = 1;
 /// `duration: auto` runs to the trajectory's end plus this settle time [s]: the 0.8 s the built-in
 /// paper scenarios give after their motion (3.5 s - 2.70 s, docs/scenario-format.md).
 inline constexpr double kAutoSettleTime = 0.8;
+
+/// A scenario's `tracking` block (cdprsim track, docs/tracking.md): the object's track and the
+/// tracker's settings (its period is the controller's).
+struct TrackingScenario {
+  std::string object_type;  ///< player, vehicle, row or csv
+  ObjectTrack track;
+  TrackingSettings settings;
+};
 
 /// A scenario resolved into everything simulate() needs.
 struct Scenario {
@@ -41,6 +50,9 @@ struct Scenario {
   /// Where the model's loop tensions come from: the model file, the model's default, or the
   /// scenario's choice for its reference (RobotModel::pretension(), docs/model-format.md).
   std::string pretension_source;
+  /// With a `tracking` block the reference is made online by a Tracker (cdprsim track) and
+  /// `trajectory` is its precomputed twin (tracking_reference()), for the checks before a run.
+  std::optional<TrackingScenario> tracking;
   Trajectory trajectory;
   Disturbance disturbance;
   SimulationSettings settings;

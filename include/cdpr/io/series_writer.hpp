@@ -14,6 +14,7 @@
 #include <string>
 #include <string_view>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -74,9 +75,11 @@ class SeriesFile {
 /// timeseries_header(model), then one row per sample as it arrives. No heap allocation per row.
 class TimeseriesWriter final : public SampleSink {
  public:
-  /// Creates dir/name and writes its header.
+  /// Creates dir/name and writes its header. `source_columns` (at most kMaxSourceColumns names
+  /// with units) end every row with SimulationSample::source_columns (a ReferenceSource's).
   TimeseriesWriter(const std::string& dir, const RobotModel& model,
-                   std::string name = "timeseries.csv");
+                   std::string name = "timeseries.csv",
+                   const std::vector<std::string>& source_columns = {});
   void write(const SimulationSample& sample) override;
   /// Largest t written so far [s] (NaN before the first row).
   [[nodiscard]] double last_time() const noexcept { return last_t_; }
@@ -86,6 +89,7 @@ class TimeseriesWriter final : public SampleSink {
  private:
   SeriesFile file_;
   std::size_t max_row_bytes_;
+  int source_columns_{0};
   long rows_{0};
   double last_t_;
 };

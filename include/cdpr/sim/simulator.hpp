@@ -9,6 +9,7 @@
 #include <complex>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -90,6 +91,9 @@ struct SimulationSettings {
   double blow_up_limit{1e6};  ///< |state| beyond this counts as a blow-up
 };
 
+/// Most columns a ReferenceSource adds to a recorded sample (SimulationSample::source_columns).
+inline constexpr int kMaxSourceColumns = 12;
+
 /// One recorded instant.
 struct SimulationSample {
   double t{0.0};                    ///< [s]
@@ -112,6 +116,8 @@ struct SimulationSample {
   Vec3 disturbance{Vec3::Zero()};  ///< [N]
   double energy_residual{0.0};     ///< stored - (input - dissipated) since t = 0 [J]
   unsigned events{0};              ///< Event bits
+  /// What a ReferenceSource adds at this instant (ReferenceSource::columns()); unused otherwise.
+  std::array<double, kMaxSourceColumns> source_columns{};
 };
 
 enum class SimulationStatus {
@@ -199,12 +205,34 @@ class SampleSink {
   virtual void write(const SimulationSample& sample) = 0;
 };
 
+/// A reference computed while the run goes, e.g. an online trajectory generator that replans
+/// every control period (cdprsim track, docs/tracking.md). It replaces the Trajectory as the
+/// reference of the controller, the checks and the samples; the Trajectory passed to simulate()
+/// still gives the start (time and position). Needs sampled control (period > 0).
+class ReferenceSource {
+ public:
+  virtual ~ReferenceSource() = default;
+  /// Called at every control tick t_k, in time order and first at the start, before any
+  /// sample() at or after t_k: an online generator replans here.
+  virtual void control_tick(double t) = 0;
+  /// The reference at t, for t within the tick that began at the last control_tick().
+  [[nodiscard]] virtual TrajectorySample sample(double t) const = 0;
+  /// Every step point (as RunStatistics), in time order, with the carrier's state there: for
+  /// the source's own checks (a camera's view error, ...).
+  virtual void observe(double t, const Vec3& position, const Vec3& velocity) = 0;
+  /// Fills the source's columns of a recorded sample at t with the carrier at `position`;
+  /// returns how many (at most kMaxSourceColumns).
+  virtual int columns(double t, const Vec3& position, std::span<double> out) const = 0;
+};
+
 /// Optional connections of a run to its caller.
 struct RunHooks {
   SampleSink* sink{nullptr};  ///< null: the samples are kept in SimulationResult::samples
   /// Polled once per control tick (async-signal-safe to set from a signal handler): when true the
   /// run stops with status kInterrupted, its last sample at the tick's start.
   const std::atomic<bool>* stop{nullptr};
+  /// Non-null: the reference (instead of the trajectory's samples); see ReferenceSource.
+  ReferenceSource* reference{nullptr};
 };
 
 struct SimulationResult {

@@ -38,7 +38,8 @@ class AxisProfile {
  public:
   static constexpr int kMaxPhases = 7;
 
-  /// The state tau seconds after the plan's start (tau >= 0; past the end it moves with the
+  /// The state tau seconds after the plan's start (before it, tau < 0: the first phase extended
+  /// backwards; past the end it moves with the
   /// target at e' = e'' = 0). Allocation-free.
   [[nodiscard]] AxisState at(double tau) const noexcept;
   /// Time until the target is reached and matched [s].
