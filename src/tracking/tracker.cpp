@@ -13,24 +13,27 @@
 namespace cdpr {
 namespace {
 
-// Pan and tilt that aim from camera at point, continuous in time: of the two equivalent aims
-// (pan, tilt) and (pan + pi, -tilt) the one whose pan lies nearer `pan_before` (the previous
-// aim's), unwrapped to within pi of it. The gimbal then tilts through nadir when the object
-// passes beneath it instead of whipping its pan round by pi; straight below, the pan is kept.
-std::array<double, 2> aim(const Vec3& camera, const Vec3& point, double pan_before) noexcept {
+// Pan and tilt that aim from camera at point, continuous in time. Of the two equivalent aims
+// (pan, tilt) and (pan + pi, -tilt), each unwrapped to within pi of the previous aim's pan, the
+// one nearer the previous aim in joint space (|d pan| + |d tilt|): when the object passes
+// beneath the camera the gimbal tilts through nadir instead of swinging its pan round by pi.
+// Straight below, the pan is kept.
+std::array<double, 2> aim(const Vec3& camera, const Vec3& point, double pan_before,
+                          double tilt_before) noexcept {
+  constexpr double kPi = std::numbers::pi;
   const Vec3 d = point - camera;
   const double horizontal = std::hypot(d.x(), d.y());
-  double tilt = std::atan2(horizontal, -d.z());
-  double pan = pan_before;
-  if (horizontal > 1e-9 * std::max(1.0, d.norm())) {
-    const double raw = std::atan2(d.y(), d.x());
-    pan = pan_before + std::remainder(raw - pan_before, 2.0 * std::numbers::pi);
-    if (std::abs(pan - pan_before) > 0.5 * std::numbers::pi) {
-      pan += pan > pan_before ? -std::numbers::pi : std::numbers::pi;
-      tilt = -tilt;
-    }
+  const double tilt = std::atan2(horizontal, -d.z());
+  if (!(horizontal > 1e-9 * std::max(1.0, d.norm()))) {
+    return {pan_before, tilt_before < 0.0 ? -tilt : tilt};
   }
-  return {pan, tilt};
+  const double raw = std::atan2(d.y(), d.x());
+  const double pan_a = pan_before + std::remainder(raw - pan_before, 2.0 * kPi);
+  const double pan_b = pan_before + std::remainder(raw + kPi - pan_before, 2.0 * kPi);
+  const double cost_a = std::abs(pan_a - pan_before) + std::abs(tilt - tilt_before);
+  const double cost_b = std::abs(pan_b - pan_before) + std::abs(-tilt - tilt_before);
+  return cost_a <= cost_b ? std::array<double, 2>{pan_a, tilt}
+                          : std::array<double, 2>{pan_b, -tilt};
 }
 
 }  // namespace
@@ -80,7 +83,7 @@ Tracker::Tracker(const ObjectTrack& track, const TrackingSettings& settings)
   const double t0 = track.start_time();
   start_ = place(r, track.position(t0), Vec2::Zero()).position;
   generator_ = OnlineTrajectory(settings.limits, start_);  // validates the limits
-  const auto angles = aim(start_, object(t0), 0.0);
+  const auto angles = aim(start_, object(t0), 0.0, 0.0);
   pan_state_ = {angles[0], 0.0, 0.0};
   tilt_state_ = {angles[1], 0.0, 0.0};
   pan_aim_prev_ = angles[0];
@@ -112,7 +115,7 @@ void Tracker::control_tick(double t) {
   generator_.update(goal.position, goal.velocity);
   // the gimbal aims from where the reference is: what the controller knows of the carrier
   const auto& s = generator_.state();
-  const auto angles = aim(Vec3(s[0].p, s[1].p, s[2].p), object(t), pan_aim_prev_);
+  const auto angles = aim(Vec3(s[0].p, s[1].p, s[2].p), object(t), pan_aim_prev_, tilt_aim_prev_);
   // the aim's rate from the last tick: the target velocity of the gimbal's plan
   const double period = settings_.period;
   const double pan_rate = (angles[0] - pan_aim_prev_) / period;

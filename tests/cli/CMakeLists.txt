@@ -578,3 +578,8 @@ cli_case(track_bad_limits 2 "track_bad.yaml:12:12: tracking.limits.a_max: must b
 cli_case(track_no_block 2 "no tracking block" track cpr-a --out ${OUT}/track_no_block)
 cli_case(simulate_tracking 2 "a tracking scenario .*run it with cdprsim track"
   simulate track-player --out ${OUT}/simulate_tracking)
+check_run(demo_track --out ${OUT}/demo_track
+  --match "^track-player \\(camera following a player on CPR-A\\): view error max [0-9.]+ rad, lag max [0-9.]+ m"
+  --exists track-player/report.html --exists track-player/timeseries.csv
+  --contains index.html "href=\"track-player/report.html\""
+  -- $<TARGET_FILE:cdprsim> demo --out ${OUT}/demo_track)
