@@ -42,3 +42,10 @@ report_browser_case(drums drums simulate)
 report_browser_case(robot robot robot)
 report_browser_case(robot_ipanema1 robot-ipanema1 robot slack_rope)
 
+# a cdprsim track folder (docs/tracking.md): also its tracking figures, charts and readout
+add_test(NAME report.browser_track
+  COMMAND ${CDPR_NODE} ${CDPR_REPORT_TEST} --chromium ${CDPR_CHROMIUM}
+          --screenshots ${PROJECT_BINARY_DIR}/report-screens --expect-kind simulate --expect-tracking
+          ${CDPR_REPORT_RESULTS}/track/report.html
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(report.browser_track PROPERTIES FIXTURES_REQUIRED report_html_track TIMEOUT 180)

@@ -583,3 +583,6 @@ check_run(demo_track --out ${OUT}/demo_track
   --exists track-player/report.html --exists track-player/timeseries.csv
   --contains index.html "href=\"track-player/report.html\""
   -- $<TARGET_FILE:cdprsim> demo --out ${OUT}/demo_track)
+# the report of a tracking folder (fixture of the browser test report.browser_track)
+report_results(track track ${DATA}/track_report.yaml --out ${REPORTS}/track)
+report_case(track track simulate)

@@ -13,7 +13,8 @@ import { createRequire } from "node:module";
 
 const USAGE =
   "usage: node tests/report/report_test.mjs --chromium PATH --screenshots DIR " +
-  "[--expect-kind simulate|compare|cwu|robot] [--expect-events KIND]... [--node-modules DIR] " +
+  "[--expect-kind simulate|compare|cwu|robot] [--expect-events KIND]... [--expect-tracking] " +
+  "[--node-modules DIR] " +
   "[--timeout MS] FILE.html...";
 
 // Minimum chart counts per kind: six panels a-f; compare adds three q overlays; cwu has
@@ -35,7 +36,7 @@ function usage(message) {
 
 function parseArgs(argv) {
   const opts = { chromium: null, screenshots: null, kind: null, events: [], nodeModules: null,
-                 timeout: 20000, files: [] };
+                 timeout: 20000, files: [], tracking: false };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     const value = () => {
@@ -46,6 +47,7 @@ function parseArgs(argv) {
     else if (a === "--screenshots") opts.screenshots = value();
     else if (a === "--expect-kind") opts.kind = value();
     else if (a === "--expect-events") opts.events.push(value());
+    else if (a === "--expect-tracking") opts.tracking = true;
     else if (a === "--node-modules") opts.nodeModules = value();
     else if (a === "--timeout") opts.timeout = Number(value());
     else if (a === "-h" || a === "--help") usage();
@@ -184,6 +186,20 @@ async function testFile(browser, file, opts) {
       const early = await readout(0.1), late = await readout(0.9);
       check(file, "robot: scrubbing moves the pose (roll, pitch, yaw in the readout)",
             /roll, pitch, yaw/.test(late) && early !== late, `${early} | ${late}`);
+    }
+    if (opts.tracking) {
+      // a cdprsim track folder: the tracking figures and charts, and the view error in the 3-D
+      // view's readout once the slider moves
+      const figs = await page.locator(".cdpr-tracking").count();
+      const panels = await page.locator('.cdpr-plot[data-panel^="track-"]').count();
+      check(file, "tracking: figures and three charts", figs === 1 && panels === 3, `${figs} figures, ${panels} charts`);
+      const text = await page.locator(".cdpr-anim3d").first().evaluate((el) => {
+        const slider = el.querySelector(".cdpr-time");
+        slider.value = String(Math.round(Number(slider.max) * 0.5));
+        slider.dispatchEvent(new Event("input"));
+        return el.querySelector(".cdpr-readout").textContent;
+      });
+      check(file, "tracking: the readout gives the view error and the lag", /view error .* rad, lag .* m/.test(text), text);
     }
     for (const ev of opts.events) {
       const n = await page.locator(`.cdpr-event[data-kind="${ev}"]`).count();
