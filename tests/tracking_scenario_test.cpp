@@ -1,6 +1,8 @@
 // Tracking scenarios and the Tracker in the closed loop (docs/tracking.md): object tracks,
 // placement, gimbal, the run's statistics, and located errors for bad `tracking` blocks.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <regex>
 #include <string>
@@ -117,6 +119,36 @@ TEST(TrackingScenario, BadInputIsLocated) {
                "trajectory", 6, "drop the trajectory");
   expect_error(replace(kValid, "    rate_max: 3", "    rate_max: fast"), "tracking.gimbal.rate_max",
                20, "");
+}
+
+// A recorded track: t[s], x[m], y[m] in any column order; a bad cell is named by file, line and
+// column inside the scenario's error at tracking.object.file.
+TEST(TrackingScenario, ReadsACsvTrack) {
+  const auto dir = std::filesystem::temp_directory_path() / "cdpr-track-csv";
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const char* name, const char* text) { std::ofstream(dir / name) << text; };
+  write("good.csv", "y[m],t[s],x[m]\n1.0,0,1.2\n1.1,0.5,1.3\n1.1,2.0,1.6\n");
+  write("bad.csv", "t[s],x[m],y[m]\n0,1.2,1.0\n0.5,1.3,fast\n");
+  const std::string object =
+      "    type: vehicle\n    corners: [[1.0, 0.8], [1.6, 0.8], [1.6, 1.2]]\n"
+      "    speed: 0.3\n    duration: 3\n";
+  const std::string csv = replace(kValid, object, "    type: csv\n    file: good.csv\n");
+  const io::Scenario s = io::parse_scenario(csv, kFile, dir.string());
+  ASSERT_TRUE(s.tracking);
+  EXPECT_EQ(s.tracking->object_type, "csv");
+  EXPECT_EQ(s.tracking->track.position(0.25), Vec2(1.25, 1.05));
+  EXPECT_NEAR(s.settings.duration, 2.0 + io::kAutoSettleTime, 1e-12);
+  try {
+    (void)io::parse_scenario(replace(csv, "good.csv", "bad.csv"), kFile, dir.string());
+    ADD_FAILURE() << "a bad cell was accepted";
+  } catch (const io::FileError& e) {
+    ASSERT_FALSE(e.diagnostics().empty());
+    const io::Diagnostic& d = e.diagnostics().front();
+    EXPECT_EQ(d.path, "tracking.object.file");
+    EXPECT_EQ(d.line, 9);
+    EXPECT_THAT(d.message, HasSubstr("bad.csv:3:3: y[m]: expected a finite number, got 'fast'"));
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ObjectTrack, GeneratorsAreSeededAndStayInTheirArea) {
