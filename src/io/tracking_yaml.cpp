@@ -261,9 +261,13 @@ void finish_tracking(ReadContext& context, Scenario& scenario) {
                           "a tracking scenario replans every control period: it needs period > 0");
     return;
   }
-  constexpr double kMaxTicks = 1e7;  // the precomputed twin holds one knot per tick
+  // the precomputed twin holds one spline piece per tick (about 140 bytes): at most 280 MB
+  constexpr double kMaxTicks = 2e6;
   if (!(scenario.settings.duration / s.period <= kMaxTicks)) {
-    context.error_at_path("duration", fmt::format("more than {:g} control ticks", kMaxTicks));
+    context.error_at_path("duration",
+                          fmt::format("more than {:g} control ticks: a tracking run's reference "
+                                      "is precomputed for the checks before it (docs/tracking.md)",
+                                      kMaxTicks));
     return;
   }
   try {

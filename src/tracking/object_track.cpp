@@ -68,8 +68,8 @@ ObjectTrack player_track(const PlayerTrackSpec& s) {
           "player speeds: need 0 <= speed_min <= speed_max, speed_max > 0");
   require(s.turn_min > 0 && s.turn_max >= s.turn_min,
           "player turn times: need 0 < turn_min <= turn_max");
-  require(s.duration > 0 && s.duration / kPlayerSampleStep < 1e8,
-          "player duration must be > 0 s (and at most 1e6 s)");
+  // at most 2e6 samples (48 MB): a track is held in memory
+  require(s.duration > 0 && s.duration <= 2e4, "player duration must be > 0 s and <= 20000 s");
   std::mt19937_64 rng(s.seed);
   const auto steps = static_cast<long>(std::ceil(s.duration / kPlayerSampleStep - 1e-9));
   std::vector<double> times{0.0};

@@ -57,7 +57,7 @@ struct PlayerTrackSpec {
   double speed_max{0.0};     ///< [m/s] >= speed_min, > 0
   double turn_min{0.0};      ///< shortest time between direction changes [s] > 0
   double turn_max{0.0};      ///< longest [s] >= turn_min
-  double duration{0.0};      ///< [s] > 0
+  double duration{0.0};      ///< [s] > 0, <= 20000 (a track is held in memory)
   std::uint64_t seed{1};     ///< the same seed gives the same track on every platform
 };
 /// Sampled every kPlayerSampleStep; turns and bounces fall on samples. Throws InvalidArgument.
