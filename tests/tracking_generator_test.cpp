@@ -69,7 +69,7 @@ TEST(OnlineTrajectory, NeverExceedsItsLimitsOnRandomTracks) {
   constexpr int kTracks = 3000;
   constexpr double kRel = 1e-9;
   long plans = 0;
-  double worst_jump = 0.0;
+  double worst_jump = 0.0, worst_miss = 0.0;
   for (int c = 0; c < kTracks; ++c) {
     std::mt19937_64 rng(static_cast<std::uint64_t>(c) + 1);
     const AxisLimits limits{uniform(rng, 0.05, 3.0), uniform(rng, 0.1, 10.0),
@@ -87,6 +87,12 @@ TEST(OnlineTrajectory, NeverExceedsItsLimitsOnRandomTracks) {
       const AxisState s0 = profile.at(0.0);
       worst_jump = std::max({worst_jump, std::abs(s0.p - state.p), std::abs(s0.v - state.v),
                              std::abs(s0.a - state.a)});
+      // every plan ends on the (clamped) target's constant-velocity path, at rest relative to it
+      const double T = profile.duration();
+      const AxisState end = profile.at(T);
+      const double vt = profile.target_velocity();
+      worst_miss = std::max({worst_miss, std::abs(end.p - (target.p + vt * T)) / (1.0 + T),
+                             std::abs(end.v - vt), std::abs(end.a)});
       const Peaks pk = peaks_over(profile, period);
       ASSERT_LE(pk.v, limits.v_max * (1 + kRel)) << "track " << c << " tick " << k;
       ASSERT_LE(pk.a, limits.a_max * (1 + kRel)) << "track " << c << " tick " << k;
@@ -97,6 +103,7 @@ TEST(OnlineTrajectory, NeverExceedsItsLimitsOnRandomTracks) {
   }
   EXPECT_GT(plans, 1'000'000);
   EXPECT_LT(worst_jump, 1e-12);  // p, v, a continuous across every replan (to rounding)
+  EXPECT_LT(worst_miss, 1e-9);   // and each plan reaches its target
 }
 
 // Rest to rest over a long line the plan is the 7-phase S-curve of the offline generator, whose
