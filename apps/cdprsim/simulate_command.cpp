@@ -56,11 +56,12 @@ void print_events_line(const Json& summary) {
              summary["wall_time_s"].get<double>(), summary["realtime_factor"].get<double>());
 }
 
+}  // namespace
+
 // Runs one loaded scenario into its folder (io::run_scenario()) with a progress line, and says
-// on stderr how a run that did not complete ended. Returns the exit code; *summary receives the
-// run's summary when it ran.
+// on stderr how a run that did not complete ended.
 int run_scenario(io::Scenario scenario, const std::string& mapping, const std::string& out_dir,
-                 bool force, Json* summary, int repeat = 1) {
+                 bool force, Json* summary, int repeat, const RunExtras* extras) {
   if (!mapping.empty()) scenario.settings.mapping = *moment_mapping_from_string(mapping);
   for (const auto& warning : scenario.warnings) fmt::print(stderr, "{}\n", warning);
   const std::string file = scenario.file;
@@ -74,6 +75,11 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
   options.repeat = repeat;
   options.stop = &InterruptGuard::flag();
   options.on_sample = [&progress](double t) { progress.update(t); };
+  if (extras != nullptr) {
+    options.reference = extras->reference;
+    options.source_columns = extras->columns;
+    options.extra_summary = extras->summary;
+  }
   const io::ScenarioRunResult run = io::run_scenario(std::move(scenario), options);
   progress.clear();
   if (run.refused) {
@@ -108,6 +114,8 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
   }
   return kExitOk;
 }
+
+namespace {
 
 // The figures of a general robot's summary, on one screen.
 void print_robot_summary(const Json& summary, const std::string& out) {
@@ -161,6 +169,13 @@ int run_simulate(const RunOptions& options) {
   // the scenario's name is text from a file: one safe path component under the default root
   const std::string out =
       options.out.empty() ? "cdprsim-out/" + io::safe_path_component(scenario.name) : options.out;
+  if (scenario.tracking) {
+    fmt::print(stderr,
+               "cdprsim simulate: {}: a tracking scenario (it has a tracking block): run it with "
+               "cdprsim track\n",
+               io::escape_text(scenario.file));
+    return kExitModelError;
+  }
   if (!confirm_run(scenario, options.yes)) return kExitConfirm;
   const InterruptGuard interrupt;
   Json summary;

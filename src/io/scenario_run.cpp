@@ -80,6 +80,11 @@ class DiscardSink final : public SampleSink {
 
 ScenarioRunResult run_point_mass(Scenario scenario, const ScenarioRunOptions& options) {
   ScenarioRunResult out;
+  if (scenario.tracking && options.reference == nullptr) {
+    throw InvalidArgument("scenario '" + scenario.name +
+                          "' has a tracking block: its reference comes from the tracker, run it "
+                          "with cdprsim track");
+  }
   const RobotModel& model = *scenario.model;
   const SimulationSettings& s = scenario.settings;
   const double check_period = s.controller.period > 0 ? s.controller.period : s.output_period;
@@ -95,7 +100,9 @@ ScenarioRunResult run_point_mass(Scenario scenario, const ScenarioRunOptions& op
     return out;
   }
   std::optional<RunFolder> folder;
-  if (!options.out_dir.empty()) folder.emplace(options.out_dir, scenario, options.force);
+  if (!options.out_dir.empty()) {
+    folder.emplace(options.out_dir, scenario, options.force, options.source_columns);
+  }
   // the constant-drum comparison is sample by sample: that scenario keeps its samples
   std::vector<SimulationSample> kept;
   SimulationResult result;
@@ -104,13 +111,15 @@ ScenarioRunResult run_point_mass(Scenario scenario, const ScenarioRunOptions& op
     Tee<SampleSink, SimulationSample> sink(folder ? &folder->sink() : nullptr, options.on_sample,
                                            scenario.compare_constant_drums ? &keep : nullptr);
     result = simulate(model, scenario.drives, scenario.trajectory, scenario.disturbance, s,
-                      RunHooks{&sink, options.stop});
+                      RunHooks{&sink, options.stop, options.reference});
   }
   result.samples = std::move(kept);
   // repeat: run the same (deterministic) simulation again and report the median wall time,
   // so a timing is not that of a cold process
   std::vector<double> walls{result.wall_time_s};
-  for (int k = 1; k < options.repeat && result.status != SimulationStatus::kInterrupted; ++k) {
+  for (int k = 1; k < options.repeat && options.reference == nullptr &&
+                  result.status != SimulationStatus::kInterrupted;
+       ++k) {
     DiscardSink discard;
     walls.push_back(simulate(model, scenario.drives, scenario.trajectory, scenario.disturbance, s,
                              RunHooks{&discard, options.stop})
@@ -121,10 +130,12 @@ ScenarioRunResult run_point_mass(Scenario scenario, const ScenarioRunOptions& op
   const Json comparison = result.status == SimulationStatus::kInterrupted
                               ? Json()
                               : constant_drum_comparison(scenario, result);  // null unless asked
+  const Json extra = options.extra_summary ? options.extra_summary() : Json();
   if (folder) {
-    out.summary = folder->finish(result, comparison);
+    out.summary = folder->finish(result, comparison, extra);
   } else {
     out.summary = summary_json(scenario, result, comparison);
+    if (!extra.is_null()) out.summary.merge_patch(extra);
     if (result.status == SimulationStatus::kInterrupted && !out.summary.contains("stop")) {
       out.summary["stop"] = {{"t", result.stop_time},
                              {"reason", "interrupted (SIGINT or SIGTERM)"}};

@@ -372,6 +372,9 @@ check_run(demo --out ${OUT}/demo
   --match "^sweep carrier mass 18\\.\\.22 kg x kp 300\\.\\.500 V/rad on cpr-a: 4 runs \\(4 completed\\)"
   --exists sweep-mass-kp/results.csv --exists sweep-mass-kp/runs/run-000003/report.html
   --contains index.html "href=\"sweep-mass-kp/report.html\""
+  --match "^track-player \\(camera following a player on CPR-A\\): view error max [0-9.]+ rad, lag max [0-9.]+ m"
+  --exists track-player/report.html --exists track-player/timeseries.csv
+  --contains index.html "href=\"track-player/report.html\""
   -- $<TARGET_FILE:cdprsim> demo --out ${OUT}/demo)
 # progress goes to a terminal only: piped stderr holds none; under script(1) it shows
 check_run(progress_piped --out ${OUT}/progress_piped --no-match "\\[[0-9]+/[0-9]+\\]"
@@ -562,3 +565,30 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/inputs.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/workspace.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/choose.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
+
+# issue 14: cdprsim track (docs/tracking.md): the contract keys and columns, the report of a
+# tracking folder, and bad input
+check_run(track_player --out ${OUT}/track_player
+  --match "view error max [0-9.]+ rad"
+  --match "the object outran v_max for [0-9.]+ s"
+  --contains timeseries.csv "x_ref[m],y_ref[m],z_ref[m]"
+  --contains timeseries.csv ",obj_x[m],obj_y[m],target_x[m],target_y[m],target_z[m],pan[rad],tilt[rad],view_error[rad],lag[m]"
+  --json-keys summary.json "limits,view_error_max,tracking,series"
+  --json-gt summary.json limits.v_max.0 0
+  --json-gt summary.json limits.a_max.1 0
+  --json-gt summary.json limits.j_max.2 0
+  --json-gt summary.json view_error_max 0
+  --json-gt summary.json tracking.lag_max 0
+  --json-gt summary.json tracking.target_faster_time_s 0
+  --json-eq summary.json tracking.object player
+  --exists report.html
+  --contains report.html "\"obj_x[m]\""
+  -- bash -c "$<TARGET_FILE:cdprsim> track track-player --out ${OUT}/track_player && $<TARGET_FILE:cdprsim> report ${OUT}/track_player")
+cli_case(track_bad_limits 2 "track_bad.yaml:12:12: tracking.limits.a_max: must be > 0 m/s\\^2 on every axis"
+  track ${DATA}/track_bad.yaml --out ${OUT}/track_bad_limits)
+cli_case(track_no_block 2 "no tracking block" track cpr-a --out ${OUT}/track_no_block)
+cli_case(simulate_tracking 2 "a tracking scenario .*run it with cdprsim track"
+  simulate track-player --out ${OUT}/simulate_tracking)
+# the report of a tracking folder (fixture of the browser test report.browser_track)
+report_results(track track ${DATA}/track_report.yaml --out ${REPORTS}/track)
+report_case(track track simulate)

@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +28,12 @@ struct ScenarioRunOptions {
   int repeat{1};
   const std::atomic<bool>* stop{nullptr};  ///< polled once per control tick (SIGINT)
   std::function<void(double)> on_sample;   ///< called with every recorded sample's time [s]
+  /// 3-DOF runs (cdprsim track): a reference source in place of the trajectory, its columns at
+  /// the end of timeseries.csv, and summary keys made after the run (merged into the summary).
+  /// A source holds the run's state: with one the run is not repeated.
+  ReferenceSource* reference{nullptr};
+  std::vector<std::string> source_columns;
+  std::function<nlohmann::ordered_json()> extra_summary;
 };
 
 /// A reference refused before simulating: where it first fails and why.
