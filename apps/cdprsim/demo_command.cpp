@@ -375,8 +375,8 @@ DemoCommand register_demo_command(CLI::App& app) {
   CLI::App* demo = app.add_subcommand(
       "demo",
       "Run the CPR-A..D comparison, the CWU seed case, CPR-A with "
-      "a two-cylinder drum, the greenhouse carrier, IPAnema 1, the nominal-power study and a "
-      "carrier mass x kp sweep; write their HTML reports");
+      "a two-cylinder drum, the greenhouse carrier, IPAnema 1, the nominal-power study, a "
+      "carrier mass x kp sweep and a camera tracking a player; write their HTML reports");
   demo->add_option("--out", *out, "Output folder (default cdprsim-demo)");
   return DemoCommand{demo, [out]() { return run_demo(*out); }};
 }
