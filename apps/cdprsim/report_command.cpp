@@ -8,8 +8,8 @@
 #include <fmt/core.h>
 
 #include "cdpr/io/choose_report.hpp"
-#include "cdpr/io/report.hpp"
 #include "cdpr/io/model_io.hpp"
+#include "cdpr/io/report.hpp"
 #include "cdpr/io/report_png.hpp"
 #include "exit_codes.hpp"
 #include "progress.hpp"
