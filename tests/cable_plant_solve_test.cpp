@@ -98,14 +98,13 @@ TEST(CablePlantBuilder, RejectsAWrongNumberOfDrives) {
 }
 
 // Forward dynamics with the mesh factors solved: the seed's forward_dynamics (exact mapping) on
-// every constant-drum built-in scenario with its own gears, cold and warm started.
+// every built-in scenario (constant and CWU drums) with its own gears, cold and warm started.
 TEST(CablePlantMesh, ReproducesTheSeedWithTheScenariosGears) {
   int checked = 0, passive = 0, max_evaluations = 0, max_warm = 0;
   double worst_e = 0.0, worst_acc = 0.0;
   for (const std::string& name : test::seed_scenario_names()) {
     const io::Scenario sc = io::load_scenario(name);
     const RobotModel& model = *sc.model;
-    if (model.drum_count() > 0) continue;  // the plant's drums are constant
     const CablePlant plant = seed_plant(model, sc.drives);
     for (const DriveTrain& d : sc.drives) passive += d.gear_model == GearEfficiencyModel::kPassive;
     for (int k = 0; k < 12; ++k) {
@@ -320,7 +319,6 @@ TEST(CablePlantInverse, IsTheSeedsInverseOnTheSeedModels) {
   for (const std::string& name : test::seed_scenario_names()) {
     const io::Scenario sc = io::load_scenario(name);
     const RobotModel& model = *sc.model;
-    if (model.drum_count() > 0) continue;
     const CablePlant plant = seed_plant(model, sc.drives);
     for (int k = 0; k < 12; ++k) {
       const TrajectorySample s = sc.trajectory.sample(0.25 * k);

@@ -1,5 +1,5 @@
 // The general plant (cable_plant.hpp): it reproduces the seed's 3-DOF forward dynamics on every
-// built-in constant-drum model, its winch Jacobian is the derivative of its winch angles, and a
+// built-in model (constant drums and CWU drums), its winch Jacobian is the derivative of its winch angles, and a
 // rigid carrier on eight cables closes its energy ledger under RK4.
 #include "cdpr/dynamics/cable_plant.hpp"
 
@@ -30,7 +30,11 @@ CablePlant plant_of(const RobotModel& model, const DriveTrains& drives) {
   Pose ref;
   ref.position = model.reference_position();
   p.reference_lengths = cable_lengths(p.cables, ref);
-  for (std::size_t i = 0; i < 3; ++i) p.drives[i] = drives[i];
+  for (std::size_t i = 0; i < 3; ++i) {
+    p.drives[i] = drives[i];
+    p.windings.push_back(model.winding(static_cast<int>(i)));
+    p.winch_names.push_back(model.spec().winches[i].name);
+  }
   return p;
 }
 
@@ -39,7 +43,6 @@ TEST(CablePlant, ReproducesTheSeedForwardDynamics) {
   for (const std::string& name : test::seed_scenario_names()) {
     const io::Scenario sc = io::load_scenario(name);
     const RobotModel& model = *sc.model;
-    if (model.drum_count() > 0) continue;  // winding laws join the plant later
     const CablePlant plant = plant_of(model, sc.drives);
     for (int k = 0; k < 12; ++k) {
       const TrajectorySample s = sc.trajectory.sample(0.25 * k);

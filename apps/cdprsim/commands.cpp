@@ -154,8 +154,8 @@ int run_validate(const std::string& file) {
                robot.num_winches());
   } else {
     fmt::print(
-        "{}: valid model '{}' ({}-DOF {}, {} cables, {} rope runs, {} winches; ik and fk take "
-        "it, the 3-DOF dynamics of simulate do not yet)\n",
+        "{}: valid model '{}' ({}-DOF {}, {} cables, {} rope runs, {} winches; ik, fk, "
+        "workspace and the rigid-body scenarios of simulate take it)\n",
         io::escape_text(file), robot.name(), robot.dof(),
         robot.is_rigid_body() ? "rigid body" : "point mass", robot.num_cables(), robot.num_runs(),
         robot.num_winches());

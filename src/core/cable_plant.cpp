@@ -18,6 +18,25 @@ using WinchMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxWinches, kMaxWinches>;
 using TwistWinchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWinches>;
 
+// A plant without windings winds every winch on a constant drum: the unit radius leaves the
+// tables' angles as they are.
+const Winding& winding_of(const CablePlant& plant, int i) {
+  static const Winding unit = Winding::constant(1.0);
+  return plant.windings.empty() ? unit : plant.windings[static_cast<std::size_t>(i)];
+}
+
+std::string_view name_of(const CablePlant& plant, int i) {
+  return plant.winch_names.empty()
+             ? std::string_view("?")
+             : std::string_view(plant.winch_names[static_cast<std::size_t>(i)]);
+}
+
+WinchVector reference_radii(const CablePlant& plant) {
+  WinchVector r(plant.num_winches());
+  for (int i = 0; i < plant.num_winches(); ++i) r(i) = winding_of(plant, i).reference_radius();
+  return r;
+}
+
 // The kinematics in front of the winch-space solve (winch_coupling.hpp): cable state, winch
 // angles, rates and the acceleration bias Theta h, the carrier's mass matrix and wrench.
 struct Frame {
@@ -37,12 +56,13 @@ void prepare(const CablePlant& plant, const PlantState& state, const WinchVector
   if (plant.dof == 3) f.twist.tail<3>().setZero();
 
   out.cables = cable_state(plant.cables, state.pose);
-  const CableRates rates = cable_rates(out.cables, f.twist);
-  // theta' = Theta l' = -Theta A nu
-  out.jacobian = -plant.angle_map * out.cables.structure.transpose();
-  out.winch_angles = plant.angle_map * (out.cables.lengths - plant.reference_lengths);
-  out.winch_rates = out.jacobian * f.twist;
-  f.bias = plant.angle_map * rates.acceleration_bias;
+  WinchKinematics k;
+  winch_kinematics(plant, out.cables, f.twist, k);
+  out.jacobian = k.jacobian;
+  out.winch_angles = k.angles;
+  out.winch_rates = k.rates;
+  out.winding_radius = k.radius;
+  f.bias = k.bias;
   internal::drive_currents(plant.drives, n, voltage, state.current, out.winch_rates, out.current,
                            out.current_rate);
   f.mass = mass_matrix(plant.body, R);
@@ -112,6 +132,37 @@ WinchVector min_norm_solve(const TwistWinchMatrix& A, const Vec6& b, int rows) {
 
 }  // namespace
 
+void winch_kinematics(const CablePlant& plant, const CableState& cables, const Vec6& twist,
+                      WinchKinematics& out) {
+  const int n = plant.num_winches();
+  const CableRates rates = cable_rates(cables, twist);
+  // the tables: theta_lin = Theta (l - l_ref), J_lin = -Theta A, Theta h
+  out.angles = plant.angle_map * (cables.lengths - plant.reference_lengths);
+  out.jacobian = -plant.angle_map * cables.structure.transpose();
+  out.bias = plant.angle_map * rates.acceleration_bias;
+  if (plant.dof == 3) out.jacobian.rightCols<3>().setZero();
+  out.radius.resize(n);
+  out.rates.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Winding& w = winding_of(plant, i);
+    const double r_ref = w.reference_radius();
+    const WindingPoint point = w.at_payout(r_ref * out.angles(i), out.angles(i), name_of(plant, i));
+    const double scale = r_ref / point.radius;  // 1 for a constant drum
+    out.angles(i) = point.theta;
+    out.radius(i) = point.radius;
+    out.jacobian.row(i) *= scale;
+    out.rates(i) = out.jacobian.row(i).dot(twist);
+    out.bias(i) =
+        scale * out.bias(i) - w.radius_slope(point) * out.rates(i) * out.rates(i) / point.radius;
+  }
+}
+
+CableVector cable_forces(const CablePlant& plant, const WinchVector& torques,
+                         const WinchVector& radius) {
+  const WinchVector scale = reference_radii(plant).cwiseQuotient(radius);
+  return plant.angle_map.transpose() * scale.cwiseProduct(torques);
+}
+
 void plant_dynamics(const CablePlant& plant, const PlantState& state, const WinchVector& voltage,
                     const Vec6& external_wrench, const WinchVector& mesh_factors,
                     PlantOutput& out) {
@@ -154,8 +205,11 @@ CablePlant make_cable_plant(const CableRobot& robot, std::span<const DriveTrain>
   p.cables = robot.cables();
   p.angle_map = robot.winch_radii().cwiseInverse().asDiagonal() * C;
   p.reference_lengths = cable_lengths(p.cables, robot.reference_pose());
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i) {
     p.drives[static_cast<std::size_t>(i)] = drives[static_cast<std::size_t>(i)];
+    p.windings.push_back(robot.winding(i));
+  }
+  p.winch_names = robot.winch_names();
   return p;
 }
 
@@ -174,12 +228,12 @@ PlantInverse plant_inverse_dynamics(const CablePlant& plant, const Pose& pose, c
   }
   PlantInverse r;
   const CableState cables = cable_state(plant.cables, pose);
-  const CableRates rates = cable_rates(cables, nu);
-  WinchJacobian J = -plant.angle_map * cables.structure.transpose();
-  if (dof == 3) J.rightCols<3>().setZero();
-  r.winch_angles = plant.angle_map * (cables.lengths - plant.reference_lengths);
-  r.winch_rates = J * nu;
-  r.winch_accel = J * nu_dot + plant.angle_map * rates.acceleration_bias;
+  WinchKinematics k;
+  winch_kinematics(plant, cables, nu, k);
+  const WinchJacobian& J = k.jacobian;
+  r.winch_angles = k.angles;
+  r.winch_rates = k.rates;
+  r.winch_accel = J * nu_dot + k.bias;
 
   // M_A nu' + b = w_ext + w_gravity + w_c (sec. 12)
   r.required_wrench = mass_matrix(plant.body, R) * nu_dot -
@@ -202,7 +256,10 @@ PlantInverse plant_inverse_dynamics(const CablePlant& plant, const Pose& pose, c
 
   // the torques: from bounded tensions where each cable has its winch, else least squares
   bool bounded = true;
-  const auto theta_t = plant.angle_map.transpose();  // cable forces t = Theta^T M
+  // cable forces t = Theta^T diag(R_ref / R_eff) M
+  const WinchVector scale = reference_radii(plant).cwiseQuotient(k.radius);
+  const WinchCableMatrix theta_s = scale.asDiagonal() * plant.angle_map;
+  const auto theta_t = theta_s.transpose();
   // each cable on a winch of its own (Theta a scaled permutation): the bounds are on t
   bool own_winch = n == m;
   for (int k = 0; k < n && own_winch; ++k) {

@@ -133,7 +133,14 @@ class RobotLoop {
   void stopped(internal::KernelStop why, double t, const State& x) {
     record(t, x, why == internal::KernelStop::kBlowUp ? bit(Event::kBlowUp) : 0U);
   }
-  static bool refuses(const InvalidArgument&) { return false; }
+  // Only a drum's finite rope makes the plant refuse a finite state (winch_kinematics: "beyond
+  // what the ... holds"): the run stops there, keeping the run so far.
+  [[nodiscard]] bool refuses(const InvalidArgument&) const {
+    for (const Winding& w : plant_.windings) {
+      if (!w.is_constant()) return true;
+    }
+    return false;
+  }
 
  private:
   [[nodiscard]] const DriveTrain& drive(int i) const {
@@ -184,14 +191,15 @@ class RobotLoop {
     Vec6 twist_ref = Vec6::Zero();
     twist_ref.head<3>() = ref.velocity;
     ref_cables_ = cable_state(plant_.cables, pose_ref);
-    angles_ref_ = plant_.angle_map * (ref_cables_.lengths - plant_.reference_lengths);
-    const WinchVector rate_ref =
-        -plant_.angle_map * (ref_cables_.structure.transpose() * twist_ref);
+    winch_kinematics(plant_, ref_cables_, twist_ref, ref_winches_);
+    angles_ref_ = ref_winches_.angles;
+    const WinchVector& rate_ref = ref_winches_.rates;
     now_cables_ = cable_state(plant_.cables, s.pose);
-    const WinchVector angles = plant_.angle_map * (now_cables_.lengths - plant_.reference_lengths);
     Vec6 twist = s.twist;
     if (plant_.dof == 3) twist.tail<3>().setZero();
-    const WinchVector rate = -plant_.angle_map * (now_cables_.structure.transpose() * twist);
+    winch_kinematics(plant_, now_cables_, twist, now_winches_);
+    const WinchVector& angles = now_winches_.angles;
+    const WinchVector& rate = now_winches_.rates;
     const RobotControllerSettings& c = settings_.controller;
     WinchVector u(n_);
     if (c.law == RobotControlLaw::kComputedTorque) {
@@ -247,8 +255,10 @@ class RobotLoop {
     return applied_;
   }
 
-  // Cable forces of the drum torques: Theta^T M (one cable per winch: M_i / R_i) [N].
-  [[nodiscard]] CableVector tensions() const { return plant_.angle_map.transpose() * out_.torques; }
+  // Cable forces of the drum torques (one cable per winch: M_i / R_eff,i) [N].
+  [[nodiscard]] CableVector tensions() const {
+    return cable_forces(plant_, out_.torques, out_.winding_radius);
+  }
 
   // Every check at a step point, on the dynamics in out_ (the state x at t).
   void observe(double t, const State& x) {
@@ -391,6 +401,7 @@ class RobotLoop {
   WinchVector applied_;
   bool limited_{false};
   CableState ref_cables_, now_cables_;
+  WinchKinematics ref_winches_, now_winches_;
   WinchVector angles_ref_;
   double energy0_{0.0};
   double residual_{0.0};
@@ -487,6 +498,9 @@ RobotSimulationResult simulate_robot(const CableRobot& robot, const CablePlant& 
     result.status = SimulationStatus::kInterrupted;
   } else if (run.stop == internal::KernelStop::kBlowUp) {
     result.status = SimulationStatus::kBlowUp;
+  } else if (run.stop == internal::KernelStop::kRefused) {
+    result.status = SimulationStatus::kOutOfRope;
+    result.stop_reason = run.reason;
   }
   result.energy_input = x[kEnergy];
   result.energy_dissipated = x[kEnergy + 1];

@@ -176,7 +176,9 @@ Json robot_summary_json(const Scenario& scenario, const RobotSimulationResult& r
   out["wall_time_s"] = result.wall_time_s;
   out["realtime_factor"] = result.wall_time_s > 0.0 ? simulated / result.wall_time_s : 0.0;
   if (result.status != SimulationStatus::kCompleted) {
-    out["stop"] = {{"t", result.stop_time}, {"reason", to_string(result.status)}};
+    out["stop"] = {{"t", result.stop_time},
+                   {"reason", result.stop_reason.empty() ? std::string(to_string(result.status))
+                                                         : result.stop_reason}};
   }
   if (!point_mass.is_null()) out["point_mass_comparison"] = point_mass;
   return out;

@@ -194,6 +194,7 @@ ScenarioRunResult run_robot(const Scenario& scenario, const ScenarioRunOptions& 
                        : robot_summary_json(scenario, result, comparison);
   out.status = result.status;
   out.stop_time = result.stop_time;
+  out.stop_reason = result.stop_reason;
   return out;
 }
 

@@ -1,7 +1,8 @@
 /// @file
 /// The general plant of issue 11 (docs/dynamics.md sec. 12): a carrier (rigid body, or a point
-/// mass) on rigid taut cables paid out by winches, each a drive train of sec. 3 with a constant
-/// drum. The forward dynamics at given mesh factors e:
+/// mass) on rigid taut cables paid out by winches, each a drive train of sec. 3 and a winding
+/// law (a constant drum or a CWU drum, winding.hpp); shown here for constant drums. The forward
+/// dynamics at given mesh factors e:
 ///
 ///   theta = Theta (l(x) - l_ref),  theta' = J nu,  J = -Theta A,  theta'' = J nu' + Theta h,
 ///   (M_A + J^T I J) nu' = w_ext - b - J^T (k_t i + b_m theta' + I Theta h),
@@ -20,11 +21,14 @@
 
 #include <array>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "cdpr/dynamics/drive_train.hpp"
 #include "cdpr/dynamics/rigid_body.hpp"
 #include "cdpr/kinematics/cable_geometry.hpp"
 #include "cdpr/model/cable_robot.hpp"
+#include "cdpr/model/winding.hpp"
 #include "cdpr/statics/tension_distribution.hpp"
 #include "cdpr/types.hpp"
 
@@ -45,9 +49,34 @@ struct CablePlant {
   WinchCableMatrix angle_map;     ///< Theta: theta = Theta (l - l_ref) [1/m]
   CableVector reference_lengths;  ///< l_ref [m]
   std::array<DriveTrain, kMaxWinches> drives{};  ///< the first num_winches() are used
+  /// The winding law of each winch (winding.hpp), whose reference radius R_ref,i is the one
+  /// angle_map is linearised with: winch i pays the rope u_i = R_ref,i (Theta (l - l_ref))_i out
+  /// through it. Empty: every winch a constant drum (theta = Theta (l - l_ref)).
+  std::vector<Winding> windings;
+  std::vector<std::string> winch_names;  ///< for messages (a drum beyond its range)
 
   [[nodiscard]] int num_winches() const noexcept { return static_cast<int>(angle_map.rows()); }
 };
+
+/// The winch side of a pose and twist: angles, J (theta' = J nu), rates, the acceleration bias
+/// theta'' - J nu', and R_eff of each winding. Through winding law i with scale s_i = R_ref,i /
+/// R_eff,i: theta_i from u_i, J_i = s_i J_lin,i, bias_i = s_i (Theta h)_i - R_eff,i' theta_i'^2 /
+/// R_eff,i (docs/dynamics.md sec. 11 for the derivation). Throws InvalidArgument when a drum
+/// would wind beyond its range.
+struct WinchKinematics {
+  WinchVector angles;      ///< theta [rad]
+  WinchJacobian jacobian;  ///< J [rad/m, rad/rad]
+  WinchVector rates;       ///< theta' [rad/s]
+  WinchVector bias;        ///< theta'' - J nu' [rad/s^2]
+  WinchVector radius;      ///< R_eff [m]
+};
+void winch_kinematics(const CablePlant& plant, const CableState& cables, const Vec6& twist,
+                      WinchKinematics& out);
+
+/// The cable forces of the drum torques M: t = Theta^T diag(R_ref / R_eff) M (one cable per
+/// winch: t_i = M_i / R_eff,i) [N].
+[[nodiscard]] CableVector cable_forces(const CablePlant& plant, const WinchVector& torques,
+                                       const WinchVector& radius);
 
 /// The plant's state: pose, twist and the currents of drives with inductance.
 struct PlantState {
@@ -63,6 +92,7 @@ struct PlantOutput {
   WinchVector winch_angles;         ///< theta, pay-out positive [rad]
   WinchVector winch_rates;          ///< theta' [rad/s]
   WinchVector winch_accel;          ///< theta'' [rad/s^2]
+  WinchVector winding_radius;       ///< R_eff of each winding at the state [m]
   WinchVector torques;              ///< rope torque M on each drum [N m]
   WinchJacobian jacobian;           ///< J [rad/m, rad/rad]
   CableState cables;                ///< lengths, directions, structure matrix at the pose
@@ -94,9 +124,9 @@ void plant_forward_dynamics(const CablePlant& plant, const PlantState& state,
                             const WinchVector& voltage, const Vec6& external_wrench,
                             PlantOutput& out, const WinchVector* mesh_start = nullptr);
 
-/// The plant of a cable robot: its carrier, cables and routing, Theta = diag(1/R) S^+ B (the
-/// angle map of RobotModel for the seed models), reference lengths at reference_pose(), and one
-/// drive train per winch in winch order (constant drums of radius winch_radii()). Throws
+/// The plant of a cable robot: its carrier, cables and routing, Theta = diag(1/R_ref) S^+ B (the
+/// angle map of RobotModel for the seed models), reference lengths at reference_pose(), one
+/// drive train per winch in winch order, and each winch's winding law. Throws
 /// InvalidArgument when drives.size() != robot.num_winches(), there are more than kMaxWinches
 /// winches, or the angle map is undefined (rank S < winches, or B not in the span of S).
 [[nodiscard]] CablePlant make_cable_plant(const CableRobot& robot,

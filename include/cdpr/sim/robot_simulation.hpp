@@ -83,6 +83,7 @@ struct RunPeak {
 struct RobotSimulationResult {
   SimulationStatus status{SimulationStatus::kCompleted};
   double stop_time{0.0};
+  std::string stop_reason;  ///< why a kOutOfRope run stopped (a drum beyond its range)
   long samples_recorded{0};
   long step_points{0};  ///< instants checked (every integration step)
   long integrator_steps{0};
