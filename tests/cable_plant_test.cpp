@@ -1,6 +1,6 @@
 // The general plant (cable_plant.hpp): it reproduces the seed's 3-DOF forward dynamics on every
-// built-in model (constant drums and CWU drums), its winch Jacobian is the derivative of its winch angles, and a
-// rigid carrier on eight cables closes its energy ledger under RK4.
+// built-in model (constant and CWU drums), its winch Jacobian is the derivative of its winch
+// angles, and a rigid carrier on eight cables closes its energy ledger under RK4.
 #include "cdpr/dynamics/cable_plant.hpp"
 
 #include <cmath>
