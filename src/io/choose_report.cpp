@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cdpr/io/csv_table.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/version.hpp"
 
@@ -53,32 +54,6 @@ Json read_json(const std::string& path) {
   Json j = Json::parse(read_text_file(path), nullptr, false);
   if (!j.is_object()) refuse(path, "not a JSON object");
   return j;
-}
-
-// The cells of one CSV line (RFC 4180 quotes, as the writers emit them).
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cells.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cells.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.emplace_back();
-    } else {
-      cells.back() += c;
-    }
-  }
-  return cells;
 }
 
 std::string number_or(const Json& v, const char* format, const char* otherwise) {
@@ -147,7 +122,7 @@ std::string slices_svg(const std::string& points_csv, const Json& summary) {
   if (!in) refuse(points_csv, "cannot open the file");
   std::string line;
   std::getline(in, line);
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = csv_line_cells(line);
   const auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end()) refuse(points_csv, "no column " + name);
@@ -168,7 +143,7 @@ std::string slices_svg(const std::string& points_csv, const Json& summary) {
   std::vector<Cell> cells;
   std::vector<double> zs;
   while (std::getline(in, line)) {
-    const std::vector<std::string> c = split(line);
+    const std::vector<std::string> c = csv_line_cells(line);
     if (c.size() != header.size())
       refuse(points_csv, "a row with " + std::to_string(c.size()) + " cells, the header has " +
                              std::to_string(header.size()));

@@ -16,6 +16,7 @@
 #include <tbb/task_arena.h>
 
 #include "cdpr/error.hpp"
+#include "cdpr/io/csv_table.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/safe_text.hpp"
@@ -54,32 +55,6 @@ std::string csv_cell(std::string_view text) {
     out += c;
   }
   return out + "\"";
-}
-
-// The cells of one CSV line (quoted cells as csv_cell() writes them).
-std::vector<std::string> csv_cells(std::string_view line) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (std::size_t k = 0; k < line.size(); ++k) {
-    const char c = line[k];
-    if (quoted) {
-      if (c == '"' && k + 1 < line.size() && line[k + 1] == '"') {
-        cells.back() += '"';
-        ++k;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cells.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.emplace_back();
-    } else {
-      cells.back() += c;
-    }
-  }
-  return cells;
 }
 
 std::string header_line(const Study& study) {
@@ -302,7 +277,7 @@ std::vector<Row> read_journal(const std::string& path, const std::string& tag,
       }
       continue;
     }
-    const std::vector<std::string> cells = csv_cells(line);
+    const std::vector<std::string> cells = csv_line_cells(line);
     long run = -1;
     try {
       std::size_t used = 0;
@@ -546,7 +521,7 @@ Json sweep_report_json(const std::string& dir) {
   std::istringstream in(read_text_file(path));
   std::string line;
   std::getline(in, line);
-  const std::vector<std::string> columns = csv_cells(line);
+  const std::vector<std::string> columns = csv_line_cells(line);
   const Json& study = index["study"];
   std::set<std::string> numeric;
   for (const auto& p : study["parameters"]) {
@@ -557,7 +532,7 @@ Json sweep_report_json(const std::string& dir) {
   int line_number = 1;
   while (std::getline(in, line)) {
     ++line_number;
-    const std::vector<std::string> cells = csv_cells(line);
+    const std::vector<std::string> cells = csv_line_cells(line);
     if (cells.size() != columns.size()) {
       throw FileError({{path, line_number, 1, "(row)",
                         fmt::format("{} cells, the header has {}", cells.size(), columns.size())}});
@@ -667,7 +642,7 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
           {{in_dir(dirs[k], kResults), 1, 1, "(header)", "differs from the first shard's header"}});
     }
     while (std::getline(in, line)) {
-      const std::vector<std::string> cells = csv_cells(line);
+      const std::vector<std::string> cells = csv_line_cells(line);
       rows.push_back({std::stol(cells[0]), cells[cells.size() - 3], line});
     }
     for (const auto& entry : indices[k]["kept"]) {

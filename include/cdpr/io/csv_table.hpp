@@ -14,6 +14,10 @@
 
 namespace cdpr::io {
 
+/// The cells of one CSV line, RFC 4180 quotes undone ("" inside a quoted cell is one quote), as
+/// cdprsim's table writers emit them (sweep results.csv, choose choices.csv).
+[[nodiscard]] std::vector<std::string> csv_line_cells(std::string_view line);
+
 /// Longest line of a streamed series [bytes] (a row of cdprsim is about 1 KiB).
 inline constexpr std::size_t kMaxCsvLine = std::size_t{1} << 20;
 
