@@ -276,4 +276,56 @@ TEST(ChooseTask, BadTasksAreRefusedAtTheirKey) {
 }
 
 }  // namespace
+// ---- the winding's temperature (docs/choose.md sec. 3.5) ----
+
+// The RE 40's thermal data (data/actuator-catalogue.yaml); the loss is a test value.
+constexpr double kRth1 = 1.93, kRth2 = 4.65, kTauW = 42.8, kTauM = 809.0;
+
+TEST(WindingTemperature, SteadyRiseSolvesTheLossAtItsOwnTemperature) {
+  for (const double p25 : {1.0, 10.0, 25.0}) {
+    for (const double ambient : {-20.0, 25.0, 60.0}) {
+      const WindingLoss loss{p25};
+      const auto rise = steady_winding_rise(loss, ambient, kRth1 + kRth2);
+      ASSERT_TRUE(rise);
+      EXPECT_NEAR(*rise, loss.at(ambient + *rise) * (kRth1 + kRth2), 1e-12 * *rise);
+      // the same root by plain fixed-point iteration (a contraction here: alpha P R < 1)
+      double t = 0.0;
+      for (int k = 0; k < 2000; ++k) t = loss.at(ambient + t) * (kRth1 + kRth2);
+      EXPECT_NEAR(*rise, t, 1e-9 * t);
+      // hotter than the resistance at 25 degC would make it wherever the winding is above 25
+      if (ambient + *rise > kResistanceReferenceTemperature) {
+        EXPECT_GT(*rise, p25 * (kRth1 + kRth2));
+      }
+    }
+  }
+}
+
+TEST(WindingTemperature, RunawayAboveTheCriticalLoss) {
+  const double critical = 1.0 / (kAlphaCopper * (kRth1 + kRth2));  // about 39 W here
+  EXPECT_FALSE(steady_winding_rise(WindingLoss{critical}, 25.0, kRth1 + kRth2));
+  EXPECT_FALSE(steady_winding_rise(WindingLoss{2.0 * critical}, 25.0, kRth1 + kRth2));
+  const auto near = steady_winding_rise(WindingLoss{0.99 * critical}, 25.0, kRth1 + kRth2);
+  ASSERT_TRUE(near);
+  EXPECT_GT(*near, 50.0 * 0.99 * critical * (kRth1 + kRth2));  // 1 / (1 - 0.99) = 100x
+}
+
+TEST(WindingTemperature, TransientRisesToTheSteadyRise) {
+  const WindingLoss loss{12.0};
+  const double steady = *steady_winding_rise(loss, 40.0, kRth1 + kRth2);
+  double previous = 0.0;
+  for (const double time : {1.0, 10.0, 100.0, 1000.0, 5000.0}) {
+    const double rise = winding_rise_after(loss, 40.0, kRth1, kRth2, kTauW, kTauM, time);
+    EXPECT_GT(rise, previous) << time;
+    EXPECT_LT(rise, steady) << time;
+    previous = rise;
+  }
+  // many housing time constants: at the steady rise (the slow mode decays as exp(-t / ~tau_m))
+  EXPECT_NEAR(winding_rise_after(loss, 40.0, kRth1, kRth2, kTauW, kTauM, 20.0 * kTauM), steady,
+              0.01 * steady);
+  // a short run heats the winding's capacity alone: P(T_amb) t / C_w
+  const double t = 0.01 * kTauW;
+  EXPECT_NEAR(winding_rise_after(loss, 40.0, kRth1, kRth2, kTauW, kTauM, t),
+              loss.at(40.0) * t / (kTauW / kRth1), 0.01 * loss.at(40.0) * t / (kTauW / kRth1));
+}
+
 }  // namespace cdpr::io

@@ -16,6 +16,7 @@
 
 #include "cdpr/io/model_io.hpp"
 #include "test_support/builtin_models.hpp"
+#include "test_support/diagnostics.hpp"
 
 namespace cdpr {
 namespace {
@@ -109,21 +110,9 @@ std::vector<io::Diagnostic> errors_of(const std::string& text) {
   return {};
 }
 
-// One diagnostic at this exact key path and line, with the message, printed FILE:LINE:COL.
 void expect_error(const std::string& text, const std::string& path, int line,
                   const std::string& message) {
-  const auto errors = errors_of(text);
-  for (const auto& e : errors) {
-    if (e.path != path) continue;
-    EXPECT_EQ(e.line, line) << e.str();
-    EXPECT_GE(e.column, 1);
-    EXPECT_THAT(e.message, HasSubstr(message)) << e.str();
-    EXPECT_TRUE(std::regex_match(e.str(), std::regex(R"(robot\.yaml:\d+:\d+: \S+: .+)")));
-    return;
-  }
-  std::string all;
-  for (const auto& e : errors) all += e.str() + "\n";
-  ADD_FAILURE() << "no error at path '" << path << "'; got:\n" << all;
+  (void)test::expect_diagnostic(errors_of(text), "robot.yaml", path, line, message);
 }
 
 TEST(CableRobot, CubeFixtureIsValid) {

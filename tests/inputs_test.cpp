@@ -276,6 +276,13 @@ TEST(SafeMessages, CsvCellsAreQuotedAsEscapedExcerpts) {
   }
 }
 
+TEST(SafeMessages, HtmlEscapeLeavesNoMarkupOrAttributeBreak) {
+  EXPECT_EQ(io::html_escape(R"(<b a="1">x & y</b>)"),
+            "&lt;b a=&quot;1&quot;&gt;x &amp; y&lt;/b&gt;");
+  EXPECT_EQ(io::html_escape("RE 40 \xC3\xB8 40 mm"), "RE 40 \xC3\xB8 40 mm");  // UTF-8 kept
+  EXPECT_EQ(io::html_escape("&amp;"), "&amp;amp;");  // escaped once more, never decoded
+}
+
 // ---- part 6: byte-order marks ----
 
 TEST(ByteOrderMark, CsvFilesReadAsWithout) {

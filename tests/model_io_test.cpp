@@ -10,6 +10,7 @@
 
 #include "cdpr/cdpr.hpp"
 #include "test_support/builtin_models.hpp"
+#include "test_support/diagnostics.hpp"
 
 namespace cdpr {
 namespace {
@@ -56,24 +57,9 @@ std::vector<io::Diagnostic> errors_of(const std::string& text) {
   return {};
 }
 
-// Expects one diagnostic with this path (exact), line, and a message containing `message`.
 void expect_error(const std::string& text, const std::string& path, int line,
                   const std::string& message) {
-  const auto errors = errors_of(text);
-  for (const auto& e : errors) {
-    if (e.path == path) {
-      EXPECT_EQ(e.file, "model.yaml");
-      EXPECT_EQ(e.line, line) << e.str();
-      EXPECT_GE(e.column, 1);
-      EXPECT_THAT(e.message, HasSubstr(message)) << e.str();
-      // printed form: FILE:LINE:COL: key.path: message
-      EXPECT_TRUE(std::regex_match(e.str(), std::regex(R"(model\.yaml:\d+:\d+: \S+: .+)")));
-      return;
-    }
-  }
-  std::string all;
-  for (const auto& e : errors) all += e.str() + "\n";
-  ADD_FAILURE() << "no error at path '" << path << "'; got:\n" << all;
+  (void)test::expect_diagnostic(errors_of(text), "model.yaml", path, line, message);
 }
 
 TEST(ModelIo, ValidFixtureLoads) {

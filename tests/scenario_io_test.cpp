@@ -16,6 +16,7 @@
 #include "cdpr/io/catalogue.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/scenario.hpp"
+#include "test_support/diagnostics.hpp"
 
 namespace cdpr {
 namespace {
@@ -66,11 +67,7 @@ std::string replace(std::string text, const std::string& from, const std::string
   return text;
 }
 
-std::string all_of(const std::vector<io::Diagnostic>& errors) {
-  std::string all;
-  for (const auto& e : errors) all += e.str() + "\n";
-  return all;
-}
+using test::all_of;
 
 std::vector<io::Diagnostic> errors_of(const std::string& text, const std::string& base_dir = "") {
   try {
@@ -87,25 +84,10 @@ std::vector<io::Diagnostic> errors_of(const std::string& text, const std::string
   return {};
 }
 
-// Expects a diagnostic with this key path (exact) on this line whose message contains `message`.
-// Returns its message ("" if there is none).
+// The diagnostic at this key path and line (test::expect_diagnostic); returns its message.
 std::string expect_error(const std::string& text, const std::string& path, int line,
                          const std::string& message, const std::string& base_dir = "") {
-  const auto errors = errors_of(text, base_dir);
-  for (const auto& e : errors) {
-    if (e.path == path) {
-      EXPECT_EQ(e.file, kFile);
-      EXPECT_EQ(e.line, line) << e.str();
-      EXPECT_GE(e.column, 1) << e.str();
-      EXPECT_THAT(e.message, HasSubstr(message)) << e.str();
-      // printed form: FILE:LINE:COL: key.path: message
-      EXPECT_TRUE(std::regex_match(e.str(), std::regex(R"(scenario\.yaml:\d+:\d+: \S+: .+)")))
-          << e.str();
-      return e.message;
-    }
-  }
-  ADD_FAILURE() << "no error at path '" << path << "'; got:\n" << all_of(errors);
-  return "";
+  return test::expect_diagnostic(errors_of(text, base_dir), kFile, path, line, message);
 }
 
 // A fresh folder under /tmp, removed at the end of the test.

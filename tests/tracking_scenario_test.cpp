@@ -15,6 +15,7 @@
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/tracking/tracker.hpp"
+#include "test_support/diagnostics.hpp"
 
 namespace cdpr {
 namespace {
@@ -63,26 +64,16 @@ std::string replace(std::string text, const std::string& from, const std::string
   return text;
 }
 
-// The diagnostic at `path` on `line`, its message containing `message`, printed FILE:LINE:COL.
 void expect_error(const std::string& text, const std::string& path, int line,
                   const std::string& message) {
+  std::vector<io::Diagnostic> errors;
   try {
     (void)io::parse_scenario(text, kFile, "");
     ADD_FAILURE() << "no error for " << path;
   } catch (const io::FileError& e) {
-    std::string all;
-    for (const auto& d : e.diagnostics()) {
-      all += d.str() + "\n";
-      if (d.path != path) continue;
-      EXPECT_EQ(d.line, line) << d.str();
-      EXPECT_GE(d.column, 1) << d.str();
-      EXPECT_THAT(d.message, HasSubstr(message)) << d.str();
-      EXPECT_TRUE(std::regex_match(d.str(), std::regex(R"(track\.yaml:\d+:\d+: \S+: .+)")))
-          << d.str();
-      return;
-    }
-    ADD_FAILURE() << "no error at " << path << "; got\n" << all;
+    errors = e.diagnostics();
   }
+  (void)test::expect_diagnostic(errors, kFile, path, line, message);
 }
 
 TEST(TrackingScenario, ParsesTheBlock) {

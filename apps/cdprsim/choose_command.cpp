@@ -40,6 +40,14 @@ Json known(const std::optional<double>& v) { return v ? Json(*v) : Json(kNotInCa
 std::string cell(const std::optional<double>& v) {
   return v ? fmt::format("{:.6g}", *v) : std::string(kNotInCatalogue);
 }
+// The steady winding rise: "runaway" where none exists, "not in catalogue" without thermal data.
+constexpr std::string_view kRunaway = "runaway";
+Json rise_json(const io::ChoiceResult& r) {
+  return r.thermal_runaway ? Json(kRunaway) : known(r.winding_rise_continuous);
+}
+std::string rise_cell(const io::ChoiceResult& r) {
+  return r.thermal_runaway ? std::string(kRunaway) : cell(r.winding_rise_continuous);
+}
 std::string csv_cell(const std::string& text) {
   if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
   std::string out = "\"";
@@ -83,7 +91,7 @@ Json entry_json(const io::DriveCandidate& c, const io::ChoiceResult& r, int rank
                    {"kp_V_per_rad", r.kp.x()},
                    {"kv_V_s_per_rad", r.kv.x()}};
   e["winding"] = Json{{"rise_one_run_K", known(r.winding_rise_run)},
-                      {"rise_continuous_K", known(r.winding_rise_continuous)},
+                      {"rise_continuous_K", rise_json(r)},
                       {"temperature_max_degC", known(r.winding_temperature_max)}};
   e["mass_kg"] = known(r.drive_mass);
   e["motor_mass_kg"] = known(r.motor_mass);
@@ -113,8 +121,8 @@ void write_choices(const std::string& path, const std::vector<io::DriveCandidate
         c.gearbox_id.empty() ? "direct" : csv_cell(c.gearbox_id), r.gear_ratio, c.drum.radius,
         c.drum.inertia, r.feasible ? 1 : 0, csv_cell(r.rejected_by), r.feasible_fraction,
         r.static_fraction, r.carrier_error_max, r.motor_torque_peak, r.motor_torque_rms,
-        r.current_peak, r.voltage_peak, cell(r.winding_rise_continuous), cell(r.drive_mass),
-        cell(r.drive_price), front.count(c.index) > 0 ? 1 : 0);
+        r.current_peak, r.voltage_peak, rise_cell(r), cell(r.drive_mass), cell(r.drive_price),
+        front.count(c.index) > 0 ? 1 : 0);
   }
   io::write_file(path, text);
 }

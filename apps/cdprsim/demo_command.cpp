@@ -14,6 +14,7 @@
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/report.hpp"
 #include "cdpr/io/result_folder.hpp"
+#include "cdpr/io/safe_text.hpp"
 #include "cdpr/kinematics/cable_geometry.hpp"
 #include "cdpr/model/cable_robot.hpp"
 #include "cdpr/statics/tension_distribution.hpp"
@@ -39,29 +40,11 @@ struct IndexEntry {
   std::string sentence;
 };
 
-std::string html_text(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '&') {
-      out += "&amp;";
-    } else if (c == '<') {
-      out += "&lt;";
-    } else if (c == '>') {
-      out += "&gt;";
-    } else if (c == '"') {
-      out += "&quot;";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 std::string index_html(const std::vector<IndexEntry>& entries) {
   std::string items;
   for (const auto& e : entries) {
-    items += fmt::format("<li><a href=\"{}\">{}</a><p>{}</p></li>\n", html_text(e.href),
-                         html_text(e.title), html_text(e.sentence));
+    items += fmt::format("<li><a href=\"{}\">{}</a><p>{}</p></li>\n", io::html_escape(e.href),
+                         io::html_escape(e.title), io::html_escape(e.sentence));
   }
   return fmt::format(
       "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"

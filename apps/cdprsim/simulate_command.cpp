@@ -194,13 +194,7 @@ int run_simulate(const RunOptions& options) {
     } else if (!options.quiet) {
       print_robot_summary(summary, out);
     }
-    if (code != kExitOk) return code;
-    if (options.strict && summary_event_total(summary) > 0) {
-      fmt::print(stderr, "cdprsim simulate: --strict: events at {} step point(s)\n",
-                 summary_event_total(summary));
-      return kExitEvents;
-    }
-    return kExitOk;
+    return run_exit_code("simulate", code, summary, options.strict);
   }
   const int code = run_scenario(std::move(scenario), options.mapping, out, options.force, &summary,
                                 options.repeat);
@@ -231,10 +225,14 @@ int run_simulate(const RunOptions& options) {
     }
     fmt::print("results: {}/timeseries.csv, {}/summary.json\n", out, out);
   }
+  return run_exit_code("simulate", code, summary, options.strict);
+}
+
+int run_exit_code(const char* command, int code, const Json& summary, bool strict) {
   if (code != kExitOk) return code;
   const int events = summary_event_total(summary);
-  if (options.strict && events > 0) {
-    fmt::print(stderr, "cdprsim simulate: --strict: events at {} step point(s)\n", events);
+  if (strict && events > 0) {
+    fmt::print(stderr, "cdprsim {}: --strict: events at {} step point(s)\n", command, events);
     return kExitEvents;
   }
   return kExitOk;

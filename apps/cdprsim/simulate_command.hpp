@@ -40,6 +40,12 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
                  bool force, nlohmann::ordered_json* summary, int repeat = 1,
                  const RunExtras* extras = nullptr);
 
+/// The exit code of a finished run: the run's own code if it failed, else kExitEvents when
+/// strict and the summary counts any event (said on stderr as "cdprsim COMMAND: --strict: ..."),
+/// else kExitOk.
+int run_exit_code(const char* command, int code, const nlohmann::ordered_json& summary,
+                  bool strict);
+
 /// `simulate`: returns the exit code.
 int run_simulate(const RunOptions& options);
 

@@ -120,11 +120,7 @@ int run_track(const TrackOptions& options, Json* summary_out) {
     }
     fmt::print("results: {}/timeseries.csv, {}/summary.json\n", out, out);
   }
-  if (code != kExitOk) return code;
-  int events = 0;
-  for (const auto& [name, count] : summary["events"].items()) events += count.get<int>();
-  if (options.strict && events > 0) return kExitEvents;
-  return kExitOk;
+  return run_exit_code("track", code, summary, options.strict);
 }
 
 TrackCommand register_track_command(CLI::App& app) {

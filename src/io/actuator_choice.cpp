@@ -34,29 +34,31 @@ bool inside(const std::pair<Vec3, Vec3>& box, const Vec3& p) {
          (p.array() <= box.second.array() + kInsideTolerance).all();
 }
 
-// The winding temperature rise of the two-node network winding -(R_th1)- housing -(R_th2)-
-// ambient with heat capacities C_w = tau_w / R_th1, C_h = tau_m / R_th2 (maxon's definition of
-// the two thermal time constants), driven by a constant loss P from ambient for `time` [K].
-// Explicit Euler at 1/1000 of the run or 1/100 of tau_w, whichever is smaller: far below either
-// time constant, so the step error is below 1 % of the rise.
-double winding_rise_after(double loss, double r1, double r2, double tau_w, double tau_m,
-                          double time) {
+// A number as the scenario text writes it (round trip).
+std::string num(double x) { return Json(x).dump(); }
+
+}  // namespace
+
+// dT (1 - alpha P_25 R) = P(T_amb) R, from dT = P(T_amb + dT) R with P linear in T.
+std::optional<double> steady_winding_rise(const WindingLoss& loss, double ambient, double r_total) {
+  const double gain = kAlphaCopper * loss.at_reference * r_total;
+  if (gain >= 1.0) return std::nullopt;
+  return loss.at(ambient) * r_total / (1.0 - gain);
+}
+
+double winding_rise_after(const WindingLoss& loss, double ambient, double r1, double r2,
+                          double tau_w, double tau_m, double time) {
   const double cw = tau_w / r1, ch = tau_m / r2;
   const double dt = std::min(time / 1000.0, tau_w / 100.0);
   double tw = 0.0, th = 0.0;
   for (double t = 0.0; t < time; t += dt) {
     const double h = std::min(dt, time - t);
     const double flow = (tw - th) / r1;
-    tw += h * (loss - flow) / cw;
+    tw += h * (loss.at(ambient + tw) - flow) / cw;
     th += h * (flow - th / r2) / ch;
   }
   return tw;
 }
-
-// A number as the scenario text writes it (round trip).
-std::string num(double x) { return Json(x).dump(); }
-
-}  // namespace
 
 std::vector<DriveCandidate> enumerate_candidates(const ChooseTask& task,
                                                  const Catalogue& catalogue) {
@@ -355,20 +357,26 @@ ChoiceResult evaluate_candidate(const ChooseTask& task, const DriveCandidate& c,
     }
     r.motor_torque_peak = c.motor.torque_constant * r.current_peak;
     r.motor_torque_rms = c.motor.torque_constant * r.current_rms;
-    // the winding: the duty's RMS loss R i_rms^2 (the resistance at its rated temperature)
+    // the winding: the duty's RMS loss R(T) i_rms^2, R rising with the winding's temperature
     const Motor& m = c.motor;
     r.winding_temperature_max = m.winding_temperature_max;
     if (m.thermal_resistance_winding && m.thermal_resistance_housing) {
-      const double loss = m.armature_resistance * r.current_rms * r.current_rms;
+      const WindingLoss loss{m.armature_resistance * r.current_rms * r.current_rms};
       r.winding_rise_continuous =
-          loss * (*m.thermal_resistance_winding + *m.thermal_resistance_housing);
+          steady_winding_rise(loss, task.ambient_temperature,
+                              *m.thermal_resistance_winding + *m.thermal_resistance_housing);
       if (m.thermal_time_constant_winding && m.thermal_time_constant_motor) {
-        r.winding_rise_run = winding_rise_after(
-            loss, *m.thermal_resistance_winding, *m.thermal_resistance_housing,
-            *m.thermal_time_constant_winding, *m.thermal_time_constant_motor, run.simulated_time);
+        r.winding_rise_run =
+            winding_rise_after(loss, task.ambient_temperature, *m.thermal_resistance_winding,
+                               *m.thermal_resistance_housing, *m.thermal_time_constant_winding,
+                               *m.thermal_time_constant_motor, run.simulated_time);
       }
-      if (m.winding_temperature_max &&
-          task.ambient_temperature + *r.winding_rise_continuous > *m.winding_temperature_max) {
+      r.thermal_runaway = !r.winding_rise_continuous;
+      if (r.thermal_runaway) {
+        r.failed.emplace_back("thermal:runaway");
+      } else if (m.winding_temperature_max &&
+                 task.ambient_temperature + *r.winding_rise_continuous >
+                     *m.winding_temperature_max) {
         r.failed.emplace_back("thermal:winding_temperature");
       }
     }

@@ -16,35 +16,13 @@
 
 #include "cdpr/io/csv_table.hpp"
 #include "cdpr/io/model_io.hpp"
+#include "cdpr/io/safe_text.hpp"
 #include "cdpr/version.hpp"
 
 namespace cdpr::io {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::string html(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 [[noreturn]] void refuse(const std::string& file, const std::string& message) {
   throw FileError({{file, 1, 1, "(root)", message}});
@@ -107,10 +85,10 @@ std::string front_svg(const Json& ranking, const Json& front) {
         "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"{}\" stroke=\"{}\" "
         "stroke-width=\"{}\"><title>#{} {} + {} R={} m: {}</title></circle>",
         x, y, ok ? "#2a9d3a" : "#bbb", on_front.count(index) ? "#d62728" : "#555",
-        on_front.count(index) ? 3 : 1, index, html(e["motor"].get<std::string>()),
-        html(e["gearbox"].is_string() ? e["gearbox"].get<std::string>() : "direct"),
+        on_front.count(index) ? 3 : 1, index, html_escape(e["motor"].get<std::string>()),
+        html_escape(e["gearbox"].is_string() ? e["gearbox"].get<std::string>() : "direct"),
         e["drum_radius"].get<double>(),
-        html(ok ? "feasible" : "rejected by " + e["rejected_by"].get<std::string>()));
+        html_escape(ok ? "feasible" : "rejected by " + e["rejected_by"].get<std::string>()));
   }
   return s + "</svg>";
 }
@@ -168,7 +146,7 @@ std::string slices_svg(const std::string& points_csv, const Json& summary) {
         s += fmt::format(
             "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" stroke=\"#fff\">"
             "<title>{}</title></rect>",
-            ix * kCell, (M - 1 - iy) * kCell, kCell, kCell, kFill[c.cls], html(c.why));
+            ix * kCell, (M - 1 - iy) * kCell, kCell, kCell, kFill[c.cls], html_escape(c.why));
       }
     }
     s += fmt::format("</svg><figcaption>z = {:.3f} m</figcaption></figure>",
@@ -201,17 +179,17 @@ std::string workspace_report_html(const std::string& dir) {
   std::string h =
       "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>cdprsim "
       "workspace: " +
-      html(w["model"].get<std::string>()) +
+      html_escape(w["model"].get<std::string>()) +
       "</title><style>body{font-family:sans-serif;margin:1.5em;max-width:1200px}"
       "table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px}"
       ".slices{display:flex;flex-wrap:wrap;gap:8px}figure{margin:0}"
       "figcaption{font-size:12px;text-align:center}</style></head><body>";
   h += fmt::format("<h1>cdprsim workspace: {}</h1><p>{}^3 grid over the frame box, cdprsim {}.</p>",
-                   html(w["model"].get<std::string>()), w["resolution"].get<int>(),
-                   html(w.value("cdprsim_version", std::string(kVersion))));
+                   html_escape(w["model"].get<std::string>()), w["resolution"].get<int>(),
+                   html_escape(w.value("cdprsim_version", std::string(kVersion))));
   h += "<table><tr><th>criterion</th><th>fraction of the frame box</th></tr>";
   for (const auto& [name, v] : w["fraction"].items()) {
-    h += fmt::format("<tr><td>{}</td><td>{}</td></tr>", html(name),
+    h += fmt::format("<tr><td>{}</td><td>{}</td></tr>", html_escape(name),
                      v.is_number() ? fmt::format("{:.4f}", v.get<double>()) : "-");
   }
   h += "</table>";
@@ -241,19 +219,21 @@ std::string choose_report_html(const std::string& dir) {
   if (s["status"] != "complete") refuse(summary_path, "status is not complete");
   std::string h =
       "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>cdprsim choose: " +
-      html(s["task"].get<std::string>()) +
+      html_escape(s["task"].get<std::string>()) +
       "</title><style>body{font-family:sans-serif;margin:1.5em;max-width:1200px}"
       "table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px}"
       ".ok{color:#2a7a30}.no{color:#999}.slices{display:flex;flex-wrap:wrap;gap:8px}"
       "figure{margin:0}figcaption{font-size:12px;text-align:center}</style></head><body>";
-  h += fmt::format("<h1>cdprsim choose: {}</h1><p>{}</p>", html(s["task"].get<std::string>()),
-                   html(s.value("description", "")));
+  h +=
+      fmt::format("<h1>cdprsim choose: {}</h1><p>{}</p>", html_escape(s["task"].get<std::string>()),
+                  html_escape(s.value("description", "")));
   h += fmt::format(
       "<p>Model <b>{}</b>, {} candidates, {} feasible; supply {} V, v_max {} m/s, a_max {} "
       "m/s&sup2;. cdprsim {}.</p>",
-      html(s["model"].get<std::string>()), s.value("candidates", 0), s.value("feasible", 0),
+      html_escape(s["model"].get<std::string>()), s.value("candidates", 0), s.value("feasible", 0),
       s.value("supply_voltage_V", 0.0), s.value("v_max_m_per_s", 0.0),
-      s.value("a_max_m_per_s2", 0.0), html(s.value("cdprsim_version", std::string(kVersion))));
+      s.value("a_max_m_per_s2", 0.0),
+      html_escape(s.value("cdprsim_version", std::string(kVersion))));
   h += "<h2>Pareto front</h2><p>Green: feasible; grey: rejected; red ring: on the front "
        "(feasible fraction up, mass and price down). Hover a point for its verdict.</p>";
   h += front_svg(s["ranking"], s["pareto_front"]);
@@ -268,7 +248,7 @@ std::string choose_report_html(const std::string& dir) {
           "reflected_rotor_mass_kg"}) {
       const auto cell = [&](const Json& v) {
         return v.is_number()   ? fmt::format("{:.4g}", v.get<double>())
-               : v.is_string() ? html(v.get<std::string>())
+               : v.is_string() ? html_escape(v.get<std::string>())
                                : std::string("-");
       };
       h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td></tr>", key,
@@ -285,15 +265,15 @@ std::string choose_report_html(const std::string& dir) {
         "<tr class=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.3f}</td>"
         "<td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
         ok ? "ok" : "no", e["rank"].get<int>(), e["index"].get<int>(),
-        html(e["motor"].get<std::string>()),
-        html(e["gearbox"].is_string() ? e["gearbox"].get<std::string>() : "direct"),
+        html_escape(e["motor"].get<std::string>()),
+        html_escape(e["gearbox"].is_string() ? e["gearbox"].get<std::string>() : "direct"),
         e["drum_radius"].get<double>(), e["feasible_fraction"].get<double>(),
         e["duty"]["status"].get<std::string>().rfind("refused", 0) == 0
             ? std::string("-")
             : fmt::format("{:.1f}", 1e3 * e["duty"]["carrier_error_max_m"].get<double>()),
         number_or(e["mass_kg"], "{:.2f}", "not in catalogue"),
         number_or(e["price_EUR"], "{:.0f}", "not in catalogue"),
-        html(ok ? "feasible" : "rejected by " + e["rejected_by"].get<std::string>()));
+        html_escape(ok ? "feasible" : "rejected by " + e["rejected_by"].get<std::string>()));
   }
   h += "</table>";
   if (s["chosen"].is_number()) {

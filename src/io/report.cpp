@@ -21,6 +21,7 @@
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/results.hpp"
+#include "cdpr/io/safe_text.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/series_writer.hpp"
 #include "cdpr/io/sweep.hpp"
@@ -483,29 +484,6 @@ Json run_json(const std::string& dir, ReportKind kind, const ReportOptions& opti
     ordered[key] = std::move(run[key]);
   }
   return ordered;
-}
-
-std::string html_escape(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 // Inside a <script> block: no "</" may end it early.

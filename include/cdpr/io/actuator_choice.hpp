@@ -100,6 +100,34 @@ struct DriveCandidate {
 /// direct (when allowed) then with each compatible gearbox by id (compatible: either entry lists
 /// the other), each with every drum in the task's order. Index k is the same on every machine,
 /// so shards are ranges of k.
+/// Copper's resistance temperature coefficient [1/K], and the temperature at which the catalogue
+/// states the terminal resistance [degC]: maxon's data give R at 25 degC and the formula
+/// R(T) = R_25 (1 + alpha_Cu (T - 25 degC)) with alpha_Cu = 0.0039 1/K (maxon's motor data
+/// explanations); IEC 60028's annealed copper has 0.00393 1/K at 20 degC.
+inline constexpr double kAlphaCopper = 0.0039;
+inline constexpr double kResistanceReferenceTemperature = 25.0;
+
+/// A winding's loss at its temperature T for an RMS current: R_25 (1 + alpha_Cu (T - 25)) i^2 [W].
+struct WindingLoss {
+  double at_reference;  ///< R_25 i_rms^2 [W]
+  [[nodiscard]] double at(double temperature) const {
+    return at_reference * (1.0 + kAlphaCopper * (temperature - kResistanceReferenceTemperature));
+  }
+};
+
+/// The steady rise of the winding above ambient [K], the loss growing with its own temperature:
+/// dT = P(T_amb + dT) r_total, linear in dT. None when alpha_Cu P_25 r_total >= 1: the loss then
+/// outgrows what the network sheds (thermal runaway, no steady state). r_total = R_th1 + R_th2.
+[[nodiscard]] std::optional<double> steady_winding_rise(const WindingLoss& loss, double ambient,
+                                                        double r_total);
+
+/// The winding's rise above ambient after `time` [s] from ambient [K], in the two-node network
+/// winding -(r1)- housing -(r2)- ambient with C_w = tau_w / r1, C_h = tau_m / r2 (maxon's two
+/// thermal time constants), driven by the loss at the winding's present temperature. Explicit
+/// Euler at 1/1000 of the time or 1/100 of tau_w, whichever is smaller (error < 1 % of the rise).
+[[nodiscard]] double winding_rise_after(const WindingLoss& loss, double ambient, double r1,
+                                        double r2, double tau_w, double tau_m, double time);
+
 [[nodiscard]] std::vector<DriveCandidate> enumerate_candidates(const ChooseTask& task,
                                                                const Catalogue& catalogue);
 
@@ -126,6 +154,7 @@ struct ChoiceResult {
   double voltage_peak{0.0};                       ///< [V]
   std::optional<double> winding_rise_run;         ///< after one duty run from ambient [K]
   std::optional<double> winding_rise_continuous;  ///< the duty repeated forever [K]
+  bool thermal_runaway{false};  ///< the loss outgrows the cooling: no steady temperature
   std::optional<double> winding_temperature_max;  ///< the catalogue's [degC]
   std::optional<double> drive_mass;   ///< three motors + gearboxes [kg]; empty: not in catalogue
   std::optional<double> drive_price;  ///< three motors + gearboxes [EUR]; empty: not in catalogue

@@ -30,6 +30,10 @@ inline constexpr std::size_t kExcerptLength = 60;
 /// sequence), or std::string_view::npos.
 [[nodiscard]] std::size_t find_binary(std::string_view text);
 
+/// text with &, <, > and " replaced by their HTML entities, safe inside an element or a quoted
+/// attribute of the HTML reports.
+[[nodiscard]] std::string html_escape(std::string_view text);
+
 /// text without a leading UTF-8 byte-order mark (EF BB BF), as Excel writes CSV files.
 [[nodiscard]] std::string_view strip_bom(std::string_view text);
 
