@@ -13,6 +13,7 @@ option(CDPR_BUILD_FUZZERS "Build the libFuzzer harnesses of the YAML loaders (cl
 
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
+include(cmake/pch.cmake)
 
 if(CDPR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -68,6 +69,7 @@ add_library(cdpr_core
   src/tracking/tracker.cpp)
 add_library(cdpr::core ALIAS cdpr_core)
 set_target_properties(cdpr_core PROPERTIES EXPORT_NAME core)
+cdpr_precompile(cdpr_core EIGEN)
 target_compile_features(cdpr_core PUBLIC cxx_std_20)
 target_include_directories(cdpr_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -148,6 +150,13 @@ add_library(cdpr_io
   ${PROJECT_BINARY_DIR}/generated/builtin_data.cpp)
 add_library(cdpr::io ALIAS cdpr_io)
 set_target_properties(cdpr_io PROPERTIES EXPORT_NAME io)
+cdpr_precompile(cdpr_io EIGEN IO)
+# the embedded files are byte arrays: nothing to precompile
+set_source_files_properties(${PROJECT_BINARY_DIR}/generated/builtin_choose_tasks.cpp
+  ${PROJECT_BINARY_DIR}/generated/web_assets.cpp ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp
+  ${PROJECT_BINARY_DIR}/generated/builtin_cwu_scenarios.cpp
+  ${PROJECT_BINARY_DIR}/generated/builtin_models.cpp ${PROJECT_BINARY_DIR}/generated/builtin_data.cpp
+  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_compile_features(cdpr_io PUBLIC cxx_std_20)
 target_include_directories(cdpr_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(cdpr_io PUBLIC cdpr_core nlohmann_json::nlohmann_json
@@ -161,6 +170,7 @@ add_executable(cdprsim apps/cdprsim/main.cpp apps/cdprsim/commands.cpp
   apps/cdprsim/workspace_command.cpp apps/cdprsim/choose_command.cpp
   apps/cdprsim/sweep_command.cpp apps/cdprsim/track_command.cpp)
 target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt TBB::tbb cdpr_warnings)
+cdpr_precompile(cdprsim EIGEN IO)
 
 if(CDPR_BUILD_TESTS)
   enable_testing()

@@ -43,6 +43,7 @@ add_executable(cdpr_tests
 target_include_directories(cdpr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cdpr_tests PRIVATE cdpr_io GTest::gtest GTest::gmock cdpr_warnings)
 target_compile_definitions(cdpr_tests PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cdpr_precompile(cdpr_tests EIGEN IO GTEST)
 gtest_discover_tests(cdpr_tests DISCOVERY_TIMEOUT 120)
 
 # Writes the pre-redesign regression series (tests/regression/data); refuses to overwrite them.
