@@ -279,6 +279,43 @@ TEST(TensionDistribution, PointMassUsesTheForceRows) {
   EXPECT_GT(active, 50);
 }
 
+// The point mass on three or four cables takes the closed-form split (the seed's models). The
+// same problem written as dof 6 with zero moment rows goes through the QR and the dual active-set
+// method: both must give the same verdict and, where feasible, the same tensions; where
+// infeasible, the closed form steps aside, so the tensions (the binding cable) are the QR path's.
+TEST(TensionDistribution, PointMassClosedFormEqualsTheGeneralPath) {
+  std::mt19937 rng(test::test_seed() + 29);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int compared = 0, active = 0, infeasible = 0;
+  for (const int m : {3, 4}) {
+    for (int i = 0; i < 2000; ++i) {
+      StructureMatrix S = StructureMatrix::Zero(6, m);
+      for (int j = 0; j < m; ++j) {
+        const Vec3 u(unit(rng), unit(rng), 0.2 + std::abs(unit(rng)));  // ropes pull upwards-ish
+        S.col(j).head<3>() = u.normalized();
+      }
+      Vec6 w = Vec6::Zero();
+      w.head<3>() = Vec3(30.0 * unit(rng), 30.0 * unit(rng), -100.0 - 100.0 * std::abs(unit(rng)));
+      for (const TensionMethod method : {TensionMethod::kExact, TensionMethod::kClosedForm}) {
+        const TensionDistribution fast = distribute_tensions(S, w, 10.0, 150.0, method, 3);
+        const TensionDistribution general = distribute_tensions(S, w, 10.0, 150.0, method, 6);
+        ASSERT_EQ(fast.feasible, general.feasible) << "m " << m << " case " << i;
+        ASSERT_EQ(fast.tensions.size(), m);
+        const double tolerance = 1e-9 * std::max(1.0, general.tensions.cwiseAbs().maxCoeff());
+        EXPECT_LT((fast.tensions - general.tensions).cwiseAbs().maxCoeff(), tolerance)
+            << "m " << m << " case " << i;
+        if (method == TensionMethod::kExact) EXPECT_EQ(fast.iterations > 0, general.iterations > 0);
+        ++compared;
+        active += fast.feasible && fast.iterations > 0;
+        infeasible += !fast.feasible;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 8000);
+  EXPECT_GT(active, 100);      // the bound-active branch (lambda != 0) is exercised
+  EXPECT_GT(infeasible, 100);  // and the fall-through
+}
+
 // Along a smooth path the exact tensions are a Lipschitz function of the path parameter: the
 // largest jump between samples halves when the samples double. A discontinuity (a switch of
 // branch, or a clamp) would not shrink.

@@ -221,6 +221,86 @@ class LeastDistance {
   ActiveList active_;
 };
 
+// The 3-DOF point mass on three or four runs (the seed's models, every workspace grid of them):
+// the split in closed form instead of a QR. S = A^T's force rows (3 x m).
+// - three runs: t = -S^-1 w, unique (adjugate inverse);
+// - four runs: ker S is spanned by n_j = (-1)^j det(S without column j) (the generalized cross
+//   product); t_p = t_mean + d with S d = -(w + S t_mean 1), d orthogonal to n; the exact method's
+//   min |lambda| over the bounds on t_p + n lambda is the point of an interval nearest 0.
+// Returns the active-set steps the exact method takes (0, or 1 when a bound is active), or -1 (the
+// general path decides) below full rank and whenever the result is not feasible: an infeasible
+// point then reports the same tensions, hence the same binding cable, as for any other robot.
+int point_mass_closed_form(const StructureMatrix& structure, const DofVector& w, double t_min,
+                           double t_max, TensionMethod method, double bound_tolerance,
+                           CableVector& t) {
+  const Index m = structure.cols();
+  const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxCables> S = structure.topRows<3>();
+  const Eigen::Vector3d wf = w.head<3>();
+  const double scale = S.colwise().norm().maxCoeff();
+  const double singular = kRankThreshold * scale * scale * scale;
+  const auto solve3 = [](const Eigen::Matrix3d& B, const Eigen::Vector3d& b, double det) {
+    Eigen::Matrix3d adj;
+    adj.col(0) = B.col(1).cross(B.col(2));
+    adj.col(1) = B.col(2).cross(B.col(0));
+    adj.col(2) = B.col(0).cross(B.col(1));
+    return Eigen::Vector3d(adj.transpose() * b / det);  // B^-1 = adj(B) / det, rows = cofactors
+  };
+  const auto within = [&](double x) {
+    return x >= t_min - bound_tolerance && x <= t_max + bound_tolerance;
+  };
+  if (m == 3) {
+    const Eigen::Matrix3d B = S.leftCols<3>();
+    const double det = B.determinant();
+    if (!(std::abs(det) > singular)) return -1;
+    const Eigen::Vector3d x = solve3(B, -wf, det);
+    if (!(within(x(0)) && within(x(1)) && within(x(2)))) return -1;
+    t = x;
+    return 0;
+  }
+  if (m != 4) return -1;
+  Eigen::Vector4d n;
+  Eigen::Matrix3d minor[4];
+  for (int j = 0; j < 4; ++j) {
+    for (int c = 0, k = 0; c < 4; ++c) {
+      if (c != j) minor[j].col(k++) = S.col(c);
+    }
+    n(j) = ((j % 2 == 0) ? 1.0 : -1.0) * minor[j].determinant();
+  }
+  Index pivot = 0;
+  if (!(n.cwiseAbs().maxCoeff(&pivot) > singular)) return -1;
+  const double t_mean = 0.5 * (t_min + t_max);
+  const Eigen::Vector3d g = wf + t_mean * S.rowwise().sum();
+  const Eigen::Vector3d d3 = solve3(minor[pivot], -g, n(pivot) * (pivot % 2 == 0 ? 1.0 : -1.0));
+  Eigen::Vector4d d = Eigen::Vector4d::Zero();
+  for (int c = 0, k = 0; c < 4; ++c) {
+    if (c != pivot) d(c) = d3(k++);
+  }
+  const Eigen::Vector4d u = n.normalized();
+  const Eigen::Vector4d t_p = Eigen::Vector4d::Constant(t_mean) + d - u * u.dot(d);
+  double lambda = 0.0;
+  if (method == TensionMethod::kExact) {
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 4; ++i) {
+      if (u(i) == 0.0) {
+        if (!within(t_p(i))) return -1;
+        continue;
+      }
+      const double a = (t_min - t_p(i)) / u(i), b = (t_max - t_p(i)) / u(i);
+      lo = std::max(lo, std::min(a, b));
+      hi = std::min(hi, std::max(a, b));
+    }
+    if (!(lo <= hi)) return -1;
+    lambda = std::clamp(0.0, lo, hi);
+  }
+  const Eigen::Vector4d x = t_p + u * lambda;
+  for (int i = 0; i < 4; ++i) {
+    if (!within(x(i))) return -1;
+  }
+  t = x;
+  return lambda == 0.0 ? 0 : 1;
+}
+
 void check_inputs(const StructureMatrix& structure, const Vec6& wrench, double t_min, double t_max,
                   int dof) {
   if (dof != 3 && dof != 6) {
@@ -253,9 +333,21 @@ TensionDistribution distribute_tensions(const StructureMatrix& structure, const 
   const double bound_tolerance =
       kBoundTolerance * std::max({1.0, std::abs(t_min), std::abs(t_max)});
 
+  TensionDistribution out;
+  const int steps = dof == 3 ? point_mass_closed_form(structure, w, t_min, t_max, method,
+                                                      bound_tolerance, out.tensions)
+                             : -1;
+  if (steps >= 0) {
+    out.feasible = true;
+    out.iterations = steps;
+    out.wrench_residual = (structure.topRows(dof) * out.tensions + w).norm();
+    out.bound_violation =
+        std::max({0.0, t_min - out.tensions.minCoeff(), out.tensions.maxCoeff() - t_max});
+    // the same acceptance as the general path's; a rounding miss falls through to it
+    if (out.wrench_residual <= kWrenchTolerance * std::max(1.0, w.norm())) return out;
+  }
   Split s;
   split(structure, w, dof, 0.5 * (t_min + t_max), s);
-  TensionDistribution out;
   if (method == TensionMethod::kExact && s.N.cols() > 0) {
     LeastDistance qp(s, t_min, t_max, bound_tolerance);
     out.feasible = qp.solve(out.iterations);

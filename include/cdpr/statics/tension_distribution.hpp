@@ -6,7 +6,9 @@
 ///
 /// Both methods start from the same split t = t_p + N lambda: t_p the tensions nearest the middle
 /// t_mean = (t_min + t_max) / 2 that hold the wrench (the closed form), N an orthonormal basis of
-/// ker A^T (redundancy r = m - rank A^T), from one rank-revealing QR of A.
+/// ker A^T (redundancy r = m - rank A^T), from one rank-revealing QR of A. A point mass (dof 3)
+/// on three or four cables takes a closed form of the same split where it is feasible at full
+/// rank (the seed's models; workspace grids); elsewhere the QR path decides.
 #pragma once
 
 #include "cdpr/kinematics/cable_geometry.hpp"
