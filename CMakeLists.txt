@@ -111,7 +111,9 @@ cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
   NAMESPACE cdpr::internal SYMBOL kWebAssets
   FILES ${CDPR_UPLOT}/dist/uPlot.iife.min.js ${CDPR_UPLOT}/dist/uPlot.min.css
         ${CDPR_UPLOT}/LICENSE ${CDPR_UPLOT}/package.json web/src/report.js web/src/report.css
-  NAMES uPlot.iife.min.js uPlot.min.css uplot-LICENSE uplot-package.json report.js report.css)
+        web/src/dom.js web/src/workspace3d.js web/src/workspace3d.css
+  NAMES uPlot.iife.min.js uPlot.min.css uplot-LICENSE uplot-package.json report.js report.css
+        dom.js workspace3d.js workspace3d.css)
 
 # cdpr::io: model files (YAML in, YAML/JSON out).
 add_library(cdpr_io
@@ -140,6 +142,7 @@ add_library(cdpr_io
   src/io/actuator_choice.cpp
   src/io/choose_task.cpp
   src/io/choose_report.cpp
+  src/io/workspace_view.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_choose_tasks.cpp
   ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp

@@ -50,3 +50,26 @@ add_test(NAME report.browser_track
           ${CDPR_REPORT_RESULTS}/track/report.html
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.browser_track PROPERTIES FIXTURES_REQUIRED report_html_track TIMEOUT 180)
+
+# The workspace report's 3-D view (tests/report/workspace_test.mjs), each checked against its
+# folder's points.csv and summary.json: cpr-a with the actuator criterion (cpr-a-maxon's drives),
+# ipanema1 at 41^3 (the grid size the view is built for; 8 anchors, kinematic failures) and the
+# chosen drive's workspace in a choose report (the same view).
+# report_workspace_case(name folder points-file COMMAND...): writes REPORTS/<folder> with the
+# command and its report.html, then opens it.
+function(report_workspace_case name folder points)
+  add_test(NAME cli.report_results_${name}
+    COMMAND bash -c "out=$1 && shift && rm -rf \"$out\" && \"$0\" \"$@\" --out \"$out\" >/dev/null && \"$0\" report \"$out\" >/dev/null"
+            $<TARGET_FILE:cdprsim> ${CDPR_REPORT_RESULTS}/${folder} ${ARGN})
+  set_tests_properties(cli.report_results_${name} PROPERTIES FIXTURES_SETUP report_html_${folder})
+  add_test(NAME report.browser_${name}
+    COMMAND ${CDPR_NODE} ${PROJECT_SOURCE_DIR}/tests/report/workspace_test.mjs --chromium ${CDPR_CHROMIUM}
+            --screenshots ${PROJECT_BINARY_DIR}/report-screens
+            --points ${CDPR_REPORT_RESULTS}/${folder}/${points}
+            ${CDPR_REPORT_RESULTS}/${folder}/report.html
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(report.browser_${name} PROPERTIES FIXTURES_REQUIRED report_html_${folder} TIMEOUT 180)
+endfunction()
+report_workspace_case(workspace workspace points.csv workspace cpr-a --scenario cpr-a-maxon --resolution 9)
+report_workspace_case(workspace_ipanema1_41 workspace-ipanema1-41 points.csv workspace ipanema1 --resolution 41)
+report_workspace_case(workspace_choose choose chosen/workspace/points.csv choose nominal-power-study)

@@ -111,13 +111,13 @@ TEST_F(ReportIo, HtmlEscapesScriptEnds) {
   const std::string html = io::report_html(io::report_data(dir_.string()));
   EXPECT_EQ(html.rfind("<!doctype html>", 0), 0U);
   EXPECT_THAT(html, HasSubstr("<\\/script><script>alert(1)<\\/script>"));
-  // the data, licences, uPlot and report script blocks, nothing from the inlined texts
+  // the data, licences, uPlot, dom.js and report script blocks, nothing from the inlined texts
   std::size_t ends = 0;
   for (std::size_t k = html.find("</script"); k != std::string::npos;
        k = html.find("</script", k + 1)) {
     ++ends;
   }
-  EXPECT_EQ(ends, 4U);
+  EXPECT_EQ(ends, 5U);
   EXPECT_THAT(io::report_licences(), HasSubstr("MIT License"));
   EXPECT_EQ(html.find("https://"), std::string::npos);
 }

@@ -179,6 +179,12 @@ Json summary_json(const std::string& source, const CableRobot& robot,
   s["grid"] = Json{{"layout", "cell centres, x fastest"},
                    {"lower_m", vec_json(r.lower)},
                    {"cell_m", vec_json(r.cell)}};
+  // the anchors, for the report's 3-D view (the frame box is the grid's cells)
+  Json anchors = Json::array();
+  for (const Anchor& a : robot.anchors()) {
+    anchors.push_back(Json{{"name", a.name}, {"p_m", vec_json(a.p_W)}});
+  }
+  s["anchors"] = anchors;
   s["orientation_rpy_rad"] = robot.is_rigid_body() ? vec_json(r.orientation) : Json(nullptr);
   Json widths = Json::array();
   for (int i = 0; i < 6; ++i) widths.push_back(half_widths(i));

@@ -1,12 +1,10 @@
-// The HTML report of a choose folder (docs/choose.md sec. 7): inline SVG and tables, no script.
+// The HTML reports of a choose folder and a workspace folder (docs/choose.md sec. 7): inline
+// SVG and tables, and the workspace's 3-D view (workspace_view.hpp, its one script).
 #include "cdpr/io/choose_report.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -14,9 +12,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "cdpr/io/csv_table.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/version.hpp"
+#include "workspace_view.hpp"
 
 namespace cdpr::io {
 namespace {
@@ -115,66 +113,10 @@ std::string front_svg(const Json& ranking, const Json& front) {
   return s + "</svg>";
 }
 
-// The chosen workspace: one small map per z layer, cells coloured by class, the binding limit in
-// each cell's title.
-std::string slices_svg(const std::string& points_csv, const Json& summary) {
-  std::ifstream in(points_csv);
-  if (!in) refuse(points_csv, "cannot open the file");
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = csv_line_cells(line);
-  const auto column = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) refuse(points_csv, "no column " + name);
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  // without the actuator criterion the classes are wrench-feasible (green) or not
-  const bool actuator = std::find(header.begin(), header.end(), "actuator") != header.end();
-  const std::size_t cz = column("z[m]"), cs = column("wrench_feasible"), cw = column("binding");
-  const std::size_t ca = actuator ? column("actuator") : cs;
-  const std::size_t cb = actuator ? column("actuator_binding") : cw;
-  const int M = summary["resolution"].get<int>();
-  if (M < 2) refuse(points_csv, "resolution below 2");
-  const auto Ms = static_cast<std::size_t>(M);
-  struct Cell {
-    int cls{0};  // 0 infeasible, 1 static only, 2 actuator
-    std::string why;
-  };
-  std::vector<Cell> cells;
-  std::vector<double> zs;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> c = csv_line_cells(line);
-    if (c.size() != header.size())
-      refuse(points_csv, "a row with " + std::to_string(c.size()) + " cells, the header has " +
-                             std::to_string(header.size()));
-    Cell cell;
-    cell.cls = c[ca] == "1" ? 2 : c[cs] == "1" ? 1 : 0;
-    cell.why = cell.cls == 2 ? "feasible" : cell.cls == 1 ? c[cb] : c[cw];
-    cells.push_back(std::move(cell));
-    if (cells.size() % (Ms * Ms) == 1) zs.push_back(std::strtod(c[cz].c_str(), nullptr));
-  }
-  if (cells.size() != Ms * Ms * Ms) {
-    refuse(points_csv, fmt::format("{} rows, expected {}^3", cells.size(), M));
-  }
-  constexpr int kCell = 14;
-  std::string s = "<div class=\"slices\">";
-  for (int iz = M - 1; iz >= 0; --iz) {
-    s += fmt::format("<figure><svg viewBox=\"0 0 {0} {0}\" width=\"{0}\" height=\"{0}\">",
-                     M * kCell);
-    for (int iy = 0; iy < M; ++iy) {
-      for (int ix = 0; ix < M; ++ix) {
-        const Cell& c = cells[static_cast<std::size_t>((iz * M + iy) * M + ix)];
-        static constexpr const char* kFill[] = {"#ddd", "#f4a261", "#2a9d3a"};
-        s += fmt::format(
-            "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" stroke=\"#fff\">"
-            "<title>{}</title></rect>",
-            ix * kCell, (M - 1 - iy) * kCell, kCell, kCell, kFill[c.cls], html(c.why));
-      }
-    }
-    s += fmt::format("</svg><figcaption>z = {:.3f} m</figcaption></figure>",
-                     zs[static_cast<std::size_t>(iz)]);
-  }
-  return s + "</div>";
+// A workspace folder's grid points: the 3-D view and the z-slices (web/src/workspace3d.js).
+std::string workspace_figures(const std::string& points_csv, const Json& summary) {
+  return internal::workspace_view_section(
+      internal::read_workspace_points(points_csv, summary["resolution"].get<int>()), summary);
 }
 
 }  // namespace
@@ -204,8 +146,8 @@ std::string workspace_report_html(const std::string& dir) {
       html(w["model"].get<std::string>()) +
       "</title><style>body{font-family:sans-serif;margin:1.5em;max-width:1200px}"
       "table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px}"
-      ".slices{display:flex;flex-wrap:wrap;gap:8px}figure{margin:0}"
-      "figcaption{font-size:12px;text-align:center}</style></head><body>";
+      "</style>" +
+      internal::workspace_view_style() + "</head><body>";
   h += fmt::format("<h1>cdprsim workspace: {}</h1><p>{}^3 grid over the frame box, cdprsim {}.</p>",
                    html(w["model"].get<std::string>()), w["resolution"].get<int>(),
                    html(w.value("cdprsim_version", std::string(kVersion))));
@@ -215,12 +157,13 @@ std::string workspace_report_html(const std::string& dir) {
                      v.is_number() ? fmt::format("{:.4f}", v.get<double>()) : "-");
   }
   h += "</table>";
-  h += actuator ? "<p>Green: feasible for the actuator criterion; orange: wrench-feasible but "
-                  "outside a drive's limits; grey: not wrench-feasible (hover: the binding limit)."
-                : "<p>Green: wrench-feasible; grey: not (hover: the binding limit).";
-  h += " Layers from the top; x to the right, y up.</p>";
-  h += slices_svg((root / w["files"]["points"].get<std::string>()).string(), w);
-  return h + "</body></html>\n";
+  h += "<h2>Grid points: 3-D view and z-slices</h2>";
+  h += actuator ? "<p>Each grid point is feasible (green) or coloured by the first criterion "
+                  "it fails: kinematic, static (wrench-feasible), actuator (a drive's limits).</p>"
+                : "<p>Each grid point is feasible (green) or coloured by the first criterion it "
+                  "fails: kinematic, static (wrench-feasible).</p>";
+  h += workspace_figures((root / w["files"]["points"].get<std::string>()).string(), w);
+  return h + internal::workspace_view_script() + "</body></html>\n";
 }
 
 bool is_choose_folder(const std::string& dir) {
@@ -244,8 +187,8 @@ std::string choose_report_html(const std::string& dir) {
       html(s["task"].get<std::string>()) +
       "</title><style>body{font-family:sans-serif;margin:1.5em;max-width:1200px}"
       "table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px}"
-      ".ok{color:#2a7a30}.no{color:#999}.slices{display:flex;flex-wrap:wrap;gap:8px}"
-      "figure{margin:0}figcaption{font-size:12px;text-align:center}</style></head><body>";
+      ".ok{color:#2a7a30}.no{color:#999}</style>" +
+      internal::workspace_view_style() + "</head><body>";
   h += fmt::format("<h1>cdprsim choose: {}</h1><p>{}</p>", html(s["task"].get<std::string>()),
                    html(s.value("description", "")));
   h += fmt::format(
@@ -303,12 +246,10 @@ std::string choose_report_html(const std::string& dir) {
     const Json w = read_json(ws);
     h += fmt::format(
         "<p>Workspace at the heavier payload (frame grid {}^3): static {:.3f}, actuator {:.3f} "
-        "of the frame box. Green: feasible for the actuator criterion; orange: held statically "
-        "but outside a drive's limits (hover: the binding limit); grey: not wrench-feasible. "
-        "Layers from the top; x to the right, y up.</p>",
+        "of the frame box.</p>",
         w["resolution"].get<int>(), w["fraction"]["static"].get<double>(),
         w["fraction"]["actuator"].get<double>());
-    h += slices_svg((root / "chosen" / "workspace" / "points.csv").string(), w);
+    h += workspace_figures((root / "chosen" / "workspace" / "points.csv").string(), w);
     const Json run = read_json((root / "chosen" / "run" / "summary.json").string());
     h += fmt::format(
         "<p>Closed-loop duty run: carrier error max {:.1f} mm, voltage max {:.2f} V. <a "
@@ -318,7 +259,7 @@ std::string choose_report_html(const std::string& dir) {
   } else {
     h += "<h2>Chosen</h2><p>No candidate is feasible: nothing was run.</p>";
   }
-  return h + "</body></html>\n";
+  return h + internal::workspace_view_script() + "</body></html>\n";
 }
 
 }  // namespace cdpr::io

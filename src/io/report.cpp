@@ -21,6 +21,7 @@
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/results.hpp"
+#include "cdpr/io/safe_text.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/series_writer.hpp"
 #include "cdpr/io/sweep.hpp"
@@ -508,17 +509,6 @@ std::string html_escape(std::string_view text) {
   return out;
 }
 
-// Inside a <script> block: no "</" may end it early.
-std::string escape_script_text(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (std::size_t k = 0; k < text.size(); ++k) {
-    out += text[k];
-    if (text[k] == '<' && k + 1 < text.size() && text[k + 1] == '/') out += '\\';
-  }
-  return out;
-}
-
 // uPlot's banner comment holds the project's web address; the report must hold none, and its
 // name, version and licence are in the Licences block.
 std::string_view without_banner(std::string_view js) {
@@ -682,6 +672,8 @@ std::string report_html(const Json& data) {
   html += escape_script_text(report_licences());
   html += "</script>\n<script>";
   html += without_banner(web_asset("uPlot.iife.min.js"));
+  html += "</script>\n<script>";
+  html += web_asset("dom.js");
   html += "</script>\n<script>";
   html += web_asset("report.js");
   html += "</script>\n</body></html>\n";

@@ -105,6 +105,16 @@ bool has_control_characters(std::string_view text) {
   return false;
 }
 
+std::string escape_script_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    out += text[k];
+    if (text[k] == '<' && k + 1 < text.size() && text[k + 1] == '/') out += '\\';
+  }
+  return out;
+}
+
 std::size_t find_binary(std::string_view text) {
   for (std::size_t pos = 0; pos < text.size();) {
     const CodePoint cp = decode(text, pos);

@@ -28,6 +28,6 @@ cli_case(choose_threads_bad 64 "--threads must be 0\\.\\.1024" choose nominal-po
 cli_case(choose_missing_task 64 "TASK" choose)
 # report on a choose folder: the front, the chosen workspace's slices and the duty run's report
 add_test(NAME cli.choose_report
-  COMMAND bash -c "rm -rf \"$1\" && \"$0\" choose nominal-power-study --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report.html$' && grep -q 'Pareto front' \"$1/report.html\" && grep -q 'z = ' \"$1/report.html\" && grep -q 'chosen/run/report.html' \"$1/report.html\" && test -s \"$1/chosen/run/report.html\""
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" choose nominal-power-study --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report.html$' && grep -q 'Pareto front' \"$1/report.html\" && grep -q 'cdprsim-workspace-view/1' \"$1/report.html\" && grep -q 'chosen/run/report.html' \"$1/report.html\" && test -s \"$1/chosen/run/report.html\""
           $<TARGET_FILE:cdprsim> ${OUT}/choose_report)
 cli_case(choose_scenario_given 2 "not a choose task file: it looks like a scenario file" choose ${PROJECT_SOURCE_DIR}/scenarios/cpr-a.yaml)

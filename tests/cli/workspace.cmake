@@ -68,9 +68,10 @@ cli_case(workspace_actuator_no_drives 64 "need drives: give --scenario" workspac
 add_test(NAME cli.workspace_actuator_threads_identical
   COMMAND bash -c "rm -rf \"$1\" \"$2\" && \"$0\" workspace cpr-a --scenario cpr-a-maxon --resolution 9 --threads 1 --out \"$1\" >/dev/null && \"$0\" workspace cpr-a --scenario cpr-a-maxon --resolution 9 --threads 2 --out \"$2\" >/dev/null && cmp \"$1/points.csv\" \"$2/points.csv\""
           $<TARGET_FILE:cdprsim> ${OUT}/workspace_actuator_threads_1 ${OUT}/workspace_actuator_threads_2)
-# report on a workspace folder: fractions and z-slices with the binding limits
+# report on a workspace folder: fractions, the 3-D view and z-slices (their data block) with the
+# binding limits
 add_test(NAME cli.workspace_report
-  COMMAND bash -c "rm -rf \"$1\" && \"$0\" workspace cpr-a --scenario cpr-a-maxon --resolution 5 --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report.html$' && grep -q 'z = ' \"$1/report.html\" && grep -q 'continuous_current' \"$1/report.html\""
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" workspace cpr-a --scenario cpr-a-maxon --resolution 5 --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report.html$' && grep -q 'cdprsim-workspace-view/1' \"$1/report.html\" && grep -q 'continuous_current' \"$1/report.html\""
           $<TARGET_FILE:cdprsim> ${OUT}/workspace_report)
 # a point-mass model whose winches declare motors is judged on them (hold only without a task)
 cli_case(workspace_model_drives 0 "\"drives\": \"model\"" workspace ${PROJECT_SOURCE_DIR}/docs/examples/annotated-model.yaml --resolution 4 --json)

@@ -8,8 +8,8 @@
 // exit 0 when all pass, 1 on any failure, 2 on a usage error.
 import { readFileSync, mkdirSync, existsSync } from "node:fs";
 import path from "node:path";
-import { pathToFileURL, fileURLToPath } from "node:url";
-import { createRequire } from "node:module";
+import { pathToFileURL } from "node:url";
+import { CHROMIUM_ARGS, loadPlaywright, foreignAddresses, shotName, watchPage } from "./browser.mjs";
 
 const USAGE =
   "usage: node tests/report/report_test.mjs --chromium PATH --screenshots DIR " +
@@ -23,11 +23,6 @@ const USAGE =
 // cable forces, winch angles, voltages, currents, torques, energy residual.
 // sweep (a parameter study) has one scatter plot per numeric parameter and metric, at least one.
 const MIN_PLOTS = { simulate: 6, compare: 9, cwu: 12, robot: 11, sweep: 1 };
-// Chromium flags that keep it from reaching for the network on this closed machine.
-const CHROMIUM_ARGS = [
-  "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-  "--disable-background-networking", "--disable-component-update", "--disable-sync",
-];
 
 function usage(message) {
   if (message) console.error("report_test: " + message);
@@ -65,34 +60,6 @@ function parseArgs(argv) {
   return opts;
 }
 
-// playwright-core lives in web/node_modules (a devDependency of web/package.json), which is
-// not on Node's module path when the script runs from the repository root.
-function loadPlaywright(nodeModules) {
-  const here = path.dirname(fileURLToPath(import.meta.url));
-  const dir = nodeModules ?? path.resolve(here, "../../web/node_modules");
-  const require = createRequire(path.join(dir, "noop.js"));
-  try {
-    return require("playwright-core");
-  } catch (e) {
-    usage("cannot load playwright-core from " + dir + " (run npm ci in web/, or pass " +
-          "--node-modules): " + e.message);
-  }
-}
-
-// Addresses in the file text other than XML namespace identifiers (www.w3.org), also when
-// written with JSON-escaped slashes (https:\/\/...).
-function foreignAddresses(text) {
-  const found = text.match(/https?:(\\?\/){2}[^\s"'<>)]*/g) ?? [];
-  return found.filter((u) => !/^https?:(\\?\/){2}www\.w3\.org\\?\//.test(u));
-}
-
-// Screenshot name: the folder and the file name, since the cli writes every report as
-// RESULTS/report.html (cmp/report.html -> cmp_report-compare.png).
-function shotName(file) {
-  const abs = path.resolve(file);
-  return `${path.basename(path.dirname(abs))}_${path.basename(abs, ".html")}`;
-}
-
 let failures = 0;
 function check(file, name, ok, detail) {
   if (!ok) failures++;
@@ -107,17 +74,8 @@ async function testFile(browser, file, opts) {
         foreign.slice(0, 3).join(", "));
 
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  const consoleErrors = [];
-  const blocked = [];
-  page.on("console", (m) => { if (m.type() === "error") consoleErrors.push(m.text()); });
-  page.on("pageerror", (e) => consoleErrors.push("pageerror: " + e.message));
-  // Every request that is not the file itself or inline data is aborted and counted.
-  await page.route("**/*", (route) => {
-    const url = route.request().url();
-    if (/^(file|data|blob):/.test(url)) return route.continue();
-    blocked.push(url);
-    return route.abort();
-  });
+  // console errors, and every request that is not the file itself or inline data, counted
+  const { consoleErrors, blocked } = await watchPage(page);
 
   try {
     await page.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: "load", timeout: opts.timeout });
@@ -251,7 +209,9 @@ async function testFile(browser, file, opts) {
 
 async function main() {
   const opts = parseArgs(process.argv.slice(2));
-  const { chromium } = loadPlaywright(opts.nodeModules);
+  const { playwright, error } = loadPlaywright(opts.nodeModules);
+  if (!playwright) usage(error);
+  const { chromium } = playwright;
   const browser = await chromium.launch({ executablePath: opts.chromium, args: CHROMIUM_ARGS });
   try {
     for (const f of opts.files) await testFile(browser, f, opts);

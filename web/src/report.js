@@ -37,20 +37,7 @@
   // ------------------------------------------------------------------------------------------
   // Small DOM and number helpers
 
-  function el(tag, attrs, ...children) {
-    const e = document.createElement(tag);
-    for (const [k, v] of Object.entries(attrs || {})) {
-      if (v == null || v === false) continue;
-      if (k === "class") e.className = v;
-      else if (k === "text") e.textContent = v;
-      else if (k.startsWith("on")) e.addEventListener(k.slice(2), v);
-      else if (k.startsWith("data-")) e.setAttribute(k, v);
-      else if (k in e && typeof v !== "string") e[k] = v;
-      else e.setAttribute(k, v);
-    }
-    for (const c of children.flat()) if (c != null) e.append(c instanceof Node ? c : String(c));
-    return e;
-  }
+  const el = window.cdprDom.el;   // web/src/dom.js
 
   // Four significant digits; exponent form for very small or large magnitudes.
   function fmt(v, digits = 4) {

@@ -22,6 +22,10 @@ inline constexpr std::size_t kExcerptLength = 60;
 /// ends with "..." and the number of bytes left off.
 [[nodiscard]] std::string excerpt(std::string_view text, std::size_t max_chars = kExcerptLength);
 
+/// text for the inside of an HTML <script> block: every "</" written as "<\/", so that nothing in
+/// it ends the block early (in a JSON string "\/" is "/").
+[[nodiscard]] std::string escape_script_text(std::string_view text);
+
 /// True if text holds a character escape_text() would escape other than tab, newline and CR
 /// (a control character, a bidirectional override or a byte that is not UTF-8).
 [[nodiscard]] bool has_control_characters(std::string_view text);
