@@ -86,6 +86,19 @@ TEST_F(PointsFile, RowOffTheGridIsRefusedWithItsLine) {
   }
 }
 
+TEST_F(PointsFile, GridLinesMustIncrease) {
+  std::string rows = grid_rows();
+  rows.replace(rows.find("1.5,"), 4, "0.4,");  // x of row 2 below row 1's
+  write(kHeader + rows);
+  try {
+    (void)read_workspace_points(path_.string(), 2);
+    FAIL() << "a decreasing grid line was accepted";
+  } catch (const cdpr::io::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:1:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not above"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(PointsFile, WrongRowCountOrWidthIsRefused) {
   write(kHeader + grid_rows());
   EXPECT_THROW((void)read_workspace_points(path_.string(), 3), cdpr::io::FileError);

@@ -104,6 +104,12 @@ WorkspacePoints read_workspace_points(const std::string& path, int resolution) {
         if (cell.empty() || *end != '\0' || !std::isfinite(x)) {
           refuse(path, line_no, "not a finite coordinate: " + excerpt(cell));
         }
+        std::vector<double>& values = p.axes[static_cast<std::size_t>(a)];
+        if (!values.empty() && !(x > values.back())) {
+          refuse(path, line_no,
+                 fmt::format("row {} is off the grid: {} is {}, not above the grid line before",
+                             k + 1, header[c_xyz[a]], excerpt(cell)));
+        }
         axis.push_back(cell);
         p.axes[static_cast<std::size_t>(a)].push_back(x);
       } else if (axis[i[a]] != cell) {

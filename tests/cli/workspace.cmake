@@ -73,6 +73,11 @@ add_test(NAME cli.workspace_actuator_threads_identical
 add_test(NAME cli.workspace_report
   COMMAND bash -c "rm -rf \"$1\" && \"$0\" workspace cpr-a --scenario cpr-a-maxon --resolution 5 --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report.html$' && grep -q 'cdprsim-workspace-view/1' \"$1/report.html\" && grep -q 'continuous_current' \"$1/report.html\""
           $<TARGET_FILE:cdprsim> ${OUT}/workspace_report)
+# the report refuses a points.csv whose row is off the grid (exit 2, file:line), and the summary
+# names the anchors the report's view draws
+add_test(NAME cli.workspace_report_off_grid
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" workspace rscpr --resolution 3 --out \"$1\" >/dev/null && grep -q '\"p_m\": \\[' \"$1/summary.json\" && sed -i '5s/^[^,]*,/9.5,/' \"$1/points.csv\" && bash \"$2\" 2 'points\\.csv:5:1: .*off the grid' \"$0\" report \"$1\""
+          $<TARGET_FILE:cdprsim> ${OUT}/workspace_report_off_grid ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 # a point-mass model whose winches declare motors is judged on them (hold only without a task)
 cli_case(workspace_model_drives 0 "\"drives\": \"model\"" workspace ${PROJECT_SOURCE_DIR}/docs/examples/annotated-model.yaml --resolution 4 --json)
 cli_case(workspace_model_drives_moving 0 "actuator binding: .*amplifier_current:M3" workspace ${PROJECT_SOURCE_DIR}/docs/examples/annotated-model.yaml --resolution 5 --v-max 0.3 --a-max 0.5)
