@@ -50,6 +50,22 @@ class PointsFile : public ::testing::Test {
   fs::path path_ = fs::temp_directory_path() / ("cdpr-ws3d-" + std::to_string(::getpid()) + ".csv");
   void write(const std::string& text) { std::ofstream(path_) << text; }
   void TearDown() override { fs::remove(path_); }
+  // "line N: WHAT" of the FileError reading the file as a 2^3 grid, WHAT the first of the known
+  // reasons its message names; "accepted" when it reads
+  std::string refusal() {
+    try {
+      (void)read_workspace_points(path_.string(), 2);
+      return "accepted";
+    } catch (const cdpr::io::FileError& e) {
+      const std::string m = e.what(), at = path_.string() + ":";
+      const std::size_t k = m.find(at);
+      const int line = k == std::string::npos ? 0 : std::stoi(m.substr(k + at.size()));
+      for (const char* what : {"not above", "off the grid"}) {
+        if (m.find(what) != std::string::npos) return "line " + std::to_string(line) + ": " + what;
+      }
+      return m;
+    }
+  }
 };
 
 TEST_F(PointsFile, ClassIsTheFirstFailedCriterionAndBindingItsLimit) {
@@ -77,26 +93,14 @@ TEST_F(PointsFile, ClassIsTheFirstFailedCriterionAndBindingItsLimit) {
 
 TEST_F(PointsFile, RowOffTheGridIsRefusedWithItsLine) {
   write(kHeader + grid_rows("1.25"));
-  try {
-    (void)read_workspace_points(path_.string(), 2);
-    FAIL() << "an off-grid row was accepted";
-  } catch (const cdpr::io::FileError& e) {
-    EXPECT_NE(std::string(e.what()).find(":5:1:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("off the grid"), std::string::npos) << e.what();
-  }
+  EXPECT_EQ(refusal(), "line 5: off the grid");
 }
 
 TEST_F(PointsFile, GridLinesMustIncrease) {
   std::string rows = grid_rows();
   rows.replace(rows.find("1.5,"), 4, "0.4,");  // x of row 2 below row 1's
   write(kHeader + rows);
-  try {
-    (void)read_workspace_points(path_.string(), 2);
-    FAIL() << "a decreasing grid line was accepted";
-  } catch (const cdpr::io::FileError& e) {
-    EXPECT_NE(std::string(e.what()).find(":3:1:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("not above"), std::string::npos) << e.what();
-  }
+  EXPECT_EQ(refusal(), "line 3: not above");
 }
 
 TEST_F(PointsFile, WrongRowCountOrWidthIsRefused) {
