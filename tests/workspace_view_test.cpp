@@ -36,7 +36,7 @@ std::string grid_rows(const std::string& off_grid_x = "1.5") {
         s += ",1,0,0,t_min:r1@+fy,0,none,\n";
         break;
       case 2:
-        s += ",1,1,0,none,0,continuous_current:M3@hold/+fy,1.25\n";
+        s += ",1,1,1,none,0,continuous_current:M3@hold/+fy,1.25\n";
         break;
       default:
         s += ",1,1,0,none,1,gear_input_speed:M1@accelerate(+x)/-fy,0.5\n";
@@ -84,6 +84,8 @@ TEST_F(PointsFile, ClassIsTheFirstFailedCriterionAndBindingItsLimit) {
   EXPECT_EQ(p.bindings[p.binding[2]], "continuous_current:M3@hold/+fy");
   EXPECT_EQ(p.bindings[p.binding[7]], "gear_input_speed:M1@accelerate(+x)/-fy");
   EXPECT_EQ(p.bindings.size(), 4u);  // each text once
+  EXPECT_EQ(p.closure[2], 1);
+  EXPECT_EQ(p.closure[3], 0);
   EXPECT_TRUE(std::isnan(p.ratio[0]));
   EXPECT_EQ(p.ratio[2], 1.25);
   EXPECT_EQ(p.axes[0], (std::vector<double>{0.5, 1.5}));

@@ -73,7 +73,7 @@ WorkspacePoints read_workspace_points(const std::string& path, int resolution) {
   p.actuator = std::find(header.begin(), header.end(), "actuator") != header.end();
   const std::size_t c_xyz[3] = {column("x[m]"), column("y[m]"), column("z[m]")};
   const std::size_t c_kin = column("kinematic"), c_static = column("wrench_feasible"),
-                    c_binding = column("binding");
+                    c_closure = column("wrench_closure"), c_binding = column("binding");
   const std::size_t c_act = p.actuator ? column("actuator") : 0;
   const std::size_t c_act_binding = p.actuator ? column("actuator_binding") : 0;
   const std::size_t c_ratio = p.actuator ? column("actuator_ratio") : 0;
@@ -82,6 +82,7 @@ WorkspacePoints read_workspace_points(const std::string& path, int resolution) {
   p.cls.reserve(n);
   p.binding.reserve(n);
   p.ratio.reserve(n);
+  p.closure.reserve(n);
   // the first row on each grid line gives the axis value; every other row must repeat it
   std::array<std::vector<std::string>, 3> axis_text;
   std::map<std::string, std::uint32_t> index;
@@ -125,6 +126,7 @@ WorkspacePoints read_workspace_points(const std::string& path, int resolution) {
                            : !actuator ? PointClass::kActuator
                                        : PointClass::kFeasible;
     p.cls.push_back(cls);
+    p.closure.push_back(c[c_closure] == "1" ? 1 : 0);
     const std::string& why = p.actuator && wrench ? c[c_act_binding] : c[c_binding];
     const auto it = index.try_emplace(why, static_cast<std::uint32_t>(p.bindings.size())).first;
     if (it->second == p.bindings.size()) p.bindings.push_back(why);
@@ -171,6 +173,7 @@ std::string workspace_view_section(const WorkspacePoints& points, const Json& su
   std::transform(points.cls.begin(), points.cls.end(), cls.begin(),
                  [](PointClass c) { return static_cast<int>(c); });
   w["class"] = cls;
+  w["closure"] = points.closure;
   w["bindings"] = points.bindings;
   w["binding"] = points.binding;
   if (points.actuator) {

@@ -30,6 +30,8 @@ struct WorkspacePoints {
   /// the actuator criterion ran (its failures; at feasible points the tightest limit).
   std::vector<std::uint32_t> binding;
   std::vector<std::string> bindings;
+  /// wrench_closure: some positive tensions balance any wrench (docs/workspace.md sec. 1).
+  std::vector<std::uint8_t> closure;
   /// actuator_ratio (value / limit of the binding actuator limit), NaN where it did not run.
   std::vector<double> ratio;
 };

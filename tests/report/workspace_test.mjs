@@ -72,6 +72,7 @@ function readPoints(file) {
   const rows = [];
   const classCounts = { feasible: 0, kinematic: 0, static: 0, actuator: 0 };
   const limitCounts = {};
+  const closureCounts = { closure: 0, no_closure: 0 };
   for (const line of lines.slice(1)) {
     // binding texts hold no comma or quote (names are model identifiers)
     const c = line.split(",");
@@ -80,10 +81,12 @@ function readPoints(file) {
     const cls = !kin ? "kinematic" : !wrench ? "static" : !act ? "actuator" : "feasible";
     const binding = actuator && wrench ? c[at("actuator_binding")] : c[at("binding")];
     classCounts[cls]++;
+    closureCounts[c[at("wrench_closure")] === "1" ? "closure" : "no_closure"]++;
     if (cls !== "feasible") { const key = binding.split("@")[0]; limitCounts[key] = (limitCounts[key] || 0) + 1; }
-    rows.push({ xyz: [c[at("x[m]")], c[at("y[m]")], c[at("z[m]")]].map(Number), cls, binding });
+    rows.push({ xyz: [c[at("x[m]")], c[at("y[m]")], c[at("z[m]")]].map(Number), cls, binding,
+                closure: c[at("wrench_closure")] === "1" });
   }
-  return { rows, classCounts, limitCounts, actuator };
+  return { rows, classCounts, limitCounts, closureCounts, actuator };
 }
 
 const sameCounts = (a, b) => {
@@ -195,8 +198,9 @@ async function main() {
       const label = data.classes.find((c) => c.name === row.cls).label;
       const coords = `(${row.xyz.map((x) => x.toFixed(4)).join(", ")}) m`;
       const named = got.selected === p.k && got.text.includes(coords) && got.text.includes(label) &&
-                    (row.cls === "feasible" && !points.actuator ? true : got.text.includes(row.binding));
-      check(`a click names point ${p.k} (${row.cls}): coordinates, class, binding limit of points.csv`, named,
+                    (row.cls === "feasible" && !points.actuator ? true : got.text.includes(row.binding)) &&
+                    got.text.endsWith(row.closure ? "; wrench closure" : "; no wrench closure");
+      check(`a click names point ${p.k} (${row.cls}): coordinates, class, binding limit, closure of points.csv`, named,
             `${got.text} | expected ${coords}, ${label}, ${row.binding}`);
     }
 
@@ -256,6 +260,14 @@ async function main() {
             `${colourBefore} -> ${colourAfter} (legend ${swatch}), pixel ${pixelBefore} -> ${after.pixel}`);
     }
     check("toggle: the picture changes", after.sum !== before.sum);
+
+    // the closure colouring (issue 11): counts of points.csv's wrench_closure and summary.json's
+    await page.click('section.cdpr-ws3d button[data-mode="closure"]');
+    const closure = await legendCounts(page);
+    check("closure mode: the legend's counts equal points.csv's and summary.json's wrench_closure",
+          sameCounts(closure, points.closureCounts) && closure.closure === summary.counts.wrench_closure,
+          `${JSON.stringify(closure)} vs ${JSON.stringify(points.closureCounts)}, summary ${summary.counts.wrench_closure}`);
+    await page.click('section.cdpr-ws3d button[data-mode="limit"]');
 
     // unticking a group hides its points: none of its pixels is left
     const groups = await page.evaluate(() => document.querySelector("section.cdpr-ws3d").cdprView.pixelsPerGroup());

@@ -17,6 +17,7 @@
   // which stays the feasible points'); further limits get hues at the golden angle.
   const LIMIT_PALETTE = ["#0072b2", "#d55e00", "#cc79a7", "#e69f00", "#56b4e9", "#8c564b",
                          "#f0e442", "#555555", "#b2182b", "#5e3c99"];
+  const CLOSURE_COLOURS = ["#0072b2", "#d5d8de"];
   const BOX_COLOURS = { wrench_feasible: "#0b3d91", actuator: "#b2182b" };
   const BACKGROUND = [251, 251, 253];
   // A point is drawn as a square this fraction of its cell wide, so that the grid stays readable
@@ -47,6 +48,7 @@
     need(w.class.every((c) => Number.isInteger(c) && c >= 0 && c < w.classes.length), "a class code is out of range");
     need(Array.isArray(w.bindings) && Array.isArray(w.binding) && w.binding.length === n, `binding does not hold ${n} indices`);
     need(w.binding.every((b) => Number.isInteger(b) && b >= 0 && b < w.bindings.length), "a binding index is out of range");
+    need(Array.isArray(w.closure) && w.closure.length === n, `closure does not hold ${n} flags`);
     need(w.ratio == null || (Array.isArray(w.ratio) && w.ratio.length === n), `ratio does not hold ${n} values`);
     need(Array.isArray(w.anchors), "anchors is missing");
   }
@@ -85,7 +87,15 @@
     });
     const limit = new Uint16Array(n);
     for (let k = 0; k < n; k++) limit[k] = cls[k] === 0 ? 0 : limitIndex.get(keyOf[w.binding[k]]);
-    return { class: withTones({ groups: classGroups, of: cls }), limit: withTones({ groups: limitGroups, of: limit }) };
+    // "closure": wrench closure or not (issue 11's criterion: a property of the cable directions,
+    // whatever the tension bounds)
+    const closure = Uint8Array.from(w.closure, (c) => (c ? 0 : 1));
+    const closureGroups = [
+      { name: "closure", label: "wrench closure: any wrench held with enough pretension", colour: CLOSURE_COLOURS[0], count: 0, visible: true },
+      { name: "no_closure", label: "no wrench closure", colour: CLOSURE_COLOURS[1], count: 0, visible: true }];
+    for (let k = 0; k < n; k++) closureGroups[closure[k]].count++;
+    return { class: withTones({ groups: classGroups, of: cls }), limit: withTones({ groups: limitGroups, of: limit }),
+             closure: withTones({ groups: closureGroups, of: closure }) };
   }
 
   // Depth shading: SHADES levels from the nearest corner of the frame box (the colour itself) to
@@ -127,8 +137,9 @@
       .map(([name, b]) => ({ name, box: b, visible: true }));
 
     // --- DOM: toolbar, canvas, legend, readout
-    const modeButtons = ["class", "limit"].map((m) => el("button", { type: "button", class: "cdpr-ws3d-mode", "data-mode": m, "aria-pressed": m === mode ? "true" : "false", onclick: () => setMode(m) },
-      m === "class" ? "colour by class" : "colour by binding limit"));
+    const MODE_NAMES = { class: "colour by class", limit: "colour by binding limit", closure: "colour by wrench closure" };
+    const modeButtons = Object.keys(MODE_NAMES).map((m) => el("button", { type: "button", class: "cdpr-ws3d-mode", "data-mode": m, "aria-pressed": m === mode ? "true" : "false", onclick: () => setMode(m) },
+      MODE_NAMES[m]));
     const canvas = el("canvas", { class: "cdpr-ws3d-canvas", "aria-label": "3-D view of the workspace grid; drag to rotate, wheel to zoom, click a point to name it" });
     const readout = el("div", { class: "cdpr-ws3d-readout" }, "Hover or click a point.");
     const legend = el("ul", { class: "cdpr-ws3d-legend" });
@@ -164,7 +175,7 @@
     section.append(root);
 
     function fillLegend() {
-      legend.replaceChildren(el("li", { class: "cdpr-ws3d-legend-title" }, mode === "class" ? "class (first failed criterion)" : "binding limit"),
+      legend.replaceChildren(el("li", { class: "cdpr-ws3d-legend-title" }, { class: "class (first failed criterion)", limit: "binding limit", closure: "wrench closure" }[mode]),
         ...modes[mode].groups.map((g, i) => {
           const box = el("input", { type: "checkbox" });
           box.checked = g.visible;
@@ -345,7 +356,7 @@
       const ratio = w.ratio ? w.ratio[k] : null;
       const r = ratio == null ? "" : ` (${ratio} of the limit)`;
       const why = c.name === "feasible" ? (ratio == null ? "" : `; tightest limit ${text}${r}`) : `; binding limit ${text}${c.name === "actuator" ? r : ""}`;
-      return `(${p.map((x) => x.toFixed(4)).join(", ")}) m: ${c.label}${why}`;
+      return `(${p.map((x) => x.toFixed(4)).join(", ")}) m: ${c.label}${why}; ${w.closure[k] ? "wrench closure" : "no wrench closure"}`;
     }
     function show(k, pinned) {
       readout.textContent = k < 0 ? (selected >= 0 ? "selected " + describe(selected) : "Hover or click a point.") : (pinned ? "selected " : "") + describe(k);
