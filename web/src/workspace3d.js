@@ -1,17 +1,19 @@
 // cdprsim workspace report: the interactive 3-D view and z-slices of a workspace grid
-// (docs/report-format.md, "The workspace report"). Each <section class="cdpr-ws3d"> holds its data in a
-// <script type="application/json" class="cdpr-ws3d-data"> block (format cdprsim-workspace-view/1);
-// this script draws every such section.
+// (docs/report-format.md, "The workspace report"). Each <section class="cdpr-ws3d"> holds its
+// data in a <script type="application/json" class="cdpr-ws3d-data"> block (format
+// cdprsim-workspace-view/1); this script draws every such section.
 //
-// Why not three.js: the view is a cloud of equal boxes on a regular grid plus a few lines. A
+// Why not three.js: the view is a cloud of equal squares on a regular grid plus a few lines. A
 // software z-buffer on a 2-D canvas draws 41^3 points in a few tens of milliseconds, needs no
 // WebGL (headless test browsers run without a GPU), picks a point exactly from the same buffer
-// and is about 20 KB, where three.js would add about 700 KB of minified code to every report.
+// and is about 24 KB with its styles, where three.js's minified build would add several hundred
+// KB to every report.
 (function () {
   "use strict";
 
   const FORMAT = "cdprsim-workspace-view/1";
-  // Class colours: the z-slices' green and orange, two greys for the points held by nothing.
+  // Class colours: green feasible and orange outside a drive's limits, as the SVG z-slices had
+  // them; two greys for the points the ropes do not hold.
   const CLASS_COLOURS = { feasible: "#2a9d3a", kinematic: "#c9ccd3", static: "#7f8aa3", actuator: "#f4a261" };
   // Binding-limit colours, most frequent limit first (colour-blind friendly set without green,
   // which stays the feasible points'); further limits get hues at the golden angle.
@@ -212,7 +214,8 @@
       return { eye, f, r, up };
     }
 
-    // --- frame buffers, reused while the canvas keeps its size (a frame allocates nothing)
+    // --- frame buffers, reused while the canvas keeps its size: a frame allocates nothing per
+    // pixel or per point
     let W = 0, H = 0, dpr = 1, image = null, rgba = null, depth = null, ids = null, proj = null;
     function fit() {
       const r = canvas.getBoundingClientRect();
