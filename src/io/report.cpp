@@ -486,29 +486,6 @@ Json run_json(const std::string& dir, ReportKind kind, const ReportOptions& opti
   return ordered;
 }
 
-std::string html_escape(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // uPlot's banner comment holds the project's web address; the report must hold none, and its
 // name, version and licence are in the Licences block.
 std::string_view without_banner(std::string_view js) {
