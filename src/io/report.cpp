@@ -486,17 +486,6 @@ Json run_json(const std::string& dir, ReportKind kind, const ReportOptions& opti
   return ordered;
 }
 
-// Inside a <script> block: no "</" may end it early.
-std::string escape_script_text(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (std::size_t k = 0; k < text.size(); ++k) {
-    out += text[k];
-    if (text[k] == '<' && k + 1 < text.size() && text[k + 1] == '/') out += '\\';
-  }
-  return out;
-}
-
 // uPlot's banner comment holds the project's web address; the report must hold none, and its
 // name, version and licence are in the Licences block.
 std::string_view without_banner(std::string_view js) {
@@ -660,6 +649,8 @@ std::string report_html(const Json& data) {
   html += escape_script_text(report_licences());
   html += "</script>\n<script>";
   html += without_banner(web_asset("uPlot.iife.min.js"));
+  html += "</script>\n<script>";
+  html += web_asset("dom.js");
   html += "</script>\n<script>";
   html += web_asset("report.js");
   html += "</script>\n</body></html>\n";
