@@ -36,6 +36,7 @@ add_executable(cdpr_tests
   cable_plant_solve_test.cpp
   robot_simulation_test.cpp
   sweep_test.cpp
+  sweep_bases_test.cpp
   tracking_generator_test.cpp
   tracking_scenario_test.cpp
   regression/series.cpp)

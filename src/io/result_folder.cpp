@@ -215,7 +215,15 @@ std::span<const std::string_view> summary_keys(SummaryKind kind) {
     keys.insert(keys.end(), more.begin(), more.end());
     return keys;
   };
+  // cwu_summary_json()'s keys beyond the required ones (`message` and `seed_comparison` of some
+  // runs only)
+  static constexpr std::string_view kCwuMore[] = {
+      "file",       "form",        "message",        "R_initial",       "R_final",
+      "torque_max", "current_max", "load_error_max", "theta_error_max", "units",
+      "limits",     "energy",      "steps",          "wall_time_s",     "reference",
+      "response",   "actuator",    "seed_comparison"};
   static const std::vector<std::string_view> simulate = join(SummaryKind::kSimulate, kSimulateMore);
+  static const std::vector<std::string_view> cwu = join(SummaryKind::kCwu, kCwuMore);
   static const std::vector<std::string_view> robot = join(SummaryKind::kRobot, kRobotMore);
   switch (kind) {
     case SummaryKind::kSimulate:
@@ -225,7 +233,7 @@ std::span<const std::string_view> summary_keys(SummaryKind kind) {
     case SummaryKind::kCwu:
       break;
   }
-  return required_summary_keys(SummaryKind::kCwu);
+  return cwu;
 }
 
 std::span<const std::string_view> required_summary_keys(bool cwu) {

@@ -398,6 +398,19 @@ bool check_file_kind(ReadContext& context, const YAML::Node& document, FileKind 
   return false;
 }
 
+std::optional<FileKind> detect_file_kind(const YAML::Node& document, std::string* name) {
+  if (!document.IsMap()) return std::nullopt;
+  const KindSignature* best = nullptr;
+  std::size_t most = 0;
+  for (const auto& kind : kKinds) {
+    const std::size_t found = keys_of(document, kind).size();
+    if (found > most) best = &kind, most = found;
+  }
+  if (best == nullptr) return std::nullopt;
+  if (name != nullptr) *name = best->name;
+  return best->kind;
+}
+
 std::optional<YAML::Node> parse_document(ReadContext& context, std::string_view text) {
   if (text.size() > kMaxFileSize) {
     context.error(YAML::Mark(), "",

@@ -132,6 +132,11 @@ enum class FileKind { kModel, kScenario, kCwuScenario, kCatalogue, kChooseTask }
 /// top-level keys but some of another kind's: what the file looks like and which command takes
 /// it, instead of a list of unknown keys. Returns false then.
 bool check_file_kind(ReadContext& context, const YAML::Node& document, FileKind expected);
+/// The kind whose distinctive top-level keys the document holds most of (the first kind on a
+/// tie), by the table check_file_kind() uses; nullopt when it holds none. `name` (if given)
+/// receives its description ("a CWU (winch) scenario file").
+[[nodiscard]] std::optional<FileKind> detect_file_kind(const YAML::Node& document,
+                                                       std::string* name = nullptr);
 
 /// Parses text into a document node, turning parser errors and size limits into diagnostics.
 [[nodiscard]] std::optional<YAML::Node> parse_document(ReadContext& context, std::string_view text);

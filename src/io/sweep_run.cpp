@@ -17,6 +17,7 @@
 
 #include "cdpr/error.hpp"
 #include "cdpr/io/csv_table.hpp"
+#include "cdpr/io/cwu_scenario.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/safe_text.hpp"
@@ -39,7 +40,7 @@ constexpr const char* kIndex = "index.json";
 constexpr const char* kStudyCopy = "study.yaml";
 constexpr std::string_view kStale[] = {kIndex, kResults, kJournal, kStudyCopy};
 // The statuses of a row, in the order index.json counts them.
-constexpr std::string_view kStatuses[] = {"completed", "blow_up", "out_of_rope",
+constexpr std::string_view kStatuses[] = {"completed", "blow_up", "out_of_rope", "out_of_range",
                                           "refused",   "invalid", "error"};
 
 std::string in_dir(const std::string& dir, std::string_view name) {
@@ -152,95 +153,152 @@ struct Row {
 
 std::string kept_dir(long run) { return fmt::format("runs/run-{:06d}", run); }
 
+// What one run of a variant gave: its row's status, message and metrics' summary (null when
+// it did not run), and the warning of a variant the loaders refuse.
+struct RunOutcome {
+  std::string status{"completed"};
+  std::string message;
+  Json summary;
+  std::string warning;
+  bool interrupted{false};
+};
+
+// A variant its kind's loader refused: status invalid, and a warning at the study's position
+// of the parameter the loader names (else of the first model parameter, else of the base).
+RunOutcome invalid_variant(const Study& study, const Variant& variant, const FileError& e) {
+  std::string messages;
+  StudyPosition where = study.base_position;
+  std::string what = "base";
+  for (const auto& d : e.diagnostics()) {
+    messages += (messages.empty() ? "" : "; ") + d.path + ": " + d.message;
+    for (const auto& p : study.parameters) {
+      const std::string& target = p.target_path;
+      const bool model_error = d.path == "model" || d.path.rfind("model", 0) == 0;
+      if ((!p.in_model &&
+           (d.path == target || d.path.rfind(target + ".", 0) == 0 ||
+            d.path.rfind(target + "[", 0) == 0 || target.rfind(d.path + ".", 0) == 0 ||
+            target.rfind(d.path + "[", 0) == 0)) ||
+          (p.in_model && model_error && d.message.find(target) != std::string::npos)) {
+        where = p.position;
+        what = "parameters." + p.path;
+        break;
+      }
+    }
+  }
+  if (what == "base") {  // a model key refused: the first model parameter
+    for (const auto& p : study.parameters) {
+      if (p.in_model) {
+        where = p.position;
+        what = "parameters." + p.path;
+        break;
+      }
+    }
+  }
+  RunOutcome out;
+  out.warning = fmt::format("{}:{}:{}: {}: {}: the loaders refuse this variant: {}", study.file,
+                            where.line, where.column, what, variant.label, messages);
+  out.status = "invalid";
+  out.message = one_line(messages);
+  return out;
+}
+
+// A scenario base: run_scenario(), the function `cdprsim simulate` calls.
+RunOutcome run_simulate_variant(const Study& study, const Variant& variant, long run,
+                                const std::string& kept, const std::atomic<bool>* stop) {
+  const std::string file = fmt::format("{} (sweep run {})", study.base_file, run);
+  Scenario scenario;
+  try {
+    scenario =
+        variant.model_text.empty()
+            ? parse_scenario(variant.scenario_text, file, study.base_dir)
+            : parse_scenario(variant.scenario_text, file, study.base_dir,
+                             ModelText{variant.model_text,
+                                       fmt::format("{} (sweep run {})", study.model_name, run)});
+  } catch (const FileError& e) {
+    return invalid_variant(study, variant, e);
+  }
+  ScenarioRunOptions options;
+  options.stop = stop;
+  options.out_dir = kept;
+  options.force = true;  // a kept folder an interrupted sweep left is this run's
+  const ScenarioRunResult result = run_scenario(std::move(scenario), options);
+  RunOutcome out;
+  if (result.refused) {
+    out.status = "refused";
+    out.message = one_line(
+        fmt::format("reference refused before simulating: at t = {} s, p = ({}, {}, {}) m, {}",
+                    metric_cell(result.refused->t), metric_cell(result.refused->position.x()),
+                    metric_cell(result.refused->position.y()),
+                    metric_cell(result.refused->position.z()), result.refused->reason));
+    return out;
+  }
+  out.summary = result.summary;
+  out.status = to_string(result.status);
+  out.interrupted = result.status == SimulationStatus::kInterrupted;
+  if (result.status == SimulationStatus::kBlowUp) {
+    out.message = fmt::format("numerical blow-up at t = {} s",
+                              metric_cell(study.robot ? result.stop_time : result.blow_up_time));
+  }
+  if (result.status == SimulationStatus::kOutOfRope) {
+    out.message = one_line(
+        fmt::format("stopped at t = {} s: {}", metric_cell(result.stop_time), result.stop_reason));
+  }
+  return out;
+}
+
+// A CWU scenario base: run_cwu_scenario() and, for a kept run, write_cwu_results(), as
+// `cdprsim cwu` calls them. A CWU run is short and has no stop flag: an interrupt waits for it.
+RunOutcome run_cwu_variant(const Study& study, const Variant& variant, long run,
+                           const std::string& kept) {
+  CwuScenario scenario;
+  try {
+    scenario = parse_cwu_scenario(variant.scenario_text,
+                                  fmt::format("{} (sweep run {})", study.base_file, run));
+  } catch (const FileError& e) {
+    return invalid_variant(study, variant, e);
+  }
+  const CwuDynamicsResult result = run_cwu_scenario(scenario);
+  RunOutcome out;
+  out.summary = kept.empty() ? cwu_summary_json(scenario, result)
+                             : write_cwu_results(kept, scenario, result, true);
+  out.status = to_string(result.status);
+  out.message = one_line(result.message);
+  return out;
+}
+
 // Runs one variant; never throws (every outcome is a row).
 Row run_one(const Study& study, long run, const std::string& out_dir, const std::atomic<bool>* stop,
             std::string* warning, bool* interrupted) {
   const std::vector<std::string> values = study.values(run);
-  std::string status = "completed", message;
-  Json summary;
+  RunOutcome out;
   try {
     const Variant variant = make_variant(study, run);
-    const std::string file = fmt::format("{} (sweep run {})", study.base_file, run);
-    Scenario scenario;
-    try {
-      scenario =
-          variant.model_text.empty()
-              ? parse_scenario(variant.scenario_text, file, study.base_dir)
-              : parse_scenario(variant.scenario_text, file, study.base_dir,
-                               ModelText{variant.model_text,
-                                         fmt::format("{} (sweep run {})", study.model_name, run)});
-    } catch (const FileError& e) {
-      // name the study's position of the parameter the loader refused, else of the base
-      std::string messages;
-      StudyPosition where = study.base_position;
-      std::string what = "base";
-      for (const auto& d : e.diagnostics()) {
-        messages += (messages.empty() ? "" : "; ") + d.path + ": " + d.message;
-        for (const auto& p : study.parameters) {
-          const std::string& target = p.target_path;
-          const bool model_error = d.path == "model" || d.path.rfind("model", 0) == 0;
-          if ((!p.in_model &&
-               (d.path == target || d.path.rfind(target + ".", 0) == 0 ||
-                d.path.rfind(target + "[", 0) == 0 || target.rfind(d.path + ".", 0) == 0 ||
-                target.rfind(d.path + "[", 0) == 0)) ||
-              (p.in_model && model_error && d.message.find(target) != std::string::npos)) {
-            where = p.position;
-            what = "parameters." + p.path;
-            break;
-          }
-        }
-      }
-      if (what == "base") {  // a model key refused: the first model parameter
-        for (const auto& p : study.parameters) {
-          if (p.in_model) {
-            where = p.position;
-            what = "parameters." + p.path;
-            break;
-          }
-        }
-      }
-      *warning = fmt::format("{}:{}:{}: {}: {}: the loaders refuse this variant: {}", study.file,
-                             where.line, where.column, what, variant.label, messages);
-      status = "invalid";
-      message = one_line(messages);
-    }
-    if (status == "completed") {
-      ScenarioRunOptions options;
-      options.stop = stop;
-      if (std::binary_search(study.keep.begin(), study.keep.end(), run)) {
-        options.out_dir = in_dir(out_dir, kept_dir(run));
-        options.force = true;  // a kept folder an interrupted sweep left is this run's
-      }
-      const ScenarioRunResult result = run_scenario(std::move(scenario), options);
-      if (result.refused) {
-        status = "refused";
-        message = one_line(
-            fmt::format("reference refused before simulating: at t = {} s, p = ({}, {}, {}) m, {}",
-                        metric_cell(result.refused->t), metric_cell(result.refused->position.x()),
-                        metric_cell(result.refused->position.y()),
-                        metric_cell(result.refused->position.z()), result.refused->reason));
-      } else {
-        summary = result.summary;
-        status = to_string(result.status);
-        if (result.status == SimulationStatus::kInterrupted) *interrupted = true;
-        if (result.status == SimulationStatus::kBlowUp) {
-          message = fmt::format("numerical blow-up at t = {} s",
-                                metric_cell(study.robot ? result.stop_time : result.blow_up_time));
-        }
-        if (result.status == SimulationStatus::kOutOfRope) {
-          message = one_line(fmt::format("stopped at t = {} s: {}", metric_cell(result.stop_time),
-                                         result.stop_reason));
-        }
-      }
+    const std::string kept = std::binary_search(study.keep.begin(), study.keep.end(), run)
+                                 ? in_dir(out_dir, kept_dir(run))
+                                 : std::string();
+    switch (study.kind) {
+      case StudyBaseKind::kCwu:
+        out = run_cwu_variant(study, variant, run, kept);
+        break;
+      case StudyBaseKind::kSimulate:
+        out = run_simulate_variant(study, variant, run, kept, stop);
+        break;
     }
   } catch (const std::exception& e) {
-    status = "error";
-    message = one_line(e.what());
+    out = RunOutcome{};
+    out.status = "error";
+    out.message = one_line(e.what());
   }
-  Row row{run, status, std::to_string(run)};
-  for (const auto& v : values) row.line += "," + csv_cell(v);
-  for (const auto& m : study.metrics) row.line += "," + metric_cell(at_path(summary, m));
-  row.line += "," + status + "," + csv_cell(events_cell(summary)) + "," + csv_cell(message);
+  *warning = out.warning;
+  *interrupted = out.interrupted;
+  Row row{run, out.status, std::to_string(run)};
+  // (appended piece by piece: g++ 12 warns falsely on `"," + string` here, -Wrestrict)
+  for (const auto& v : values) row.line.append(",").append(csv_cell(v));
+  for (const auto& m : study.metrics) {
+    row.line.append(",").append(metric_cell(at_path(out.summary, m)));
+  }
+  row.line.append(",").append(out.status).append(",").append(csv_cell(events_cell(out.summary)));
+  row.line.append(",").append(csv_cell(out.message));
   return row;
 }
 
@@ -327,6 +385,7 @@ Json study_json(const Study& study) {
           {"hash", study.hash},
           {"base", study.base},
           {"base_file", study.base_file},
+          {"base_kind", to_string(study.kind)},
           {"model_kind", study.robot ? "robot" : "point_mass"},
           {"design", design},
           {"samples", study.samples},

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "cdpr/error.hpp"
+#include "cdpr/io/cwu_scenario.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/safe_text.hpp"
@@ -25,7 +26,8 @@ using internal::MapReader;
 using internal::ReadContext;
 
 // Figures of the machine, not of the run: a table that holds them differs with --jobs.
-constexpr std::string_view kTimingKeys[] = {"wall_time_s", "realtime_factor"};
+constexpr std::string_view kTimingKeys[] = {"wall_time_s", "realtime_factor", "threads",
+                                            "points_per_s"};
 
 std::string format_number(double x) {
   char buffer[80];
@@ -330,37 +332,142 @@ void draw_samples(Study& study) {
   }
 }
 
-// The base scenario's texts and kind; errors at the `base` key.
+// The kinds a base can be, by the key that names one explicitly (`base: {cwu: NAME}`): the
+// command that runs it, its file kind and its built-in files.
+struct BaseKindInfo {
+  StudyBaseKind kind;
+  const char* key;
+  internal::FileKind file_kind;
+  std::string_view (*builtin)(std::string_view);
+};
+constexpr BaseKindInfo kBaseKinds[] = {
+    {StudyBaseKind::kSimulate, "simulate", internal::FileKind::kScenario, builtin_scenario_text},
+    {StudyBaseKind::kCwu, "cwu", internal::FileKind::kCwuScenario, builtin_cwu_scenario_text},
+};
+
+std::string resolve_path(const std::string& base_dir, const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
+  return p.string();
+}
+
+// The base's kind and file from `base`: a built-in name (of one kind only), a file told by its
+// top-level keys (internal::detect_file_kind(), the table the loaders use to refuse a file of
+// another kind), or a mapping {KIND: NAME} that says the kind. False after recording an error.
+bool read_base_kind(ReadContext& context, const YAML::Node& at, const std::string& base_dir,
+                    Study& study) {
+  std::string name;
+  const BaseKindInfo* explicit_kind = nullptr;
+  if (at.IsMap()) {
+    std::vector<std::string_view> keys;
+    for (const auto& info : kBaseKinds) keys.push_back(info.key);
+    const MapReader m(context, at, "base", std::span<const std::string_view>(keys));
+    if (!m.valid()) return false;
+    for (const auto& info : kBaseKinds) {
+      if (!m.has(info.key)) continue;
+      if (explicit_kind != nullptr) {
+        context.error(at, "base", "name one base: one of simulate, cwu");
+        return false;
+      }
+      explicit_kind = &info;
+    }
+    if (explicit_kind == nullptr) {
+      context.error(at, "base", "name the base's kind: {simulate: SCENARIO} or {cwu: SCENARIO}");
+      return false;
+    }
+    const auto value = m.string(explicit_kind->key, true);
+    if (!value) return false;
+    name = *value;
+  } else {
+    const auto value = internal::read_string(context, at, "base");
+    if (!value) return false;
+    name = *value;
+  }
+  study.base = name;
+  // a built-in name: of the kind given, else of the one kind that has it
+  std::vector<const BaseKindInfo*> builtin;
+  for (const auto& info : kBaseKinds) {
+    if ((explicit_kind == nullptr || explicit_kind == &info) && !info.builtin(name).empty()) {
+      builtin.push_back(&info);
+    }
+  }
+  if (builtin.size() > 1) {
+    context.error(at, "base",
+                  fmt::format("'{}' is a built-in {} and a built-in {}: say which, e.g. base: "
+                              "{{{}: {}}}",
+                              excerpt(name), builtin[0]->key, builtin[1]->key, builtin[1]->key,
+                              excerpt(name)));
+    return false;
+  }
+  if (builtin.size() == 1) {
+    study.kind = builtin[0]->kind;
+    study.base_file = "builtin:" + name;
+    study.scenario_text = std::string(builtin[0]->builtin(name));
+    return true;
+  }
+  study.base_file = resolve_path(base_dir, name);
+  study.base_dir = std::filesystem::path(study.base_file).parent_path().string();
+  study.scenario_text = read_text_file(study.base_file);
+  if (explicit_kind != nullptr) {
+    study.kind = explicit_kind->kind;
+    return true;
+  }
+  // the file's kind by its keys; a file that is no YAML map is left to the scenario loader,
+  // which reports it at its line
+  std::optional<internal::FileKind> file_kind;
+  std::string looks_like;
+  try {
+    file_kind = internal::detect_file_kind(YAML::Load(study.scenario_text), &looks_like);
+  } catch (const YAML::Exception&) {
+    file_kind.reset();
+  }
+  study.kind = StudyBaseKind::kSimulate;
+  if (!file_kind) return true;
+  for (const auto& info : kBaseKinds) {
+    if (info.file_kind == *file_kind) {
+      study.kind = info.kind;
+      return true;
+    }
+  }
+  context.error(at, "base",
+                fmt::format("{} is {}: a study's base is a scenario (simulate) or a CWU scenario "
+                            "(cwu)",
+                            excerpt(study.base_file), looks_like));
+  return false;
+}
+
+// The base's texts and kind, checked by its kind's loader; errors at the `base` key.
 void read_base(ReadContext& context, const MapReader& root, const std::string& base_dir,
                Study& study) {
-  const auto base = root.string("base", true);
-  if (!base) return;
-  study.base = *base;
   const YAML::Node at = root.get("base", true);
+  if (!at.IsDefined()) return;
   study.base_position = position_of(at);
+  const auto what = [&] { return study.kind == StudyBaseKind::kCwu ? "CWU scenario" : "scenario"; };
   try {
-    if (const auto text = builtin_scenario_text(*base); !text.empty()) {
-      study.base_file = "builtin:" + *base;
-      study.scenario_text = std::string(text);
-    } else {
-      std::filesystem::path path(*base);
-      if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
-      study.base_file = path.string();
-      study.base_dir = path.parent_path().string();
-      study.scenario_text = read_text_file(study.base_file);
+    if (!read_base_kind(context, at, base_dir, study)) return;
+    try {
+      if (study.kind == StudyBaseKind::kCwu) {
+        (void)parse_cwu_scenario(study.scenario_text, study.base_file);
+        return;
+      }
+      const Scenario scenario =
+          parse_scenario(study.scenario_text, study.base_file, study.base_dir);
+      study.robot = scenario.robot.has_value();
+      study.model_text = scenario.model_text;
+      // the model's origin, for the variants' diagnostics
+      const YAML::Node document = YAML::Load(study.scenario_text);
+      const std::string reference = document["model"].as<std::string>();
+      study.model_name = builtin_model_text(reference).empty()
+                             ? (std::filesystem::path(study.base_dir) / reference).string()
+                             : "builtin:" + reference;
+    } catch (const FileError& e) {
+      for (const auto& d : e.diagnostics()) {
+        context.error(at, "base", fmt::format("the base {} is not valid: {}", what(), d.str()));
+      }
     }
-    const Scenario scenario = parse_scenario(study.scenario_text, study.base_file, study.base_dir);
-    study.robot = scenario.robot.has_value();
-    study.model_text = scenario.model_text;
-    // the model's origin, for the variants' diagnostics
-    const YAML::Node document = YAML::Load(study.scenario_text);
-    const std::string reference = document["model"].as<std::string>();
-    study.model_name = builtin_model_text(reference).empty()
-                           ? (std::filesystem::path(study.base_dir) / reference).string()
-                           : "builtin:" + reference;
-  } catch (const FileError& e) {
+  } catch (const FileError& e) {  // an unreadable base file
     for (const auto& d : e.diagnostics()) {
-      context.error(at, "base", "the base scenario is not valid: " + d.str());
+      context.error(at, "base", fmt::format("the base {} is not valid: {}", what(), d.str()));
     }
   }
 }
@@ -404,6 +511,16 @@ std::vector<KeyStep> parse_key_path(std::string_view path) {
     }
   }
   return steps;
+}
+
+const char* to_string(StudyBaseKind kind) {
+  switch (kind) {
+    case StudyBaseKind::kCwu:
+      return "cwu";
+    case StudyBaseKind::kSimulate:
+      break;
+  }
+  return "simulate";
 }
 
 long Study::runs() const {
@@ -477,7 +594,9 @@ Study parse_study(std::string_view text, const std::string& file_name,
         context.error(item.first, at, e.what());
         continue;
       }
-      p.in_model = steps.size() > 1 && steps[0].index < 0 && steps[0].key == "model";
+      // a CWU scenario names no model: `model.` is then a key of its own file
+      p.in_model = steps.size() > 1 && steps[0].index < 0 && steps[0].key == "model" &&
+                   study.kind != StudyBaseKind::kCwu;
       p.target_path = p.in_model ? p.path.substr(6) : p.path;
       if (p.in_model) steps.erase(steps.begin());
       varies_model_keys = varies_model_keys || p.in_model;
@@ -500,8 +619,10 @@ Study parse_study(std::string_view text, const std::string& file_name,
                     "both: the keys are checked against the base's model");
     }
   }
-  const std::span<const std::string_view> keys =
-      summary_keys(study.robot ? SummaryKind::kRobot : SummaryKind::kSimulate);
+  const SummaryKind summary_kind = study.kind == StudyBaseKind::kCwu ? SummaryKind::kCwu
+                                   : study.robot                     ? SummaryKind::kRobot
+                                                                     : SummaryKind::kSimulate;
+  const std::span<const std::string_view> keys = summary_keys(summary_kind);
   const YAML::Node metrics = root.get("metrics", true);
   if (metrics.IsDefined() && (!metrics.IsSequence() || metrics.size() == 0)) {
     context.error(metrics, "metrics", "expected a list of summary.json key paths");
@@ -545,7 +666,9 @@ Study parse_study(std::string_view text, const std::string& file_name,
           const std::string hint = internal::suggest(top, keys);
           context.error(metrics[k], at,
                         fmt::format("'{}' is not a summary.json key of a {} run{}", excerpt(top),
-                                    study.robot ? "general robot's" : "3-DOF",
+                                    summary_kind == SummaryKind::kCwu     ? "CWU"
+                                    : summary_kind == SummaryKind::kRobot ? "general robot's"
+                                                                          : "3-DOF",
                                     hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
         }
       } catch (const InvalidArgument& e) {

@@ -14,8 +14,8 @@ check_run(sweep_files --out ${OUT}/sweep_files
   --match "^sweep cli-mass-kp: 4 runs \\(4 completed\\). results: "
   -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_STUDY} --out ${OUT}/sweep_files)
 # the same table on 1 and 2 threads, and from two shards merged
-add_test(NAME cli.sweep_jobs_and_shards_identical
-  COMMAND bash -c "rm -rf \"$2\" && mkdir -p \"$2\" && \"$0\" sweep \"$1\" --out \"$2/j1\" --jobs 1 >/dev/null && \"$0\" sweep \"$1\" --out \"$2/j2\" --jobs 2 >/dev/null && cmp \"$2/j1/results.csv\" \"$2/j2/results.csv\" && \"$0\" sweep \"$1\" --out \"$2/s1\" --shard 1/2 >/dev/null && \"$0\" sweep \"$1\" --out \"$2/s2\" --shard 2/2 >/dev/null && \"$0\" sweep merge \"$2/s2\" \"$2/s1\" --out \"$2/m\" >/dev/null && cmp \"$2/j1/results.csv\" \"$2/m/results.csv\" && cmp \"$2/j1/index.json\" \"$2/m/index.json\""
+set(SWEEP_IDENTICAL_COMMAND bash -c "rm -rf \"$2\" && mkdir -p \"$2\" && \"$0\" sweep \"$1\" --out \"$2/j1\" --jobs 1 >/dev/null && \"$0\" sweep \"$1\" --out \"$2/j2\" --jobs 2 >/dev/null && cmp \"$2/j1/results.csv\" \"$2/j2/results.csv\" && \"$0\" sweep \"$1\" --out \"$2/s1\" --shard 1/2 >/dev/null && \"$0\" sweep \"$1\" --out \"$2/s2\" --shard 2/2 >/dev/null && \"$0\" sweep merge \"$2/s2\" \"$2/s1\" --out \"$2/m\" >/dev/null && cmp \"$2/j1/results.csv\" \"$2/m/results.csv\" && cmp \"$2/j1/index.json\" \"$2/m/index.json\"")
+add_test(NAME cli.sweep_jobs_and_shards_identical COMMAND ${SWEEP_IDENTICAL_COMMAND}
   $<TARGET_FILE:cdprsim> ${SWEEP_STUDY} ${OUT}/sweep_identical)
 add_test(NAME cli.sweep_interrupt_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_interrupt.sh ${OUT}/sweep_interrupt
@@ -50,3 +50,20 @@ if(SCRIPT_PROGRAM)
 endif()
 check_run(sweep_progress_piped --out ${OUT}/sweep_progress_piped --no-match "ETA"
   -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_STUDY} --out ${OUT}/sweep_progress_piped)
+
+# a CWU base (docs/sweep.md sec. 1.1): its kind told by its built-in name, its table the same
+# for any --jobs and from shards, its kept run the folder `cdprsim cwu` writes, with its report
+set(SWEEP_CWU_STUDY ${DATA}/sweep-cwu-study.yaml)
+check_run(sweep_cwu --out ${OUT}/sweep_cwu
+  --header results.csv "run,load.mass,controller.kp,theta_total,load_error_max,voltage_max,limits.torque_limit.peak_ratio,status,events,message"
+  --lines results.csv 5
+  --exists runs/run-000001/timeseries.csv
+  --json-eq index.json study.base_kind cwu
+  --json-eq index.json status_counts.completed 4
+  --match "^sweep cli-cwu-mass-kp: 4 runs \\(4 completed\\). results: "
+  -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_CWU_STUDY} --out ${OUT}/sweep_cwu)
+add_test(NAME cli.sweep_cwu_jobs_and_shards_identical COMMAND ${SWEEP_IDENTICAL_COMMAND}
+  $<TARGET_FILE:cdprsim> ${SWEEP_CWU_STUDY} ${OUT}/sweep_cwu_identical)
+add_test(NAME cli.report_sweep_cwu
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report\\.html$' && grep -q 'winch_type' \"$1/runs/run-000001/report.html\" && grep -q 'runs/run-000001/report.html' \"$1/report.html\""
+  $<TARGET_FILE:cdprsim> ${OUT}/sweep_cwu_report ${SWEEP_CWU_STUDY})

@@ -1672,11 +1672,14 @@
 
   const isNum = (v) => typeof v === "number" && Number.isFinite(v);
 
+  // what a study's runs are, by index.json's study.base_kind (a simulate base says its model kind)
+  const SWEEP_BASES = { cwu: "CWU winch runs", choose: "actuator choices", workspace: "workspace grids" };
+
   function sweepSummary(w) {
     const ix = w.index, st = ix.study || {};
     const counts = Object.entries(ix.status_counts || {}).filter(([, n]) => n > 0).map(([k, n]) => `${n} ${k}`).join(", ");
     return el("section", { class: "cdpr-summary" },
-      el("p", {}, `Study ${st.name} on ${st.base_file} (${st.model_kind === "robot" ? "general robot" : "3-DOF point mass"}), ` +
+      el("p", {}, `Study ${st.name} on ${st.base_file} (${SWEEP_BASES[st.base_kind] || (st.model_kind === "robot" ? "general robot" : "3-DOF point mass")}), ` +
         `${st.design} design, ${ix.runs} runs${ix.complete ? "" : " (incomplete)"}: ${counts || "none"}. ` +
         `Parameters: ${w.parameters.join(", ")}. Metrics: ${w.metrics.join(", ")}.`),
       el("p", {}, "Every run has its row, whatever its status; failed runs have empty metric cells and say why in `message`. " +

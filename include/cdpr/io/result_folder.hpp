@@ -55,7 +55,7 @@ enum class SummaryKind { kSimulate, kCwu, kRobot };
 [[nodiscard]] std::span<const std::string_view> required_summary_keys(bool cwu);
 /// Every top-level key a summary.json of that kind may hold: the required ones, the others
 /// summary_json() and robot_summary_json() write, and those of some runs only (`stop`,
-/// `blow_up`, the comparisons). cwu: the required keys.
+/// `blow_up`, the comparisons); cwu: those cwu_summary_json() writes.
 [[nodiscard]] std::span<const std::string_view> summary_keys(SummaryKind kind);
 /// The top-level keys of a compare folder's comparison.json.
 [[nodiscard]] std::span<const std::string_view> required_comparison_keys();

@@ -1,10 +1,12 @@
 /// @file
-/// Parameter studies (docs/sweep.md): a study file names a base scenario, the parameters to vary
-/// by their key path in the scenario or (prefix `model.`) in its model file, a design (grid,
-/// Latin hypercube, Monte Carlo) and the summary.json fields to keep. Each run is a variant of
-/// the base's YAML trees read by the normal strict loaders and run in-process
-/// (run_scenario()); the results table has one row per run, whatever happened to it, and is
-/// byte-identical for any number of threads, after a resume and after merging shards.
+/// Parameter studies (docs/sweep.md): a study file names a base (a scenario, a CWU scenario, a
+/// choose task or a workspace), the parameters to vary by their key path in the base file or
+/// (prefix `model.`) in the model file it names, a design (grid, Latin hypercube, Monte Carlo)
+/// and the summary.json fields to keep. Each run is a variant of the base's YAML trees read by
+/// the base kind's strict loader and run in-process by the function its command calls
+/// (run_scenario(), run_cwu_scenario(), ...); the results table has one row per run, whatever
+/// happened to it, and is byte-identical for any number of threads, after a resume and after
+/// merging shards.
 #pragma once
 
 #include <atomic>
@@ -58,20 +60,31 @@ struct StudyParameter {
 
 enum class StudyDesign { kGrid, kLatinHypercube, kMonteCarlo };
 
+/// What a study's runs are: the command whose in-process function runs each variant.
+enum class StudyBaseKind {
+  kSimulate,  ///< a scenario (`cdprsim simulate`): 3-DOF core or general robot
+  kCwu,       ///< a CWU scenario (`cdprsim cwu`): one winch, a hanging load
+};
+/// "simulate", "cwu": the name of the command, as index.json and the docs write it.
+[[nodiscard]] const char* to_string(StudyBaseKind kind);
+
 /// A study file read and checked (every key path found in the base's trees).
 struct Study {
   std::string file;
   std::string text;
   std::string hash;  ///< text_hash(text): shards and resumes must be of the same study
   std::string name;
-  std::string base;  ///< as written: a built-in scenario name or a path
+  std::string base;  ///< as written: a built-in name or a path
   StudyPosition base_position;
+  StudyBaseKind kind{StudyBaseKind::kSimulate};
   std::string base_file;  ///< resolved: "builtin:NAME" or the path read
-  std::string base_dir;   ///< the scenario's folder (relative paths inside it)
+  std::string base_dir;   ///< the base file's folder (relative paths inside it)
+  /// The base file's text: a scenario or a CWU scenario (the tree the parameters without the
+  /// `model.` prefix are set in).
   std::string scenario_text;
   std::string model_name;  ///< the base model's file (built-in or path), for model.* variants
-  std::string model_text;
-  bool robot{false};  ///< the base runs the general robot (summary kind robot)
+  std::string model_text;  ///< the model the base names; empty for a CWU scenario (none)
+  bool robot{false};       ///< the base runs the general robot (summary kind robot)
   StudyDesign design{StudyDesign::kGrid};
   long samples{0};  ///< sampled designs
   std::uint64_t seed{0};
@@ -84,18 +97,19 @@ struct Study {
   [[nodiscard]] std::vector<std::string> values(long run) const;
 };
 
-/// Parses and checks a study file (docs/sweep.md): strict keys, every parameter's key path in
-/// the base scenario or model, every metric a summary.json key of the base's kind. Throws
+/// Parses and checks a study file (docs/sweep.md): strict keys, the base's kind (from its name
+/// or its file's top-level keys, or an explicit `base: {cwu: NAME}`), every parameter's key
+/// path in the base file or its model, every metric a summary.json key of the base's kind. Throws
 /// FileError with every problem (FILE:LINE:COL: key.path: message).
 [[nodiscard]] Study parse_study(std::string_view text, const std::string& file_name,
                                 const std::string& base_dir);
 [[nodiscard]] Study load_study(const std::string& path);
 
-/// The scenario and model texts of run k: the base's trees with the run's values set.
+/// The base file's and model's texts of run k: the base's trees with the run's values set.
 struct Variant {
-  std::string scenario_text;
-  std::string model_text;  ///< empty unless a model.* parameter changed it
-  std::string label;       ///< `run 3 (model.carrier.mass = 18, controller.kp = 400)`
+  std::string scenario_text;  ///< the base file's (a scenario, a CWU scenario)
+  std::string model_text;     ///< empty unless a model.* parameter changed it
+  std::string label;          ///< `run 3 (model.carrier.mass = 18, controller.kp = 400)`
 };
 [[nodiscard]] Variant make_variant(const Study& study, long run);
 

@@ -1,0 +1,198 @@
+// Parameter studies on the bases beyond a simulate scenario (docs/sweep.md sec. 1.1): how the
+// base's kind is known, key paths and metrics checked against that kind, and the table's
+// invariants (identical for any thread count, after a resume and after merging shards) for
+// every kind.
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cdpr/io/cwu_scenario.hpp"
+#include "cdpr/io/model_io.hpp"
+#include "cdpr/io/result_folder.hpp"
+#include "cdpr/io/sweep.hpp"
+#include "test_support/temp_dir.hpp"
+
+namespace cdpr {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return std::move(s).str();
+}
+
+class SweepBases : public test::TempDirTest {
+ protected:
+  SweepBases() : TempDirTest("sweep-bases") {}
+  void SetUp() override {
+    TempDirTest::SetUp();
+    // the seed's CWU case shortened to a 30 mm lift in 0.6 s: its con and first variable
+    // sector, a tenth of the cost
+    std::string text(io::builtin_cwu_scenario_text("seed-two-cylinder"));
+    for (const auto& [from, to] :
+         {std::pair<std::string, std::string>{"end_y: -0.335", "end_y: -0.785"},
+          {"duration: 8.2", "duration: 0.6"},
+          {"duration: 8.5", "duration: 0.7"}}) {
+      const auto at = text.find(from);
+      ASSERT_NE(at, std::string::npos) << from;
+      text.replace(at, from.size(), to);
+    }
+    write("cwu-short.yaml", text);
+  }
+  io::Study study(const std::string& base, const std::string& body) const {
+    const std::string path = write("study.yaml", "schema_version: 1\nbase: " + base + "\n" + body);
+    return io::load_study(path);
+  }
+  std::string study_error(const std::string& base, const std::string& body) const {
+    try {
+      (void)study(base, body);
+    } catch (const io::FileError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  io::SweepOutcome run(const io::Study& s, const std::string& out, int jobs = 1,
+                       io::Shard shard = {}, bool resume = false,
+                       const std::atomic<bool>* stop = nullptr,
+                       std::function<void(long, long)> on_run = {}) const {
+    io::SweepOptions options;
+    options.out_dir = (dir_ / out).string();
+    options.jobs = jobs;
+    options.shard = shard;
+    options.resume = resume;
+    options.stop = stop;
+    options.on_run = std::move(on_run);
+    return io::run_sweep(s, options);
+  }
+  std::string table(const std::string& out) const { return slurp(dir_ / out / "results.csv"); }
+
+  // The table of s is the same on 1 and 2 threads, after an interruption and --resume, and
+  // from 3 shards merged; index.json too (merged and whole). Returns the table.
+  std::string expect_table_invariant(const io::Study& s) const {
+    run(s, "one", 1);
+    run(s, "two", 2);
+    EXPECT_EQ(table("one"), table("two"));
+    std::atomic<bool> stop{false};
+    const io::SweepOutcome cut =
+        run(s, "cut", 1, {}, false, &stop, [&](long done, long) { stop = done >= 1; });
+    EXPECT_FALSE(cut.complete);
+    const io::SweepOutcome resumed = run(s, "cut", 2, {}, true);
+    EXPECT_TRUE(resumed.complete);
+    EXPECT_EQ(resumed.resumed, cut.done);
+    EXPECT_EQ(table("cut"), table("one"));
+    std::vector<std::string> dirs;
+    for (int i = 3; i >= 1; --i) {  // merged in any order
+      run(s, "shard-" + std::to_string(i), 1, io::Shard{i, 3});
+      dirs.push_back((dir_ / ("shard-" + std::to_string(i))).string());
+    }
+    EXPECT_TRUE(io::merge_sweeps(dirs, (dir_ / "merged").string()).complete);
+    EXPECT_EQ(table("merged"), table("one"));
+    EXPECT_EQ(slurp(dir_ / "merged/index.json"), slurp(dir_ / "one/index.json"));
+    return table("one");
+  }
+};
+
+// A CWU base is known by its built-in name, by its file's top-level keys or by `{cwu: FILE}`;
+// a file of a kind no sweep runs is one error saying what it looks like.
+TEST_F(SweepBases, CwuBaseIsToldByNameByKeysOrExplicitly) {
+  const std::string body = "parameters: {load.mass: [0.064]}\nmetrics: [theta_total]\n";
+  EXPECT_EQ(study("seed-two-cylinder", body).kind, io::StudyBaseKind::kCwu);
+  EXPECT_EQ(study("cwu-short.yaml", body).kind, io::StudyBaseKind::kCwu);
+  EXPECT_EQ(study("{cwu: cwu-short.yaml}", body).kind, io::StudyBaseKind::kCwu);
+  EXPECT_EQ(study("cwu-short.yaml", body).base_file, (dir_ / "cwu-short.yaml").string());
+  EXPECT_EQ(study("cpr-a", "parameters: {controller.kp: [400]}\nmetrics: [steps]\n").kind,
+            io::StudyBaseKind::kSimulate);
+  write("model.yaml", std::string(io::builtin_model_text("cpr-a")));
+  EXPECT_THAT(study_error("model.yaml", body),
+              HasSubstr(":2:7: base: " + (dir_ / "model.yaml").string() +
+                        " is a model file: a study's base is"));
+  // a CWU scenario named as a simulate base is refused by the scenario loader, in one line
+  EXPECT_THAT(study_error("{simulate: cwu-short.yaml}", body),
+              HasSubstr("base: the base scenario is not valid: "));
+  EXPECT_THAT(study_error("{simulate: cwu-short.yaml}", body),
+              HasSubstr("it looks like a CWU (winch) scenario file"));
+  EXPECT_THAT(study_error("{cwu: a, simulate: b}", body), HasSubstr("base: name one base"));
+  EXPECT_THAT(study_error("{cuw: a}", body), HasSubstr("base.cuw: unknown key"));
+}
+
+// Parameters are key paths in the CWU file (it names no model: `model.` is a missing key, as
+// any other), metrics keys of a CWU summary.
+TEST_F(SweepBases, CwuKeyPathsAndMetricsAreCheckedAgainstTheCwuKind) {
+  EXPECT_THAT(study_error("cwu-short.yaml",
+                          "parameters: {model.carrier.mass: [1]}\nmetrics: [theta_total]\n"),
+              HasSubstr(":3:14: parameters.model.carrier.mass: no key 'model' under the document"));
+  EXPECT_THAT(study_error("cwu-short.yaml",
+                          "parameters: {winch.small_radiu: [1]}\nmetrics: [theta_total]\n"),
+              HasSubstr("no key 'small_radiu' under 'winch'"));
+  EXPECT_THAT(
+      study_error("cwu-short.yaml", "parameters: {load.mass: [1]}\nmetrics: [carrier_error_max]\n"),
+      HasSubstr("'carrier_error_max' is not a summary.json key of a CWU run"));
+  EXPECT_THAT(
+      study_error("cwu-short.yaml", "parameters: {load.mass: [1]}\nmetrics: [wall_time_s]\n"),
+      HasSubstr("a timing of the machine"));
+}
+
+// Every top-level key of a real CWU summary is a metric a study may name (but the timing, and
+// status and events, the table's own columns).
+TEST_F(SweepBases, EveryCwuSummaryKeyIsAValidMetric) {
+  for (const char* name : {"seed-two-cylinder", "multi-row"}) {
+    io::CwuScenario scenario = io::load_cwu_scenario(name);
+    scenario.settings.duration = 0.05;
+    const auto summary = io::cwu_summary_json(scenario, io::run_cwu_scenario(scenario));
+    const auto keys = io::summary_keys(io::SummaryKind::kCwu);
+    std::string metrics;
+    for (const auto& [key, value] : summary.items()) {
+      EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << name << ": " << key;
+      if (key == "wall_time_s" || key == "status" || key == "events") continue;
+      metrics += (metrics.empty() ? "" : ", ") + key;
+    }
+    EXPECT_EQ(study_error(name, "parameters: {load.mass: [0.064]}\nmetrics: [" + metrics + "]\n"),
+              "");
+  }
+}
+
+// The CWU table does not depend on threads, resumes or shards; a kept run is the folder `cdprsim
+// cwu` writes, and its figures are the same scenario's run alone; a variant the loader refuses
+// keeps its row.
+TEST_F(SweepBases, CwuTableIsIdenticalForThreadsResumeAndShards) {
+  const io::Study s = study("cwu-short.yaml",
+                            "parameters:\n"
+                            "  load.mass: [0, 0.064, 0.5]\n"
+                            "  controller.kp: [50, 100]\n"
+                            "metrics: [theta_total, load_error_max, energy.gear_loss_J, "
+                            "limits.torque_limit.peak]\n"
+                            "keep: [3]\n");
+  const std::string t = expect_table_invariant(s);
+  EXPECT_THAT(t, HasSubstr("run,load.mass,controller.kp,theta_total,load_error_max,"
+                           "energy.gear_loss_J,limits.torque_limit.peak,status,events,message\n"
+                           "0,0,50,,,,,invalid,,\"load.mass: must be > 0 kg"));
+  EXPECT_THAT(t, HasSubstr("\n3,0.064,100,"));
+  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 7);
+  const auto index = io::read_sweep_index((dir_ / "one").string());
+  EXPECT_EQ(index["study"]["base_kind"], "cwu");
+  EXPECT_EQ(index["status_counts"]["invalid"], 2);
+  EXPECT_EQ(index["status_counts"]["completed"], 4);
+  // the kept run: the cwu command's folder, with the figures of the variant run alone
+  const fs::path kept = dir_ / "one/runs/run-000003";
+  ASSERT_TRUE(fs::exists(kept / "timeseries.csv"));
+  const auto summary = nlohmann::json::parse(slurp(kept / "summary.json"));
+  const io::Variant v = io::make_variant(s, 3);
+  const io::CwuScenario alone = io::parse_cwu_scenario(v.scenario_text, "v");
+  EXPECT_EQ(alone.settings.load_mass, 0.064);
+  EXPECT_EQ(alone.settings.controller.kp, 100.0);
+  EXPECT_EQ(summary["theta_total"].get<double>(), io::run_cwu_scenario(alone).summary.theta_total);
+  EXPECT_EQ(summary["winch_type"], "two_cylinder");
+}
+
+}  // namespace
+}  // namespace cdpr
