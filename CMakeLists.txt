@@ -140,6 +140,8 @@ add_library(cdpr_io
   src/io/actuator_choice.cpp
   src/io/choose_task.cpp
   src/io/choose_report.cpp
+  src/io/choose_run.cpp
+  src/io/workspace_results.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_choose_tasks.cpp
   ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp

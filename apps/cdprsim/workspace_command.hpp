@@ -11,9 +11,6 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
-#include "cdpr/statics/wrench_workspace.hpp"
 
 namespace cdpr::cli {
 
@@ -24,15 +21,5 @@ struct WorkspaceCommand {
 
 /// Adds the `workspace` subcommand to app.
 [[nodiscard]] WorkspaceCommand register_workspace_command(CLI::App& app);
-
-/// Writes DIR/points.csv and then DIR/summary.json (last, atomically) of a workspace result as
-/// `workspace --out` does (DIR prepared by the caller); `actuator_source` describes the drives
-/// (null without the actuator criterion). Returns the summary. Throws FileError.
-nlohmann::ordered_json write_workspace_folder(const std::string& dir, const std::string& source,
-                                              const CableRobot& robot,
-                                              const WrenchWorkspaceResult& result,
-                                              const WrenchWorkspaceEvaluator& evaluator,
-                                              const WrenchWorkspaceOptions& options,
-                                              const nlohmann::ordered_json& actuator_source);
 
 }  // namespace cdpr::cli

@@ -157,6 +157,16 @@ SeriesRead read_series(const std::string& path, const SeriesCheck& check,
   return read;
 }
 
+std::string csv_cell(std::string_view text) {
+  if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
 std::vector<std::string> csv_line_cells(std::string_view line) {
   std::vector<std::string> cells(1);
   bool quoted = false;

@@ -47,17 +47,6 @@ std::string in_dir(const std::string& dir, std::string_view name) {
   return (fs::path(dir) / name).string();
 }
 
-// RFC 4180: a cell with a comma, quote or line break is quoted, its quotes doubled.
-std::string csv_cell(std::string_view text) {
-  if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string header_line(const Study& study) {
   std::string h = "run";
   // (appended piece by piece: g++ 12 warns falsely on `"," + string` here, -Wrestrict)

@@ -14,6 +14,10 @@
 
 namespace cdpr::io {
 
+/// One CSV cell as RFC 4180 writes it: quoted when it holds a comma, a quote or a line break,
+/// its quotes doubled; csv_line_cells() undoes it.
+[[nodiscard]] std::string csv_cell(std::string_view text);
+
 /// The cells of one CSV line, RFC 4180 quotes undone ("" inside a quoted cell is one quote), as
 /// cdprsim's table writers emit them (sweep results.csv, choose choices.csv).
 [[nodiscard]] std::vector<std::string> csv_line_cells(std::string_view line);
