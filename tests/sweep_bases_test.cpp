@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cdpr/io/catalogue.hpp"
+#include "cdpr/io/choose_run.hpp"
 #include "cdpr/io/cwu_scenario.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
@@ -48,6 +50,25 @@ class SweepBases : public test::TempDirTest {
       text.replace(at, from.size(), to);
     }
     write("cwu-short.yaml", text);
+    // the nominal-power study cut to one motor, one drum, a 3^3 grid and a short duty move:
+    // 6 candidates in 0.3 s
+    std::string task(io::builtin_choose_task_text("nominal-power-study"));
+    for (const auto& [from, to] :
+         {std::pair<std::string, std::string>{"task: nominal-power-study", "task: tiny-choice"},
+          {"  - {radius: 0.05, inertia: 1.0e-3}\n", ""},
+          {"  - {radius: 0.1, inertia: 2.0e-3}\n", ""},
+          {"motors: [maxon-RE40-150W-48V-148877, "
+           "maxon-EC90flat-400W-30V-607930]",
+           "motors: [maxon-RE40-150W-48V-148877]"},
+          {"waypoints: [[0.8, 0.6, -1.1], [1.8, 1.4, -0.4], [0.8, 1.4, "
+           "-0.7], [0.8, 0.6, -1.1]]",
+           "waypoints: [[1.0, 0.8, -0.9], [1.2, 0.9, -0.8]]"},
+          {"resolution: 9", "resolution: 3"}}) {
+      const auto at = task.find(from);
+      ASSERT_NE(at, std::string::npos) << from;
+      task.replace(at, from.size(), to);
+    }
+    write("tiny-task.yaml", task);
   }
   io::Study study(const std::string& base, const std::string& body) const {
     const std::string path = write("study.yaml", "schema_version: 1\nbase: " + base + "\n" + body);
@@ -192,6 +213,73 @@ TEST_F(SweepBases, CwuTableIsIdenticalForThreadsResumeAndShards) {
   EXPECT_EQ(alone.settings.controller.kp, 100.0);
   EXPECT_EQ(summary["theta_total"].get<double>(), io::run_cwu_scenario(alone).summary.theta_total);
   EXPECT_EQ(summary["winch_type"], "two_cylinder");
+}
+
+// A choose base: known by name, keys or `{choose: FILE}`; its parameters key paths in the task
+// and (`model.`) in the model it names, its metrics keys of a choose summary.
+TEST_F(SweepBases, ChooseBaseIsToldAndItsKeysChecked) {
+  const std::string body = "parameters: {v_max: [0.4]}\nmetrics: [chosen]\n";
+  EXPECT_EQ(study("nominal-power-study", body).kind, io::StudyBaseKind::kChoose);
+  EXPECT_EQ(study("tiny-task.yaml", body).kind, io::StudyBaseKind::kChoose);
+  EXPECT_EQ(study("{choose: tiny-task.yaml}", body).kind, io::StudyBaseKind::kChoose);
+  EXPECT_EQ(study("tiny-task.yaml", body).model_name, "builtin:cpr-a");
+  EXPECT_THAT(study_error("tiny-task.yaml", "parameters: {v_mx: [0.4]}\nmetrics: [chosen]\n"),
+              HasSubstr(":3:14: parameters.v_mx: no key 'v_mx' under the document"));
+  EXPECT_THAT(
+      study_error("tiny-task.yaml", "parameters: {model.frame.dd: [2]}\nmetrics: [chosen]\n"),
+      HasSubstr("no key 'dd' under 'frame' in the model builtin:cpr-a"));
+  EXPECT_THAT(study_error("tiny-task.yaml", "parameters: {v_max: [0.4]}\nmetrics: [chosn]\n"),
+              HasSubstr("'chosen'"));
+  EXPECT_THAT(study_error("tiny-task.yaml", "parameters: {v_max: [0.4]}\nmetrics: [threads]\n"),
+              HasSubstr("a timing of the machine"));
+  // every key of a real choose summary is a metric (but the thread count)
+  io::ChooseRunOptions options;
+  options.threads = 1;
+  const auto summary =
+      io::run_choose_task(io::load_choose_task((dir_ / "tiny-task.yaml").string()), options)
+          .summary;
+  std::string metrics;
+  const auto keys = io::summary_keys(io::SummaryKind::kChoose);
+  for (const auto& [key, value] : summary.items()) {
+    EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
+    if (key == "threads" || key == "status") continue;
+    metrics += (metrics.empty() ? "" : ", ") + key;
+  }
+  EXPECT_EQ(
+      study_error("tiny-task.yaml", "parameters: {v_max: [0.4]}\nmetrics: [" + metrics + "]\n"),
+      "");
+}
+
+// The choose table does not depend on threads, resumes or shards; a kept run is the choose
+// command's folder with the figures of the variant chosen alone; a refused variant keeps its row.
+TEST_F(SweepBases, ChooseTableIsIdenticalForThreadsResumeAndShards) {
+  const io::Study s = study("tiny-task.yaml",
+                            "parameters:\n"
+                            "  payload_mass[1]: [15, 40]\n"
+                            "  v_max: [0, 0.2, 0.417]\n"
+                            "metrics: [chosen, feasible, 'ranking[0].feasible_fraction', "
+                            "'ranking[0].gearbox']\n"
+                            "keep: [2]\n");
+  const std::string t = expect_table_invariant(s);
+  EXPECT_THAT(t, HasSubstr("run,payload_mass[1],v_max,chosen,feasible,ranking[0].feasible_fraction,"
+                           "ranking[0].gearbox,status,events,message\n0,15,0,,,,,invalid,,"
+                           "\"v_max: must be > 0"));
+  EXPECT_THAT(t, HasSubstr("\n2,15,0.417,2,1,1,maxon-GP42C-26-203119,completed,,\n"));
+  const auto index = io::read_sweep_index((dir_ / "one").string());
+  EXPECT_EQ(index["study"]["base_kind"], "choose");
+  EXPECT_EQ(index["status_counts"]["invalid"], 2);
+  EXPECT_EQ(index["status_counts"]["completed"], 4);
+  // the kept run: the choose command's folder, with the variant's own figures
+  const fs::path kept = dir_ / "one/runs/run-000002";
+  ASSERT_TRUE(fs::exists(kept / "choices.csv"));
+  ASSERT_TRUE(fs::exists(kept / "chosen/run/summary.json"));
+  const auto summary = nlohmann::json::parse(slurp(kept / "summary.json"));
+  io::ChooseRunOptions options;
+  options.threads = 2;
+  const io::Variant v = io::make_variant(s, 2);
+  const auto alone = io::run_choose_task(
+      io::parse_choose_task(v.scenario_text, "v", dir_.string(), io::builtin_catalogue()), options);
+  EXPECT_EQ(summary["ranking"].dump(), nlohmann::json(alone.summary["ranking"]).dump());
 }
 
 }  // namespace

@@ -51,13 +51,13 @@ std::string write_report(const ReportOptions& options) {
                             "--png draws a run's panels; a sweep folder's kept runs have their "
                             "own: cdprsim report DIR/runs/run-NNNNNN --png OUT"}});
     }
-    // the kept runs' reports first: the sweep page links them
+    // the kept runs' reports first (each the report of its folder's kind): the page links them
     for (const auto& kept : data["sweep"]["kept"]) {
-      const std::string run =
-          (std::filesystem::path(options.dir) / kept["dir"].get<std::string>()).string();
-      io::write_text_file(
-          (std::filesystem::path(options.dir) / kept["report"].get<std::string>()).string(),
-          io::report_html(io::report_data(run, {options.max_samples})));
+      ReportOptions run = options;
+      run.dir = (std::filesystem::path(options.dir) / kept["dir"].get<std::string>()).string();
+      run.out = (std::filesystem::path(options.dir) / kept["report"].get<std::string>()).string();
+      run.progress = false;
+      (void)write_report(run);
     }
   }
   io::write_text_file(out, io::report_html(data));

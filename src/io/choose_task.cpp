@@ -100,8 +100,11 @@ std::string_view builtin_choose_task_text(std::string_view name) {
   return internal::embedded_text(kTasks, name);
 }
 
-ChooseTask parse_choose_task(std::string_view text, const std::string& file_name,
-                             const std::string& base_dir, const Catalogue& catalogue) {
+namespace {
+
+ChooseTask parse_task(std::string_view text, const std::string& file_name,
+                      const std::string& base_dir, const Catalogue& catalogue,
+                      const ModelText* model_text) {
   ReadContext context(file_name);
   const auto document = internal::parse_document(context, text);
   context.throw_if_errors();
@@ -124,7 +127,10 @@ ChooseTask parse_choose_task(std::string_view text, const std::string& file_name
   if (const auto reference = root.string("model", true)) {
     try {
       std::string name = *reference;
-      if (const auto builtin = builtin_model_text(*reference); !builtin.empty()) {
+      if (model_text != nullptr) {  // a sweep's variant of the model the task names
+        task.model_text = model_text->text;
+        name = model_text->file_name;
+      } else if (const auto builtin = builtin_model_text(*reference); !builtin.empty()) {
         task.model_text = std::string(builtin);
         name = "builtin:" + *reference;
       } else {
@@ -319,6 +325,19 @@ ChooseTask parse_choose_task(std::string_view text, const std::string& file_name
   }
   context.throw_if_errors();
   return task;
+}
+
+}  // namespace
+
+ChooseTask parse_choose_task(std::string_view text, const std::string& file_name,
+                             const std::string& base_dir, const Catalogue& catalogue) {
+  return parse_task(text, file_name, base_dir, catalogue, nullptr);
+}
+
+ChooseTask parse_choose_task(std::string_view text, const std::string& file_name,
+                             const std::string& base_dir, const Catalogue& catalogue,
+                             const ModelText& model) {
+  return parse_task(text, file_name, base_dir, catalogue, &model);
 }
 
 ChooseTask load_choose_task(const std::string& name_or_path) {

@@ -158,11 +158,52 @@ std::span<const std::string_view> required_summary_keys(SummaryKind kind) {
                                                               "samples",
                                                               "simulated_time_s",
                                                               "series"};
+  // run_choose_task() and workspace_summary_json(): every key in every summary
+  static constexpr std::array<std::string_view, 23> kChoose = {
+      "cdprsim_version", "kind",           "task",
+      "task_source",     "description",    "model",
+      "payload_mass_kg", "required_box_m", "min_fraction",
+      "v_max_m_per_s",   "a_max_m_per_s2", "supply_voltage_V",
+      "resolution",      "candidates",     "feasible",
+      "ranking",         "pareto_front",   "power_comparison",
+      "by_motor",        "chosen",         "threads",
+      "files",           "status"};
+  static constexpr std::array<std::string_view, 27> kWorkspace = {"cdprsim_version",
+                                                                  "model",
+                                                                  "model_source",
+                                                                  "carrier",
+                                                                  "dof",
+                                                                  "runs",
+                                                                  "resolution",
+                                                                  "grid",
+                                                                  "orientation_rpy_rad",
+                                                                  "wrench_box",
+                                                                  "tension_bounds",
+                                                                  "max_condition",
+                                                                  "points",
+                                                                  "counts",
+                                                                  "volume_m3",
+                                                                  "fraction",
+                                                                  "actuator",
+                                                                  "inscribed_box",
+                                                                  "inscribed_box_actuator",
+                                                                  "binding",
+                                                                  "binding_vertices",
+                                                                  "actuator_binding",
+                                                                  "threads",
+                                                                  "wall_time_s",
+                                                                  "points_per_s",
+                                                                  "files",
+                                                                  "status"};
   switch (kind) {
     case SummaryKind::kCwu:
       return kCwu;
     case SummaryKind::kRobot:
       return kRobot;
+    case SummaryKind::kChoose:
+      return kChoose;
+    case SummaryKind::kWorkspace:
+      return kWorkspace;
     case SummaryKind::kSimulate:
       break;
   }
@@ -230,6 +271,9 @@ std::span<const std::string_view> summary_keys(SummaryKind kind) {
       return simulate;
     case SummaryKind::kRobot:
       return robot;
+    case SummaryKind::kChoose:
+    case SummaryKind::kWorkspace:
+      return required_summary_keys(kind);
     case SummaryKind::kCwu:
       break;
   }

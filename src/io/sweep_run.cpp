@@ -16,6 +16,8 @@
 #include <tbb/task_arena.h>
 
 #include "cdpr/error.hpp"
+#include "cdpr/io/catalogue.hpp"
+#include "cdpr/io/choose_run.hpp"
 #include "cdpr/io/csv_table.hpp"
 #include "cdpr/io/cwu_scenario.hpp"
 #include "cdpr/io/model_io.hpp"
@@ -255,6 +257,34 @@ RunOutcome run_cwu_variant(const Study& study, const Variant& variant, long run,
   return out;
 }
 
+// A choose task base: run_choose_task(), the function `cdprsim choose` calls, on one thread (the
+// sweep runs the variants in parallel); a kept run writes the choose folder.
+RunOutcome run_choose_variant(const Study& study, const Variant& variant, long run,
+                              const std::string& kept, const std::atomic<bool>* stop) {
+  const std::string file = fmt::format("{} (sweep run {})", study.base_file, run);
+  ChooseTask task;
+  try {
+    task =
+        variant.model_text.empty()
+            ? parse_choose_task(variant.scenario_text, file, study.base_dir, builtin_catalogue())
+            : parse_choose_task(variant.scenario_text, file, study.base_dir, builtin_catalogue(),
+                                ModelText{variant.model_text,
+                                          fmt::format("{} (sweep run {})", study.model_name, run)});
+  } catch (const FileError& e) {
+    return invalid_variant(study, variant, e);
+  }
+  ChooseRunOptions options;
+  options.out_dir = kept;
+  options.force = true;  // a kept folder an interrupted sweep left is this run's
+  options.threads = 1;
+  options.stop = stop;
+  const ChooseRun result = run_choose_task(task, options);
+  RunOutcome out;
+  out.interrupted = result.interrupted;
+  out.summary = result.summary;
+  return out;
+}
+
 // Runs one variant; never throws (every outcome is a row).
 Row run_one(const Study& study, long run, const std::string& out_dir, const std::atomic<bool>* stop,
             std::string* warning, bool* interrupted) {
@@ -268,6 +298,9 @@ Row run_one(const Study& study, long run, const std::string& out_dir, const std:
     switch (study.kind) {
       case StudyBaseKind::kCwu:
         out = run_cwu_variant(study, variant, run, kept);
+        break;
+      case StudyBaseKind::kChoose:
+        out = run_choose_variant(study, variant, run, kept, stop);
         break;
       case StudyBaseKind::kSimulate:
         out = run_simulate_variant(study, variant, run, kept, stop);

@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 
 #include "cdpr/error.hpp"
+#include "cdpr/io/actuator_choice.hpp"
+#include "cdpr/io/catalogue.hpp"
 #include "cdpr/io/cwu_scenario.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
@@ -343,7 +345,11 @@ struct BaseKindInfo {
 constexpr BaseKindInfo kBaseKinds[] = {
     {StudyBaseKind::kSimulate, "simulate", internal::FileKind::kScenario, builtin_scenario_text},
     {StudyBaseKind::kCwu, "cwu", internal::FileKind::kCwuScenario, builtin_cwu_scenario_text},
+    {StudyBaseKind::kChoose, "choose", internal::FileKind::kChooseTask, builtin_choose_task_text},
 };
+// What `base` may be, for the messages.
+constexpr const char* kBaseKindsText =
+    "a scenario (simulate), a CWU scenario (cwu) or a choose task (choose)";
 
 std::string resolve_path(const std::string& base_dir, const std::string& path) {
   std::filesystem::path p(path);
@@ -366,13 +372,15 @@ bool read_base_kind(ReadContext& context, const YAML::Node& at, const std::strin
     for (const auto& info : kBaseKinds) {
       if (!m.has(info.key)) continue;
       if (explicit_kind != nullptr) {
-        context.error(at, "base", "name one base: one of simulate, cwu");
+        context.error(at, "base", "name one base: one of simulate, cwu, choose");
         return false;
       }
       explicit_kind = &info;
     }
     if (explicit_kind == nullptr) {
-      context.error(at, "base", "name the base's kind: {simulate: SCENARIO} or {cwu: SCENARIO}");
+      context.error(
+          at, "base",
+          "name the base's kind: {simulate: SCENARIO}, {cwu: SCENARIO} or {choose: TASK}");
       return false;
     }
     const auto value = m.string(explicit_kind->key, true);
@@ -430,9 +438,8 @@ bool read_base_kind(ReadContext& context, const YAML::Node& at, const std::strin
     }
   }
   context.error(at, "base",
-                fmt::format("{} is {}: a study's base is a scenario (simulate) or a CWU scenario "
-                            "(cwu)",
-                            excerpt(study.base_file), looks_like));
+                fmt::format("{} is {}: a study's base is {}", excerpt(study.base_file), looks_like,
+                            kBaseKindsText));
   return false;
 }
 
@@ -442,7 +449,11 @@ void read_base(ReadContext& context, const MapReader& root, const std::string& b
   const YAML::Node at = root.get("base", true);
   if (!at.IsDefined()) return;
   study.base_position = position_of(at);
-  const auto what = [&] { return study.kind == StudyBaseKind::kCwu ? "CWU scenario" : "scenario"; };
+  const auto what = [&] {
+    return study.kind == StudyBaseKind::kCwu      ? "CWU scenario"
+           : study.kind == StudyBaseKind::kChoose ? "choose task"
+                                                  : "scenario";
+  };
   try {
     if (!read_base_kind(context, at, base_dir, study)) return;
     try {
@@ -450,10 +461,16 @@ void read_base(ReadContext& context, const MapReader& root, const std::string& b
         (void)parse_cwu_scenario(study.scenario_text, study.base_file);
         return;
       }
-      const Scenario scenario =
-          parse_scenario(study.scenario_text, study.base_file, study.base_dir);
-      study.robot = scenario.robot.has_value();
-      study.model_text = scenario.model_text;
+      if (study.kind == StudyBaseKind::kChoose) {
+        study.model_text = parse_choose_task(study.scenario_text, study.base_file, study.base_dir,
+                                             builtin_catalogue())
+                               .model_text;
+      } else {
+        const Scenario scenario =
+            parse_scenario(study.scenario_text, study.base_file, study.base_dir);
+        study.robot = scenario.robot.has_value();
+        study.model_text = scenario.model_text;
+      }
       // the model's origin, for the variants' diagnostics
       const YAML::Node document = YAML::Load(study.scenario_text);
       const std::string reference = document["model"].as<std::string>();
@@ -517,6 +534,8 @@ const char* to_string(StudyBaseKind kind) {
   switch (kind) {
     case StudyBaseKind::kCwu:
       return "cwu";
+    case StudyBaseKind::kChoose:
+      return "choose";
     case StudyBaseKind::kSimulate:
       break;
   }
@@ -619,9 +638,10 @@ Study parse_study(std::string_view text, const std::string& file_name,
                     "both: the keys are checked against the base's model");
     }
   }
-  const SummaryKind summary_kind = study.kind == StudyBaseKind::kCwu ? SummaryKind::kCwu
-                                   : study.robot                     ? SummaryKind::kRobot
-                                                                     : SummaryKind::kSimulate;
+  const SummaryKind summary_kind = study.kind == StudyBaseKind::kCwu      ? SummaryKind::kCwu
+                                   : study.kind == StudyBaseKind::kChoose ? SummaryKind::kChoose
+                                   : study.robot                          ? SummaryKind::kRobot
+                                                                          : SummaryKind::kSimulate;
   const std::span<const std::string_view> keys = summary_keys(summary_kind);
   const YAML::Node metrics = root.get("metrics", true);
   if (metrics.IsDefined() && (!metrics.IsSequence() || metrics.size() == 0)) {
@@ -666,9 +686,10 @@ Study parse_study(std::string_view text, const std::string& file_name,
           const std::string hint = internal::suggest(top, keys);
           context.error(metrics[k], at,
                         fmt::format("'{}' is not a summary.json key of a {} run{}", excerpt(top),
-                                    summary_kind == SummaryKind::kCwu     ? "CWU"
-                                    : summary_kind == SummaryKind::kRobot ? "general robot's"
-                                                                          : "3-DOF",
+                                    summary_kind == SummaryKind::kCwu      ? "CWU"
+                                    : summary_kind == SummaryKind::kChoose ? "choose"
+                                    : summary_kind == SummaryKind::kRobot  ? "general robot's"
+                                                                           : "3-DOF",
                                     hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
         }
       } catch (const InvalidArgument& e) {

@@ -67,3 +67,20 @@ add_test(NAME cli.sweep_cwu_jobs_and_shards_identical COMMAND ${SWEEP_IDENTICAL_
 add_test(NAME cli.report_sweep_cwu
   COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report\\.html$' && grep -q 'winch_type' \"$1/runs/run-000001/report.html\" && grep -q 'runs/run-000001/report.html' \"$1/report.html\""
   $<TARGET_FILE:cdprsim> ${OUT}/sweep_cwu_report ${SWEEP_CWU_STUDY})
+
+# a choose base: its kind told by its file's keys, its table the same for any --jobs and from
+# shards, its kept run the folder `cdprsim choose` writes, with the choose report
+set(SWEEP_CHOOSE_STUDY ${DATA}/sweep-choose-study.yaml)
+check_run(sweep_choose --out ${OUT}/sweep_choose
+  --header results.csv "run,payload_mass[1],v_max,chosen,feasible,ranking[0].feasible_fraction,ranking[0].gearbox,status,events,message"
+  --lines results.csv 5
+  --exists runs/run-000001/choices.csv
+  --json-eq index.json study.base_kind choose
+  --json-eq index.json status_counts.completed 4
+  --match "^sweep cli-choose-payload-speed: 4 runs \\(4 completed\\). results: "
+  -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_CHOOSE_STUDY} --out ${OUT}/sweep_choose)
+add_test(NAME cli.sweep_choose_jobs_and_shards_identical COMMAND ${SWEEP_IDENTICAL_COMMAND}
+  $<TARGET_FILE:cdprsim> ${SWEEP_CHOOSE_STUDY} ${OUT}/sweep_choose_identical)
+add_test(NAME cli.report_sweep_choose
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report\\.html$' && test -s \"$1/runs/run-000001/report.html\" && test -s \"$1/runs/run-000001/chosen/run/report.html\" && grep -q 'runs/run-000001/report.html' \"$1/report.html\""
+  $<TARGET_FILE:cdprsim> ${OUT}/sweep_choose_report ${SWEEP_CHOOSE_STUDY})

@@ -79,6 +79,11 @@ struct ChooseTask {
 /// (file:line:col: key.path: message for every problem).
 [[nodiscard]] ChooseTask parse_choose_task(std::string_view text, const std::string& file_name,
                                            const std::string& base_dir, const Catalogue& catalogue);
+/// parse_choose_task() with the model read from `model` instead of the `model:` reference (which
+/// must still be there): a sweep's variant of it. Throws FileError.
+[[nodiscard]] ChooseTask parse_choose_task(std::string_view text, const std::string& file_name,
+                                           const std::string& base_dir, const Catalogue& catalogue,
+                                           const ModelText& model);
 /// A built-in task name (`nominal-power-study`) or a path.
 [[nodiscard]] ChooseTask load_choose_task(const std::string& name_or_path);
 [[nodiscard]] std::vector<std::string> builtin_choose_task_names();

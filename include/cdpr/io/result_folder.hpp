@@ -44,9 +44,10 @@ void write_file_atomic(const std::string& path, std::string_view text);
 /// becomes "_", Windows device names (CON, NUL, COM1, ...) get a '_' prefix, at most 100 bytes.
 [[nodiscard]] std::string safe_path_component(std::string_view name);
 
-/// The kinds of run folder a summary.json describes: a 3-DOF `simulate` run, a `cwu` run, or a
-/// general robot's run (`"kind": "robot"`, a rigid body or more winches).
-enum class SummaryKind { kSimulate, kCwu, kRobot };
+/// The kinds of run folder a summary.json describes: a 3-DOF `simulate` run, a `cwu` run, a
+/// general robot's run (`"kind": "robot"`, a rigid body or more winches), an actuator choice
+/// (`"kind": "choose"`) or a workspace grid.
+enum class SummaryKind { kSimulate, kCwu, kRobot, kChoose, kWorkspace };
 
 /// The top-level keys a summary.json must hold, by folder kind (report refuses a summary
 /// without one of them).
@@ -55,7 +56,8 @@ enum class SummaryKind { kSimulate, kCwu, kRobot };
 [[nodiscard]] std::span<const std::string_view> required_summary_keys(bool cwu);
 /// Every top-level key a summary.json of that kind may hold: the required ones, the others
 /// summary_json() and robot_summary_json() write, and those of some runs only (`stop`,
-/// `blow_up`, the comparisons); cwu: those cwu_summary_json() writes.
+/// `blow_up`, the comparisons); cwu, choose and workspace: those cwu_summary_json(),
+/// run_choose_task() and workspace_summary_json() write.
 [[nodiscard]] std::span<const std::string_view> summary_keys(SummaryKind kind);
 /// The top-level keys of a compare folder's comparison.json.
 [[nodiscard]] std::span<const std::string_view> required_comparison_keys();

@@ -64,8 +64,9 @@ enum class StudyDesign { kGrid, kLatinHypercube, kMonteCarlo };
 enum class StudyBaseKind {
   kSimulate,  ///< a scenario (`cdprsim simulate`): 3-DOF core or general robot
   kCwu,       ///< a CWU scenario (`cdprsim cwu`): one winch, a hanging load
+  kChoose,    ///< a choose task (`cdprsim choose`): the actuator choice of a task
 };
-/// "simulate", "cwu": the name of the command, as index.json and the docs write it.
+/// "simulate", "cwu", "choose": the command's name, as index.json and the docs write it.
 [[nodiscard]] const char* to_string(StudyBaseKind kind);
 
 /// A study file read and checked (every key path found in the base's trees).
@@ -79,8 +80,8 @@ struct Study {
   StudyBaseKind kind{StudyBaseKind::kSimulate};
   std::string base_file;  ///< resolved: "builtin:NAME" or the path read
   std::string base_dir;   ///< the base file's folder (relative paths inside it)
-  /// The base file's text: a scenario or a CWU scenario (the tree the parameters without the
-  /// `model.` prefix are set in).
+  /// The base file's text: a scenario, a CWU scenario or a choose task (the tree the parameters
+  /// without the `model.` prefix are set in).
   std::string scenario_text;
   std::string model_name;  ///< the base model's file (built-in or path), for model.* variants
   std::string model_text;  ///< the model the base names; empty for a CWU scenario (none)
@@ -107,7 +108,7 @@ struct Study {
 
 /// The base file's and model's texts of run k: the base's trees with the run's values set.
 struct Variant {
-  std::string scenario_text;  ///< the base file's (a scenario, a CWU scenario)
+  std::string scenario_text;  ///< the base file's (a scenario, a CWU scenario, a task)
   std::string model_text;     ///< empty unless a model.* parameter changed it
   std::string label;          ///< `run 3 (model.carrier.mass = 18, controller.kp = 400)`
 };
