@@ -142,6 +142,7 @@ add_library(cdpr_io
   src/io/choose_report.cpp
   src/io/choose_run.cpp
   src/io/workspace_results.cpp
+  src/io/workspace_run.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_choose_tasks.cpp
   ${PROJECT_BINARY_DIR}/generated/web_assets.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp

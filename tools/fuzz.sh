@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# Fuzzes the five YAML loaders with libFuzzer (tests/fuzz/): configures build-fuzz with clang 14,
-# builds the harnesses, runs each for SECONDS_PER_TARGET (default 60) and fails on any crash,
-# sanitizer report, leak or timeout, printing the input that triggered it.
+# Fuzzes the five YAML loaders and the sweep's study loader with libFuzzer (tests/fuzz/):
+# configures build-fuzz with clang 14, builds the harnesses, runs each for SECONDS_PER_TARGET
+# (default 60) and fails on any crash, sanitizer report, leak or timeout, printing the input that
+# triggered it.
 #   tools/fuzz.sh [SECONDS_PER_TARGET]      env: BUILD (build-fuzz), JOBS (1), TARGETS
 set -euo pipefail
 cd "$(git rev-parse --show-toplevel)"
 seconds=${1:-60}
 build=${BUILD:-build-fuzz}
 jobs=${JOBS:-1}
-targets=${TARGETS:-"model scenario cwu catalogue choose"}
+targets=${TARGETS:-"model scenario cwu catalogue choose study"}
 
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_FLAGS_FUZZ=-O1 \
   -DCDPR_BUILD_FUZZERS=ON -DCDPR_BUILD_TESTS=OFF >/dev/null

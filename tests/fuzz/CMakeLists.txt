@@ -1,4 +1,4 @@
-# libFuzzer harnesses, one per YAML loader (CDPR_BUILD_FUZZERS=ON, clang only; tools/fuzz.sh).
+# libFuzzer harnesses, one per YAML loader (and the sweep's study loader) (CDPR_BUILD_FUZZERS=ON, clang only; tools/fuzz.sh).
 # The seed corpora are the repository's own YAML files, copied here at build time.
 set(CDPR_FUZZ_DIR ${PROJECT_BINARY_DIR}/fuzz)
 
@@ -8,9 +8,10 @@ set(seeds_scenario scenarios tests/cli/data)
 set(seeds_cwu scenarios/cwu tests/cli/data)
 set(seeds_catalogue data)
 set(seeds_choose tasks tests/cli/data)
+set(seeds_study tests/cli/data)
 
 add_custom_target(cdpr_fuzz_seeds)
-foreach(target model scenario cwu catalogue choose)
+foreach(target model scenario cwu catalogue choose study)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE cdpr_io cdpr_warnings)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
