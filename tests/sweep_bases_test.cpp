@@ -18,6 +18,7 @@
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/sweep.hpp"
+#include "cdpr/io/workspace_run.hpp"
 #include "test_support/temp_dir.hpp"
 
 namespace cdpr {
@@ -280,6 +281,94 @@ TEST_F(SweepBases, ChooseTableIsIdenticalForThreadsResumeAndShards) {
   const auto alone = io::run_choose_task(
       io::parse_choose_task(v.scenario_text, "v", dir_.string(), io::builtin_catalogue()), options);
   EXPECT_EQ(summary["ranking"].dump(), nlohmann::json(alone.summary["ranking"]).dump());
+}
+
+// A workspace base is the mapping {workspace: MODEL, ...} of the workspace command's settings:
+// its parameters are those settings and (`model.`) the model's keys; its metrics keys of a
+// workspace summary; its settings checked by the command's own checks.
+TEST_F(SweepBases, WorkspaceBaseIsItsSettingsAndItsModel) {
+  const std::string body = "parameters: {resolution: [3]}\nmetrics: [fraction.static]\n";
+  const io::Study s = study("{workspace: cpr-a, resolution: 4}", body);
+  EXPECT_EQ(s.kind, io::StudyBaseKind::kWorkspace);
+  EXPECT_EQ(s.base_file, "builtin:cpr-a");
+  EXPECT_THAT(study_error("{workspace: cpr-a}", body),
+              HasSubstr(":3:14: parameters.resolution: no key 'resolution' under the document in "
+                        "the workspace base (keys: workspace)"));
+  EXPECT_THAT(
+      study_error("{workspace: cpr-a, resolution: 1}", body),
+      HasSubstr(":2:7: base: the base workspace is not valid: --resolution must be 2..201"));
+  EXPECT_THAT(study_error("{workspace: cpr-a, resolutin: 4}", body),
+              HasSubstr("base.resolutin: unknown key"));
+  EXPECT_THAT(study_error("{workspace: cpr-a, scenario: cpr-b}", body),
+              HasSubstr("scenario 'paper-cpr-b' runs model 'cpr-b', not 'cpr-a'"));
+  EXPECT_THAT(study_error("{cwu: x, resolution: 4}", body),
+              HasSubstr("base.resolution: a setting of a workspace base"));
+  EXPECT_THAT(study_error("{workspace: cpr-a, resolution: 4}",
+                          "parameters: {workspace: [cpr-b]}\nmetrics: [fraction.static]\n"),
+              HasSubstr("not a parameter of a workspace base"));
+  EXPECT_THAT(study_error("{workspace: cpr-a, resolution: 4}",
+                          "parameters: {resolution: [3]}\nmetrics: [points_per_s]\n"),
+              HasSubstr("a timing of the machine"));
+  EXPECT_THAT(study_error("{workspace: cpr-a, resolution: 4}",
+                          "parameters: {resolution: [3]}\nmetrics: [fractions]\n"),
+              HasSubstr("not a summary.json key of a workspace run (did you mean 'fraction'?)"));
+  // every key of a real workspace summary is a metric (but the timings)
+  io::WorkspaceSetup setup;
+  io::WorkspaceRequest request;
+  request.model = "cpr-a";
+  request.scenario = "cpr-a-maxon";
+  request.resolution = 3;
+  io::prepare_workspace(request, setup);
+  const auto summary = io::run_workspace(setup, "", false, nullptr).summary;
+  std::string metrics;
+  const auto keys = io::summary_keys(io::SummaryKind::kWorkspace);
+  for (const auto& [key, value] : summary.items()) {
+    EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
+    if (key == "threads" || key == "wall_time_s" || key == "points_per_s" || key == "status") {
+      continue;
+    }
+    metrics += (metrics.empty() ? "" : ", ") + key;
+  }
+  EXPECT_EQ(study_error("{workspace: cpr-a, scenario: cpr-a-maxon, resolution: 3}",
+                        "parameters: {model.carrier.mass: [20]}\nmetrics: [" + metrics + "]\n"),
+            "");
+}
+
+// The workspace table does not depend on threads, resumes or shards; model keys vary the
+// scenario's model; a kept run is the workspace command's folder with the figures of the same
+// settings run alone; a setting the command refuses keeps its row (invalid, at its parameter).
+TEST_F(SweepBases, WorkspaceTableIsIdenticalForThreadsResumeAndShards) {
+  const io::Study s = study("{workspace: cpr-a, scenario: cpr-a-maxon, resolution: 4, v_max: 0.2}",
+                            "parameters:\n"
+                            "  model.carrier.mass: [10, 40]\n"
+                            "  resolution: [1, 3, 4]\n"
+                            "metrics: [fraction.actuator, fraction.static, volume_m3.actuator, "
+                            "points]\n"
+                            "keep: [5]\n");
+  const std::string t = expect_table_invariant(s);
+  EXPECT_THAT(t, HasSubstr("run,model.carrier.mass,resolution,fraction.actuator,fraction.static,"
+                           "volume_m3.actuator,points,status,events,message\n0,10,1,,,,,invalid,,"
+                           "\"resolution: --resolution must be 2..201"));
+  EXPECT_THAT(t, HasSubstr("\n5,40,4,"));
+  EXPECT_THAT(t, HasSubstr(",64,completed,,\n"));
+  const auto index = io::read_sweep_index((dir_ / "one").string());
+  EXPECT_EQ(index["study"]["base_kind"], "workspace");
+  EXPECT_EQ(index["status_counts"]["invalid"], 2);
+  EXPECT_EQ(index["status_counts"]["completed"], 4);
+  const fs::path kept = dir_ / "one/runs/run-000005";
+  ASSERT_TRUE(fs::exists(kept / "points.csv"));
+  const auto summary = nlohmann::json::parse(slurp(kept / "summary.json"));
+  const io::Variant v = io::make_variant(s, 5);
+  io::WorkspaceSetup setup;
+  io::prepare_workspace(io::workspace_request(s, v, 5), setup);
+  const auto alone = io::run_workspace(setup, "", false, nullptr).summary;
+  EXPECT_EQ(summary["fraction"].dump(), nlohmann::json(alone["fraction"]).dump());
+  EXPECT_EQ(summary["points"], 64);
+  // the heavier carrier changes the static workspace: the model keys reached the scenario's model
+  io::WorkspaceSetup light;
+  io::prepare_workspace(io::workspace_request(s, io::make_variant(s, 2), 2), light);
+  EXPECT_NE(nlohmann::json(io::run_workspace(light, "", false, nullptr).summary["fraction"]).dump(),
+            summary["fraction"].dump());
 }
 
 }  // namespace

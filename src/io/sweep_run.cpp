@@ -26,6 +26,7 @@
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/scenario_run.hpp"
 #include "cdpr/io/sweep.hpp"
+#include "cdpr/io/workspace_run.hpp"
 #include "cdpr/version.hpp"
 #include "crc32.hpp"
 #include "shortest_double.hpp"
@@ -285,6 +286,30 @@ RunOutcome run_choose_variant(const Study& study, const Variant& variant, long r
   return out;
 }
 
+// A workspace base: prepare_workspace() and run_workspace(), the functions `cdprsim workspace`
+// calls, on one thread; a kept run writes the workspace folder.
+RunOutcome run_workspace_variant(const Study& study, const Variant& variant, long run,
+                                 const std::string& kept, const std::atomic<bool>* stop) {
+  WorkspaceSetup setup;
+  try {
+    prepare_workspace(workspace_request(study, variant, run), setup);
+  } catch (const FileError& e) {
+    return invalid_variant(study, variant, e);
+  } catch (const InvalidArgument& e) {
+    // a setting out of range, named by the command's option: --v-max is the key v_max
+    std::string key(e.what());
+    key = key.rfind("--", 0) == 0 ? key.substr(2, key.find_first_of(" :") - 2) : "";
+    std::replace(key.begin(), key.end(), '-', '_');
+    if (key == "direction") key = "directions";
+    return invalid_variant(study, variant, FileError({{study.file, 0, 0, key, e.what()}}));
+  }
+  const WorkspaceRun result = run_workspace(setup, kept, true, stop);
+  RunOutcome out;
+  out.interrupted = result.interrupted;
+  out.summary = result.summary;
+  return out;
+}
+
 // Runs one variant; never throws (every outcome is a row).
 Row run_one(const Study& study, long run, const std::string& out_dir, const std::atomic<bool>* stop,
             std::string* warning, bool* interrupted) {
@@ -301,6 +326,9 @@ Row run_one(const Study& study, long run, const std::string& out_dir, const std:
         break;
       case StudyBaseKind::kChoose:
         out = run_choose_variant(study, variant, run, kept, stop);
+        break;
+      case StudyBaseKind::kWorkspace:
+        out = run_workspace_variant(study, variant, run, kept, stop);
         break;
       case StudyBaseKind::kSimulate:
         out = run_simulate_variant(study, variant, run, kept, stop);

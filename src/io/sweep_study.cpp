@@ -18,6 +18,7 @@
 #include "cdpr/io/safe_text.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/sweep.hpp"
+#include "cdpr/io/workspace_run.hpp"
 #include "shortest_double.hpp"
 #include "strict_yaml.hpp"
 
@@ -334,6 +335,13 @@ void draw_samples(Study& study) {
   }
 }
 
+// path relative to base_dir (unless absolute or base_dir empty)
+std::string resolve_path(const std::string& base_dir, const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
+  return p.string();
+}
+
 // The kinds a base can be, by the key that names one explicitly (`base: {cwu: NAME}`): the
 // command that runs it, its file kind and its built-in files.
 struct BaseKindInfo {
@@ -349,12 +357,105 @@ constexpr BaseKindInfo kBaseKinds[] = {
 };
 // What `base` may be, for the messages.
 constexpr const char* kBaseKindsText =
-    "a scenario (simulate), a CWU scenario (cwu) or a choose task (choose)";
+    "a scenario (simulate), a CWU scenario (cwu), a choose task (choose) or {workspace: MODEL}";
 
-std::string resolve_path(const std::string& base_dir, const std::string& path) {
-  std::filesystem::path p(path);
-  if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
-  return p.string();
+// A workspace base is a mapping of `cdprsim workspace`'s settings (its options' names with _):
+// the model, the scenario of the actuator criterion, the grid and the task.
+constexpr std::string_view kWorkspaceKeys[] = {"workspace",   "scenario",  "resolution",
+                                               "v_max",       "a_max",     "wrench_box",
+                                               "orientation", "directions"};
+
+// A list of numbers at key (empty when absent); nullopt after an error.
+std::optional<std::vector<double>> read_numbers(ReadContext& context, const MapReader& m,
+                                                std::string_view key) {
+  std::vector<double> out;
+  const YAML::Node node = m.get(key, false);
+  if (!node.IsDefined()) return out;
+  if (!node.IsSequence()) {
+    context.error(node, m.child_path(key), "expected a list of numbers");
+    return std::nullopt;
+  }
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    const auto x =
+        internal::read_number(context, node[k], fmt::format("{}[{}]", m.child_path(key), k));
+    if (!x) return std::nullopt;
+    out.push_back(*x);
+  }
+  return out;
+}
+
+// The settings of a workspace base (at `path`: "base" in the study, "" in a variant's tree).
+WorkspaceRequest read_workspace_settings(ReadContext& context, const YAML::Node& node,
+                                         const std::string& path, const std::string& base_dir) {
+  const MapReader m(
+      context, node, path,
+      std::span<const std::string_view>(std::begin(kWorkspaceKeys), std::end(kWorkspaceKeys)));
+  WorkspaceRequest request;
+  if (!m.valid()) return request;
+  const auto resolve = [&](const std::string& name, bool model) {
+    const bool builtin =
+        model ? !builtin_model_text(name).empty() : !builtin_scenario_text(name).empty();
+    return builtin ? name : resolve_path(base_dir, name);
+  };
+  if (const auto model = m.string("workspace", true)) request.model = resolve(*model, true);
+  if (const auto scenario = m.string("scenario", false)) {
+    request.scenario = resolve(*scenario, false);
+  }
+  request.resolution = m.integer("resolution", false).value_or(request.resolution);
+  request.v_max = m.number("v_max", false);
+  request.a_max = m.number("a_max", false);
+  request.wrench_box = read_numbers(context, m, "wrench_box").value_or(std::vector<double>{});
+  request.orientation = read_numbers(context, m, "orientation").value_or(std::vector<double>{});
+  if (const YAML::Node d = m.get("directions", false); d.IsDefined()) {
+    if (!d.IsSequence()) {
+      context.error(d, m.child_path("directions"), "expected a list of [DX, DY, DZ]");
+    } else {
+      for (std::size_t k = 0; k < d.size(); ++k) {
+        const std::string at = fmt::format("{}[{}]", m.child_path("directions"), k);
+        if (const auto v = internal::read_vec3(context, d[k], at)) {
+          request.directions.insert(request.directions.end(), {v->x(), v->y(), v->z()});
+        }
+      }
+    }
+  }
+  request.threads = 1;  // the sweep runs the variants in parallel
+  return request;
+}
+
+// A workspace base {workspace: MODEL, ...}: its settings are the tree its parameters are set in
+// (as a scenario's keys are), its model (or its scenario's, with the actuator criterion) the
+// tree of the `model.` ones. Checked by prepare_workspace(), which `cdprsim workspace` calls.
+bool read_workspace_base(ReadContext& context, const YAML::Node& at, const MapReader& m,
+                         const std::string& base_dir, Study& study) {
+  study.kind = StudyBaseKind::kWorkspace;
+  study.base = m.string("workspace", true).value_or("");
+  study.base_dir = base_dir;
+  YAML::Emitter out;
+  out << at;
+  study.scenario_text = std::string(out.c_str()) + "\n";
+  const WorkspaceRequest request = read_workspace_settings(context, at, "base", base_dir);
+  if (!context.ok()) return false;
+  try {
+    WorkspaceSetup setup;
+    prepare_workspace(request, setup);
+    study.base_file = setup.source;
+    if (!request.scenario.empty()) {
+      study.model_text = load_scenario(request.scenario).model_text;
+    } else {
+      const std::string_view builtin = builtin_model_text(request.model);
+      study.model_text = builtin.empty() ? read_text_file(request.model) : std::string(builtin);
+    }
+    study.model_name = setup.source;
+  } catch (const FileError& e) {
+    for (const auto& d : e.diagnostics()) {
+      context.error(at, "base", "the base workspace is not valid: " + d.str());
+    }
+    return false;
+  } catch (const InvalidArgument& e) {
+    context.error(at, "base", std::string("the base workspace is not valid: ") + e.what());
+    return false;
+  }
+  return true;
 }
 
 // The base's kind and file from `base`: a built-in name (of one kind only), a file told by its
@@ -367,12 +468,22 @@ bool read_base_kind(ReadContext& context, const YAML::Node& at, const std::strin
   if (at.IsMap()) {
     std::vector<std::string_view> keys;
     for (const auto& info : kBaseKinds) keys.push_back(info.key);
+    keys.insert(keys.end(), std::begin(kWorkspaceKeys), std::end(kWorkspaceKeys));
     const MapReader m(context, at, "base", std::span<const std::string_view>(keys));
     if (!m.valid()) return false;
+    if (m.has("workspace")) return read_workspace_base(context, at, m, base_dir, study);
+    for (const auto key : kWorkspaceKeys) {
+      if (m.has(key)) {
+        context.error(m.get(key, false), m.child_path(key),
+                      "a setting of a workspace base: base: {workspace: MODEL, " +
+                          std::string(key) + ": ...}");
+        return false;
+      }
+    }
     for (const auto& info : kBaseKinds) {
       if (!m.has(info.key)) continue;
       if (explicit_kind != nullptr) {
-        context.error(at, "base", "name one base: one of simulate, cwu, choose");
+        context.error(at, "base", "name one base: one of simulate, cwu, choose, workspace");
         return false;
       }
       explicit_kind = &info;
@@ -380,7 +491,8 @@ bool read_base_kind(ReadContext& context, const YAML::Node& at, const std::strin
     if (explicit_kind == nullptr) {
       context.error(
           at, "base",
-          "name the base's kind: {simulate: SCENARIO}, {cwu: SCENARIO} or {choose: TASK}");
+          "name the base's kind: {simulate: SCENARIO}, {cwu: SCENARIO}, {choose: TASK} or "
+          "{workspace: MODEL, ...}");
       return false;
     }
     const auto value = m.string(explicit_kind->key, true);
@@ -456,6 +568,7 @@ void read_base(ReadContext& context, const MapReader& root, const std::string& b
   };
   try {
     if (!read_base_kind(context, at, base_dir, study)) return;
+    if (study.kind == StudyBaseKind::kWorkspace) return;  // checked by read_workspace_base()
     try {
       if (study.kind == StudyBaseKind::kCwu) {
         (void)parse_cwu_scenario(study.scenario_text, study.base_file);
@@ -536,6 +649,8 @@ const char* to_string(StudyBaseKind kind) {
       return "cwu";
     case StudyBaseKind::kChoose:
       return "choose";
+    case StudyBaseKind::kWorkspace:
+      return "workspace";
     case StudyBaseKind::kSimulate:
       break;
   }
@@ -623,9 +738,17 @@ Study parse_study(std::string_view text, const std::string& file_name,
       if (!p.in_model && (p.path == "schema_version" || p.path == "name")) {
         context.error(item.first, at, "not a parameter (each run is named by its number)");
       }
+      if (study.kind == StudyBaseKind::kWorkspace &&
+          (p.path == "workspace" || p.path == "scenario")) {
+        context.error(item.first, at,
+                      "not a parameter of a workspace base: vary the model's keys (model.KEY) "
+                      "or the grid's settings");
+      }
       read_parameter(context, item.second, p, study.design);
       if (!study.scenario_text.empty()) {
-        const std::string where = p.in_model ? "the model " + study.model_name : study.base_file;
+        const std::string where = p.in_model ? "the model " + study.model_name
+                                  : study.kind == StudyBaseKind::kWorkspace ? "the workspace base"
+                                                                            : study.base_file;
         const std::string missing =
             walk(p.in_model ? model_tree : scenario_tree, steps, where, nullptr);
         if (!missing.empty()) context.error(item.first, at, missing);
@@ -640,8 +763,10 @@ Study parse_study(std::string_view text, const std::string& file_name,
   }
   const SummaryKind summary_kind = study.kind == StudyBaseKind::kCwu      ? SummaryKind::kCwu
                                    : study.kind == StudyBaseKind::kChoose ? SummaryKind::kChoose
-                                   : study.robot                          ? SummaryKind::kRobot
-                                                                          : SummaryKind::kSimulate;
+                                   : study.kind == StudyBaseKind::kWorkspace
+                                       ? SummaryKind::kWorkspace
+                                   : study.robot ? SummaryKind::kRobot
+                                                 : SummaryKind::kSimulate;
   const std::span<const std::string_view> keys = summary_keys(summary_kind);
   const YAML::Node metrics = root.get("metrics", true);
   if (metrics.IsDefined() && (!metrics.IsSequence() || metrics.size() == 0)) {
@@ -686,10 +811,11 @@ Study parse_study(std::string_view text, const std::string& file_name,
           const std::string hint = internal::suggest(top, keys);
           context.error(metrics[k], at,
                         fmt::format("'{}' is not a summary.json key of a {} run{}", excerpt(top),
-                                    summary_kind == SummaryKind::kCwu      ? "CWU"
-                                    : summary_kind == SummaryKind::kChoose ? "choose"
-                                    : summary_kind == SummaryKind::kRobot  ? "general robot's"
-                                                                           : "3-DOF",
+                                    summary_kind == SummaryKind::kCwu         ? "CWU"
+                                    : summary_kind == SummaryKind::kChoose    ? "choose"
+                                    : summary_kind == SummaryKind::kWorkspace ? "workspace"
+                                    : summary_kind == SummaryKind::kRobot     ? "general robot's"
+                                                                              : "3-DOF",
                                     hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
         }
       } catch (const InvalidArgument& e) {
@@ -811,6 +937,20 @@ Shard parse_shard(std::string_view text) {
     throw InvalidArgument(fmt::format("--shard '{}': i must be in 1..N and N >= 1", excerpt(text)));
   }
   return shard;
+}
+
+WorkspaceRequest workspace_request(const Study& study, const Variant& variant, long run) {
+  const std::string file = fmt::format("{} base (sweep run {})", study.file, run);
+  ReadContext context(file);
+  const auto document = internal::parse_document(context, variant.scenario_text);
+  context.throw_if_errors();
+  WorkspaceRequest request = read_workspace_settings(context, *document, "", study.base_dir);
+  context.throw_if_errors();
+  if (!variant.model_text.empty()) {
+    request.model_text =
+        ModelText{variant.model_text, fmt::format("{} (sweep run {})", study.model_name, run)};
+  }
+  return request;
 }
 
 }  // namespace cdpr::io

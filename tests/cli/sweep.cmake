@@ -84,3 +84,21 @@ add_test(NAME cli.sweep_choose_jobs_and_shards_identical COMMAND ${SWEEP_IDENTIC
 add_test(NAME cli.report_sweep_choose
   COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report\\.html$' && test -s \"$1/runs/run-000001/report.html\" && test -s \"$1/runs/run-000001/chosen/run/report.html\" && grep -q 'runs/run-000001/report.html' \"$1/report.html\""
   $<TARGET_FILE:cdprsim> ${OUT}/sweep_choose_report ${SWEEP_CHOOSE_STUDY})
+
+# a workspace base {workspace: MODEL, ...}: its table the same for any --jobs and from shards,
+# its kept run the folder `cdprsim workspace` writes, with the workspace report
+set(SWEEP_WORKSPACE_STUDY ${DATA}/sweep-workspace-study.yaml)
+check_run(sweep_workspace --out ${OUT}/sweep_workspace
+  --header results.csv "run,model.carrier.mass,v_max,fraction.actuator,fraction.static,volume_m3.actuator,inscribed_box.volume_m3,status,events,message"
+  --lines results.csv 5
+  --exists runs/run-000003/points.csv
+  --json-eq index.json study.base_kind workspace
+  --json-eq index.json status_counts.completed 4
+  --match "^sweep cli-workspace-mass-speed: 4 runs \\(4 completed\\). results: "
+  -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_WORKSPACE_STUDY} --out ${OUT}/sweep_workspace)
+add_test(NAME cli.sweep_workspace_jobs_and_shards_identical COMMAND ${SWEEP_IDENTICAL_COMMAND}
+  $<TARGET_FILE:cdprsim> ${SWEEP_WORKSPACE_STUDY} ${OUT}/sweep_workspace_identical)
+add_test(NAME cli.report_sweep_workspace
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report\\.html$' && test -s \"$1/runs/run-000003/report.html\" && grep -q 'runs/run-000003/report.html' \"$1/report.html\""
+  $<TARGET_FILE:cdprsim> ${OUT}/sweep_workspace_report ${SWEEP_WORKSPACE_STUDY})
+cli_case(sweep_workspace_bad_base 2 "base: the base workspace is not valid: --resolution must be 2\\.\\.201" sweep ${DATA}/sweep-bad-workspace-study.yaml --out ${OUT}/sweep_workspace_bad)

@@ -19,6 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cdpr/io/workspace_run.hpp"
+
 namespace cdpr::io {
 
 inline constexpr int kStudySchemaVersion = 1;
@@ -62,11 +64,13 @@ enum class StudyDesign { kGrid, kLatinHypercube, kMonteCarlo };
 
 /// What a study's runs are: the command whose in-process function runs each variant.
 enum class StudyBaseKind {
-  kSimulate,  ///< a scenario (`cdprsim simulate`): 3-DOF core or general robot
-  kCwu,       ///< a CWU scenario (`cdprsim cwu`): one winch, a hanging load
-  kChoose,    ///< a choose task (`cdprsim choose`): the actuator choice of a task
+  kSimulate,   ///< a scenario (`cdprsim simulate`): 3-DOF core or general robot
+  kCwu,        ///< a CWU scenario (`cdprsim cwu`): one winch, a hanging load
+  kChoose,     ///< a choose task (`cdprsim choose`): the actuator choice of a task
+  kWorkspace,  ///< `{workspace: MODEL, ...}` (`cdprsim workspace`): a workspace grid
 };
-/// "simulate", "cwu", "choose": the command's name, as index.json and the docs write it.
+/// "simulate", "cwu", "choose", "workspace": the command's name, as index.json and the docs
+/// write it.
 [[nodiscard]] const char* to_string(StudyBaseKind kind);
 
 /// A study file read and checked (every key path found in the base's trees).
@@ -80,8 +84,8 @@ struct Study {
   StudyBaseKind kind{StudyBaseKind::kSimulate};
   std::string base_file;  ///< resolved: "builtin:NAME" or the path read
   std::string base_dir;   ///< the base file's folder (relative paths inside it)
-  /// The base file's text: a scenario, a CWU scenario or a choose task (the tree the parameters
-  /// without the `model.` prefix are set in).
+  /// The base file's text: a scenario, a CWU scenario or a choose task; for a workspace base
+  /// its settings mapping (the tree the parameters without the `model.` prefix are set in).
   std::string scenario_text;
   std::string model_name;  ///< the base model's file (built-in or path), for model.* variants
   std::string model_text;  ///< the model the base names; empty for a CWU scenario (none)
@@ -113,6 +117,12 @@ struct Variant {
   std::string label;          ///< `run 3 (model.carrier.mass = 18, controller.kp = 400)`
 };
 [[nodiscard]] Variant make_variant(const Study& study, long run);
+
+/// The workspace settings of run k of a workspace base (the variant's `scenario_text`; paths
+/// relative to the study's folder study.base_dir), on one thread, with a model.* variant's model
+/// text in place of the file. Throws FileError with every problem, at the settings' key paths.
+[[nodiscard]] WorkspaceRequest workspace_request(const Study& study, const Variant& variant,
+                                                 long run);
 
 /// A deterministic slice of the runs: shard `index` (1-based) of `count` holds runs
 /// [floor((index-1) R / count), floor(index R / count)).
