@@ -19,7 +19,7 @@
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/sweep.hpp"
 #include "cdpr/io/workspace_run.hpp"
-#include "test_support/temp_dir.hpp"
+#include "test_support/sweep_fixture.hpp"
 
 namespace cdpr {
 namespace {
@@ -27,16 +27,11 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return std::move(s).str();
-}
+using test::slurp;
 
-class SweepBases : public test::TempDirTest {
+class SweepBases : public test::SweepTest {
  protected:
-  SweepBases() : TempDirTest("sweep-bases") {}
+  SweepBases() : SweepTest("sweep-bases") {}
   void SetUp() override {
     TempDirTest::SetUp();
     // the seed's CWU case shortened to a 30 mm lift in 0.6 s: its con and first variable
@@ -83,20 +78,6 @@ class SweepBases : public test::TempDirTest {
     }
     return "";
   }
-  io::SweepOutcome run(const io::Study& s, const std::string& out, int jobs = 1,
-                       io::Shard shard = {}, bool resume = false,
-                       const std::atomic<bool>* stop = nullptr,
-                       std::function<void(long, long)> on_run = {}) const {
-    io::SweepOptions options;
-    options.out_dir = (dir_ / out).string();
-    options.jobs = jobs;
-    options.shard = shard;
-    options.resume = resume;
-    options.stop = stop;
-    options.on_run = std::move(on_run);
-    return io::run_sweep(s, options);
-  }
-  std::string table(const std::string& out) const { return slurp(dir_ / out / "results.csv"); }
 
   // The table of s is the same on 1 and 2 threads, after an interruption and --resume, and
   // from 3 shards merged; index.json too (merged and whole). Returns the table.

@@ -17,7 +17,7 @@
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/scenario_run.hpp"
-#include "test_support/temp_dir.hpp"
+#include "test_support/sweep_fixture.hpp"
 
 namespace cdpr {
 namespace {
@@ -26,16 +26,11 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return std::move(s).str();
-}
+using test::slurp;
 
-class Sweep : public test::TempDirTest {
+class Sweep : public test::SweepTest {
  protected:
-  Sweep() : TempDirTest("sweep") {}
+  Sweep() : SweepTest("sweep") {}
   void SetUp() override {
     TempDirTest::SetUp();
     // the paper case, shortened to 0.3 s: the same code paths at a tenth of the cost
@@ -59,20 +54,6 @@ class Sweep : public test::TempDirTest {
     }
     return "";
   }
-  io::SweepOutcome run(const io::Study& s, const std::string& out, int jobs = 1,
-                       io::Shard shard = {}, bool resume = false,
-                       const std::atomic<bool>* stop = nullptr,
-                       std::function<void(long, long)> on_run = {}) const {
-    io::SweepOptions options;
-    options.out_dir = (dir_ / out).string();
-    options.jobs = jobs;
-    options.shard = shard;
-    options.resume = resume;
-    options.stop = stop;
-    options.on_run = std::move(on_run);
-    return io::run_sweep(s, options);
-  }
-  std::string table(const std::string& out) const { return slurp(dir_ / out / "results.csv"); }
 
   static constexpr const char* kMassKp =
       "parameters:\n"

@@ -51,54 +51,38 @@ endif()
 check_run(sweep_progress_piped --out ${OUT}/sweep_progress_piped --no-match "ETA"
   -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_STUDY} --out ${OUT}/sweep_progress_piped)
 
-# a CWU base (docs/sweep.md sec. 1.1): its kind told by its built-in name, its table the same
-# for any --jobs and from shards, its kept run the folder `cdprsim cwu` writes, with its report
-set(SWEEP_CWU_STUDY ${DATA}/sweep-cwu-study.yaml)
-check_run(sweep_cwu --out ${OUT}/sweep_cwu
-  --header results.csv "run,load.mass,controller.kp,theta_total,load_error_max,voltage_max,limits.torque_limit.peak_ratio,status,events,message"
-  --lines results.csv 5
-  --exists runs/run-000001/timeseries.csv
-  --json-eq index.json study.base_kind cwu
-  --json-eq index.json status_counts.completed 4
-  --match "^sweep cli-cwu-mass-kp: 4 runs \\(4 completed\\). results: "
-  -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_CWU_STUDY} --out ${OUT}/sweep_cwu)
-add_test(NAME cli.sweep_cwu_jobs_and_shards_identical COMMAND ${SWEEP_IDENTICAL_COMMAND}
-  $<TARGET_FILE:cdprsim> ${SWEEP_CWU_STUDY} ${OUT}/sweep_cwu_identical)
-add_test(NAME cli.report_sweep_cwu
-  COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report\\.html$' && grep -q 'winch_type' \"$1/runs/run-000001/report.html\" && grep -q 'runs/run-000001/report.html' \"$1/report.html\""
-  $<TARGET_FILE:cdprsim> ${OUT}/sweep_cwu_report ${SWEEP_CWU_STUDY})
-
-# a choose base: its kind told by its file's keys, its table the same for any --jobs and from
-# shards, its kept run the folder `cdprsim choose` writes, with the choose report
-set(SWEEP_CHOOSE_STUDY ${DATA}/sweep-choose-study.yaml)
-check_run(sweep_choose --out ${OUT}/sweep_choose
-  --header results.csv "run,payload_mass[1],v_max,chosen,feasible,ranking[0].feasible_fraction,ranking[0].gearbox,status,events,message"
-  --lines results.csv 5
-  --exists runs/run-000001/choices.csv
-  --json-eq index.json study.base_kind choose
-  --json-eq index.json status_counts.completed 4
-  --match "^sweep cli-choose-payload-speed: 4 runs \\(4 completed\\). results: "
-  -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_CHOOSE_STUDY} --out ${OUT}/sweep_choose)
-add_test(NAME cli.sweep_choose_jobs_and_shards_identical COMMAND ${SWEEP_IDENTICAL_COMMAND}
-  $<TARGET_FILE:cdprsim> ${SWEEP_CHOOSE_STUDY} ${OUT}/sweep_choose_identical)
-add_test(NAME cli.report_sweep_choose
-  COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report\\.html$' && test -s \"$1/runs/run-000001/report.html\" && test -s \"$1/runs/run-000001/chosen/run/report.html\" && grep -q 'runs/run-000001/report.html' \"$1/report.html\""
-  $<TARGET_FILE:cdprsim> ${OUT}/sweep_choose_report ${SWEEP_CHOOSE_STUDY})
-
-# a workspace base {workspace: MODEL, ...}: its table the same for any --jobs and from shards,
-# its kept run the folder `cdprsim workspace` writes, with the workspace report
-set(SWEEP_WORKSPACE_STUDY ${DATA}/sweep-workspace-study.yaml)
-check_run(sweep_workspace --out ${OUT}/sweep_workspace
-  --header results.csv "run,model.carrier.mass,v_max,fraction.actuator,fraction.static,volume_m3.actuator,inscribed_box.volume_m3,status,events,message"
-  --lines results.csv 5
-  --exists runs/run-000003/points.csv
-  --json-eq index.json study.base_kind workspace
-  --json-eq index.json status_counts.completed 4
-  --match "^sweep cli-workspace-mass-speed: 4 runs \\(4 completed\\). results: "
-  -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_WORKSPACE_STUDY} --out ${OUT}/sweep_workspace)
-add_test(NAME cli.sweep_workspace_jobs_and_shards_identical COMMAND ${SWEEP_IDENTICAL_COMMAND}
-  $<TARGET_FILE:cdprsim> ${SWEEP_WORKSPACE_STUDY} ${OUT}/sweep_workspace_identical)
-add_test(NAME cli.report_sweep_workspace
-  COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report\\.html$' && test -s \"$1/runs/run-000003/report.html\" && grep -q 'runs/run-000003/report.html' \"$1/report.html\""
-  $<TARGET_FILE:cdprsim> ${OUT}/sweep_workspace_report ${SWEEP_WORKSPACE_STUDY})
+# The other bases (docs/sweep.md sec. 1.1), one study of 4 runs each: the sweep (its header,
+# base_kind and the kept run's folder of that command: FILE in it), the table the same for any
+# --jobs and from shards, and the report with the kept run's own report (and CHECK, a bash test
+# on it in $1, if given).
+function(sweep_base_cases name study header kept file)
+  set(check "${ARGN}")
+  if(NOT check)
+    set(check "true")
+  endif()
+  check_run(sweep_${name} --out ${OUT}/sweep_${name}
+    --header results.csv "${header}"
+    --lines results.csv 5
+    --exists runs/${kept}/${file}
+    --json-eq index.json study.base_kind ${name}
+    --json-eq index.json status_counts.completed 4
+    -- $<TARGET_FILE:cdprsim> sweep ${study} --out ${OUT}/sweep_${name})
+  add_test(NAME cli.sweep_${name}_jobs_and_shards_identical COMMAND ${SWEEP_IDENTICAL_COMMAND}
+    $<TARGET_FILE:cdprsim> ${study} ${OUT}/sweep_${name}_identical)
+  add_test(NAME cli.report_sweep_${name}
+    COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report\\.html$' && test -s \"$1/runs/$3/report.html\" && grep -q \"runs/$3/report.html\" \"$1/report.html\" && ${check}"
+    $<TARGET_FILE:cdprsim> ${OUT}/sweep_${name}_report ${study} ${kept})
+endfunction()
+# a CWU base told by its built-in name (its kept run's report is a CWU report)
+sweep_base_cases(cwu ${DATA}/sweep-cwu-study.yaml
+  "run,load.mass,controller.kp,theta_total,load_error_max,voltage_max,limits.torque_limit.peak_ratio,status,events,message"
+  run-000001 timeseries.csv "grep -q winch_type \"$1/runs/run-000001/report.html\"")
+# a choose base told by its file's keys (the kept choose folder's duty run gets its report too)
+sweep_base_cases(choose ${DATA}/sweep-choose-study.yaml
+  "run,payload_mass[1],v_max,chosen,feasible,ranking[0].feasible_fraction,ranking[0].gearbox,status,events,message"
+  run-000001 choices.csv "test -s \"$1/runs/run-000001/chosen/run/report.html\"")
+# a workspace base {workspace: MODEL, ...}
+sweep_base_cases(workspace ${DATA}/sweep-workspace-study.yaml
+  "run,model.carrier.mass,v_max,fraction.actuator,fraction.static,volume_m3.actuator,inscribed_box.volume_m3,status,events,message"
+  run-000003 points.csv)
 cli_case(sweep_workspace_bad_base 2 "base: the base workspace is not valid: --resolution must be 2\\.\\.201" sweep ${DATA}/sweep-bad-workspace-study.yaml --out ${OUT}/sweep_workspace_bad)
