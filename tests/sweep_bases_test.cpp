@@ -79,6 +79,24 @@ class SweepBases : public test::SweepTest {
     return "";
   }
 
+  // Every top-level key of a real summary is one summary_keys(kind) lists, and a study on base
+  // (varying `parameter`) takes them all as metrics, but the timings, `status` and `events`
+  // (the table's own columns).
+  void expect_every_key_a_metric(const nlohmann::ordered_json& summary, io::SummaryKind kind,
+                                 const std::string& base, const std::string& parameter) const {
+    const auto keys = io::summary_keys(kind);
+    std::string metrics;
+    for (const auto& [key, value] : summary.items()) {
+      EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << base << ": " << key;
+      if (key == "threads" || key == "wall_time_s" || key == "points_per_s" || key == "status" ||
+          key == "events") {
+        continue;
+      }
+      metrics += (metrics.empty() ? "" : ", ") + key;
+    }
+    EXPECT_EQ(study_error(base, "parameters: {" + parameter + "}\nmetrics: [" + metrics + "]\n"),
+              "");
+  }
   // The table of s is the same on 1 and 2 threads, after an interruption and --resume, and
   // from 3 shards merged; index.json too (merged and whole). Returns the table.
   std::string expect_table_invariant(const io::Study& s) const {
@@ -152,15 +170,7 @@ TEST_F(SweepBases, EveryCwuSummaryKeyIsAValidMetric) {
     io::CwuScenario scenario = io::load_cwu_scenario(name);
     scenario.settings.duration = 0.05;
     const auto summary = io::cwu_summary_json(scenario, io::run_cwu_scenario(scenario));
-    const auto keys = io::summary_keys(io::SummaryKind::kCwu);
-    std::string metrics;
-    for (const auto& [key, value] : summary.items()) {
-      EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << name << ": " << key;
-      if (key == "wall_time_s" || key == "status" || key == "events") continue;
-      metrics += (metrics.empty() ? "" : ", ") + key;
-    }
-    EXPECT_EQ(study_error(name, "parameters: {load.mass: [0.064]}\nmetrics: [" + metrics + "]\n"),
-              "");
+    expect_every_key_a_metric(summary, io::SummaryKind::kCwu, name, "load.mass: [0.064]");
   }
 }
 
@@ -220,16 +230,7 @@ TEST_F(SweepBases, ChooseBaseIsToldAndItsKeysChecked) {
   const auto summary =
       io::run_choose_task(io::load_choose_task((dir_ / "tiny-task.yaml").string()), options)
           .summary;
-  std::string metrics;
-  const auto keys = io::summary_keys(io::SummaryKind::kChoose);
-  for (const auto& [key, value] : summary.items()) {
-    EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
-    if (key == "threads" || key == "status") continue;
-    metrics += (metrics.empty() ? "" : ", ") + key;
-  }
-  EXPECT_EQ(
-      study_error("tiny-task.yaml", "parameters: {v_max: [0.4]}\nmetrics: [" + metrics + "]\n"),
-      "");
+  expect_every_key_a_metric(summary, io::SummaryKind::kChoose, "tiny-task.yaml", "v_max: [0.4]");
 }
 
 // The choose table does not depend on threads, resumes or shards; a kept run is the choose
@@ -301,18 +302,9 @@ TEST_F(SweepBases, WorkspaceBaseIsItsSettingsAndItsModel) {
   request.resolution = 3;
   io::prepare_workspace(request, setup);
   const auto summary = io::run_workspace(setup, "", false, nullptr).summary;
-  std::string metrics;
-  const auto keys = io::summary_keys(io::SummaryKind::kWorkspace);
-  for (const auto& [key, value] : summary.items()) {
-    EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
-    if (key == "threads" || key == "wall_time_s" || key == "points_per_s" || key == "status") {
-      continue;
-    }
-    metrics += (metrics.empty() ? "" : ", ") + key;
-  }
-  EXPECT_EQ(study_error("{workspace: cpr-a, scenario: cpr-a-maxon, resolution: 3}",
-                        "parameters: {model.carrier.mass: [20]}\nmetrics: [" + metrics + "]\n"),
-            "");
+  expect_every_key_a_metric(summary, io::SummaryKind::kWorkspace,
+                            "{workspace: cpr-a, scenario: cpr-a-maxon, resolution: 3}",
+                            "model.carrier.mass: [20]");
 }
 
 // The workspace table does not depend on threads, resumes or shards; model keys vary the
