@@ -1,14 +1,17 @@
 // Sweep throughput on the paper case (cpr-a, 3.5 s at 0.5 ms RK4): runs per second of a whole
 // `cdprsim sweep` (variants, loaders, runs, journal, table, index) on 1 and 2 threads, the run
 // alone, and the per-run overhead of the sweep (make the variant's texts and load them).
-// docs/validation.md sec. 11 quotes the figures.
+// BM_SweepBase: runs per second of a sweep on each of the other bases (CWU scenario, choose
+// task, workspace grid) on 1 thread. docs/validation.md sec. 15 quotes the figures.
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include "cdpr/io/actuator_choice.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/scenario_run.hpp"
 #include "cdpr/io/sweep.hpp"
@@ -84,5 +87,51 @@ void BM_SweepVariantTexts(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SweepVariantTexts)->Unit(benchmark::kMicrosecond);
+
+// The other bases, 4 runs each on 1 thread: the seed's CWU case (8.5 s at 0.1 ms) x load mass
+// and kp; the nominal-power task cut to one motor (6 candidates), one drum and a 3^3 grid x
+// payload and speed; CPR-A's actuator workspace on cpr-a-maxon's drives, 11^3 points, x carrier
+// mass and speed.
+void BM_SweepBase(benchmark::State& state) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("cdpr-bench-sweep-base-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::string task(cdpr::io::builtin_choose_task_text("nominal-power-study"));
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"  - {radius: 0.05, inertia: 1.0e-3}\n", ""},
+        {"  - {radius: 0.1, inertia: 2.0e-3}\n", ""},
+        {"motors: [maxon-RE40-150W-48V-148877, maxon-EC90flat-400W-30V-607930]",
+         "motors: [maxon-RE40-150W-48V-148877]"},
+        {"resolution: 9", "resolution: 3"}}) {
+    task.replace(task.find(from), from.size(), to);
+  }
+  std::ofstream(dir / "task.yaml") << task;
+  const char* bases[] = {
+      "base: seed-two-cylinder\nparameters:\n  load.mass: [0.064, 0.2]\n  controller.kp: [50, "
+      "100]\nmetrics: [theta_total, load_error_max]\n",
+      "base: task.yaml\nparameters:\n  payload_mass[1]: [15, 40]\n  v_max: [0.2, 0.417]\n"
+      "metrics: [chosen, feasible]\n",
+      "base: {workspace: cpr-a, scenario: cpr-a-maxon, resolution: 11, v_max: 0.2}\n"
+      "parameters:\n  model.carrier.mass: [10, 40]\n  v_max: [0.1, 0.5]\n"
+      "metrics: [fraction.actuator, fraction.static]\n"};
+  const cdpr::io::Study study = cdpr::io::parse_study(
+      std::string("schema_version: 1\n") + bases[state.range(0)], "bench-study.yaml", dir.string());
+  cdpr::io::SweepOptions options;
+  options.out_dir = (dir / "out").string();
+  options.jobs = 1;
+  for (auto _ : state) {
+    fs::remove_all(options.out_dir);
+    benchmark::DoNotOptimize(cdpr::io::run_sweep(study, options));
+  }
+  fs::remove_all(dir);
+  state.SetLabel(to_string(study.kind));
+  const auto runs = static_cast<double>(state.iterations() * study.runs());
+  state.counters["runs_per_s"] = benchmark::Counter(runs, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SweepBase)
+    ->DenseRange(0, 2)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
