@@ -9,6 +9,7 @@
 
 #include "cdpr/error.hpp"
 #include "cdpr/io/result_folder.hpp"
+#include "cdpr/io/results.hpp"
 #include "cdpr/io/safe_text.hpp"
 #include "cdpr/io/workspace_results.hpp"
 
@@ -40,6 +41,15 @@ ScenarioEnvelope scenario_envelope(const Scenario& sc) {
   ScenarioEnvelope e;
   const double dt = sc.settings.controller.period > 0 ? sc.settings.controller.period : 1e-3;
   const double t0 = sc.trajectory.start_time();
+  // every control instant is sampled: a reference too long for that is refused, not thinned
+  // (the bound `cdprsim simulate` asks to confirm at)
+  if (!(sc.settings.duration / dt <= kMaxStepsUnconfirmed)) {
+    throw InvalidArgument(fmt::format(
+        "--scenario '{}': its {:g} s at a {:g} s control period are {:.3g} instants, over the "
+        "{:g} the actuator criterion samples for the reference's peak speed and acceleration",
+        escape_text(sc.name), sc.settings.duration, dt, sc.settings.duration / dt,
+        kMaxStepsUnconfirmed));
+  }
   const auto steps = static_cast<long>(std::ceil(sc.settings.duration / dt));
   for (long k = 0; k <= steps; ++k) {
     const double t = t0 + std::min(sc.settings.duration, static_cast<double>(k) * dt);

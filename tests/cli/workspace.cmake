@@ -75,3 +75,6 @@ add_test(NAME cli.workspace_report
 # a point-mass model whose winches declare motors is judged on them (hold only without a task)
 cli_case(workspace_model_drives 0 "\"drives\": \"model\"" workspace ${PROJECT_SOURCE_DIR}/docs/examples/annotated-model.yaml --resolution 4 --json)
 cli_case(workspace_model_drives_moving 0 "actuator binding: .*amplifier_current:M3" workspace ${PROJECT_SOURCE_DIR}/docs/examples/annotated-model.yaml --resolution 5 --v-max 0.3 --a-max 0.5)
+# a scenario whose reference is too long to sample at every control instant is refused, not
+# sampled for ever (1e9 s at 1 ms: 1e12 instants)
+cli_case(workspace_actuator_scenario_too_long 64 "its 1e\\+09 s at a 0\\.001 s control period are 1e\\+12 instants" workspace cpr-a --scenario ${DATA}/scenario_huge_duration.yaml --resolution 3)
