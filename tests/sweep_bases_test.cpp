@@ -163,6 +163,21 @@ TEST_F(SweepBases, CwuKeyPathsAndMetricsAreCheckedAgainstTheCwuKind) {
       HasSubstr("a timing of the machine"));
 }
 
+// A sampled design holds every draw in memory from the start: a design of more than 1e7 draws
+// is refused at the study's line, before any is drawn (found by reading the fuzzed loader).
+TEST_F(SweepBases, SampledDesignsOfTooManyDrawsAreRefused) {
+  const std::string parameters =
+      "parameters:\n  load.mass: {range: [0.05, 0.1]}\n  controller.kp: {range: [50, 100]}\n"
+      "metrics: [theta_total]\n";
+  EXPECT_THAT(study_error("cwu-short.yaml", parameters + "design: {type: latin_hypercube, samples: "
+                                                         "5000001, seed: 1}\n"),
+              HasSubstr(":7:9: design.samples: 5000001 samples of 2 parameters are 1e+07 draws"));
+  EXPECT_EQ(study("cwu-short.yaml",
+                  parameters + "design: {type: monte_carlo, samples: 5000000, seed: 1}\n")
+                .runs(),
+            5000000);
+}
+
 // Every top-level key of a real CWU summary is a metric a study may name (but the timing, and
 // status and events, the table's own columns).
 TEST_F(SweepBases, EveryCwuSummaryKeyIsAValidMetric) {

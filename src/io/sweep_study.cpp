@@ -825,6 +825,19 @@ Study parse_study(std::string_view text, const std::string& file_name,
       study.metrics.push_back(*name);
     }
   }
+  // a sampled design holds every run's draw of every parameter (8 bytes each) from the start
+  constexpr double kMaxDraws = 1e7;
+  if (study.design != StudyDesign::kGrid &&
+      static_cast<double>(study.samples) * static_cast<double>(study.parameters.size()) >
+          kMaxDraws) {
+    context.error(root.get("design", true), "design.samples",
+                  fmt::format("{} samples of {} parameters are {:.3g} draws, each held in memory: "
+                              "at most {:g} (split the study into several)",
+                              study.samples, study.parameters.size(),
+                              static_cast<double>(study.samples) *
+                                  static_cast<double>(study.parameters.size()),
+                              kMaxDraws));
+  }
   context.throw_if_errors();
   if (study.design != StudyDesign::kGrid) draw_samples(study);
   const long runs = study.runs();
