@@ -88,8 +88,10 @@ struct Study {
   /// its settings mapping (the tree the parameters without the `model.` prefix are set in).
   std::string scenario_text;
   std::string model_name;  ///< the base model's file (built-in or path), for model.* variants
-  std::string model_text;  ///< the model the base names; empty for a CWU scenario (none)
-  bool robot{false};       ///< the base runs the general robot (summary kind robot)
+  /// The model the base names (a workspace base with a scenario: the scenario's model, which
+  /// its actuator criterion runs); empty for a CWU scenario, which names none.
+  std::string model_text;
+  bool robot{false};  ///< the base runs the general robot (summary kind robot)
   StudyDesign design{StudyDesign::kGrid};
   long samples{0};  ///< sampled designs
   std::uint64_t seed{0};
