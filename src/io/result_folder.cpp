@@ -158,11 +158,53 @@ std::span<const std::string_view> required_summary_keys(SummaryKind kind) {
                                                               "samples",
                                                               "simulated_time_s",
                                                               "series"};
+  // run_choose_task() and workspace_summary_json(): every key in every summary
+  static constexpr std::array<std::string_view, 23> kChoose = {
+      "cdprsim_version", "kind",           "task",
+      "task_source",     "description",    "model",
+      "payload_mass_kg", "required_box_m", "min_fraction",
+      "v_max_m_per_s",   "a_max_m_per_s2", "supply_voltage_V",
+      "resolution",      "candidates",     "feasible",
+      "ranking",         "pareto_front",   "power_comparison",
+      "by_motor",        "chosen",         "threads",
+      "files",           "status"};
+  static constexpr std::array<std::string_view, 28> kWorkspace = {"cdprsim_version",
+                                                                  "model",
+                                                                  "model_source",
+                                                                  "carrier",
+                                                                  "dof",
+                                                                  "runs",
+                                                                  "resolution",
+                                                                  "grid",
+                                                                  "anchors",
+                                                                  "orientation_rpy_rad",
+                                                                  "wrench_box",
+                                                                  "tension_bounds",
+                                                                  "max_condition",
+                                                                  "points",
+                                                                  "counts",
+                                                                  "volume_m3",
+                                                                  "fraction",
+                                                                  "actuator",
+                                                                  "inscribed_box",
+                                                                  "inscribed_box_actuator",
+                                                                  "binding",
+                                                                  "binding_vertices",
+                                                                  "actuator_binding",
+                                                                  "threads",
+                                                                  "wall_time_s",
+                                                                  "points_per_s",
+                                                                  "files",
+                                                                  "status"};
   switch (kind) {
     case SummaryKind::kCwu:
       return kCwu;
     case SummaryKind::kRobot:
       return kRobot;
+    case SummaryKind::kChoose:
+      return kChoose;
+    case SummaryKind::kWorkspace:
+      return kWorkspace;
     case SummaryKind::kSimulate:
       break;
   }
@@ -215,17 +257,28 @@ std::span<const std::string_view> summary_keys(SummaryKind kind) {
     keys.insert(keys.end(), more.begin(), more.end());
     return keys;
   };
+  // cwu_summary_json()'s keys beyond the required ones (`message` and `seed_comparison` of some
+  // runs only)
+  static constexpr std::string_view kCwuMore[] = {
+      "file",       "form",        "message",        "R_initial",       "R_final",
+      "torque_max", "current_max", "load_error_max", "theta_error_max", "units",
+      "limits",     "energy",      "steps",          "wall_time_s",     "reference",
+      "response",   "actuator",    "seed_comparison"};
   static const std::vector<std::string_view> simulate = join(SummaryKind::kSimulate, kSimulateMore);
+  static const std::vector<std::string_view> cwu = join(SummaryKind::kCwu, kCwuMore);
   static const std::vector<std::string_view> robot = join(SummaryKind::kRobot, kRobotMore);
   switch (kind) {
     case SummaryKind::kSimulate:
       return simulate;
     case SummaryKind::kRobot:
       return robot;
+    case SummaryKind::kChoose:
+    case SummaryKind::kWorkspace:
+      return required_summary_keys(kind);
     case SummaryKind::kCwu:
       break;
   }
-  return required_summary_keys(SummaryKind::kCwu);
+  return cwu;
 }
 
 std::span<const std::string_view> required_summary_keys(bool cwu) {

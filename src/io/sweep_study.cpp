@@ -10,11 +10,15 @@
 #include <fmt/format.h>
 
 #include "cdpr/error.hpp"
+#include "cdpr/io/actuator_choice.hpp"
+#include "cdpr/io/catalogue.hpp"
+#include "cdpr/io/cwu_scenario.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/safe_text.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/sweep.hpp"
+#include "cdpr/io/workspace_run.hpp"
 #include "shortest_double.hpp"
 #include "strict_yaml.hpp"
 
@@ -25,7 +29,8 @@ using internal::MapReader;
 using internal::ReadContext;
 
 // Figures of the machine, not of the run: a table that holds them differs with --jobs.
-constexpr std::string_view kTimingKeys[] = {"wall_time_s", "realtime_factor"};
+constexpr std::string_view kTimingKeys[] = {"wall_time_s", "realtime_factor", "threads",
+                                            "points_per_s"};
 
 std::string format_number(double x) {
   char buffer[80];
@@ -330,37 +335,269 @@ void draw_samples(Study& study) {
   }
 }
 
-// The base scenario's texts and kind; errors at the `base` key.
-void read_base(ReadContext& context, const MapReader& root, const std::string& base_dir,
-               Study& study) {
-  const auto base = root.string("base", true);
-  if (!base) return;
-  study.base = *base;
-  const YAML::Node at = root.get("base", true);
-  study.base_position = position_of(at);
-  try {
-    if (const auto text = builtin_scenario_text(*base); !text.empty()) {
-      study.base_file = "builtin:" + *base;
-      study.scenario_text = std::string(text);
+// path relative to base_dir (unless absolute or base_dir empty)
+std::string resolve_path(const std::string& base_dir, const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
+  return p.string();
+}
+
+// The kinds a base can be, by the key that names one explicitly (`base: {cwu: NAME}`): the
+// command that runs it, its file kind and its built-in files.
+struct BaseKindInfo {
+  StudyBaseKind kind;
+  const char* key;
+  internal::FileKind file_kind;
+  std::string_view (*builtin)(std::string_view);
+};
+constexpr BaseKindInfo kBaseKinds[] = {
+    {StudyBaseKind::kSimulate, "simulate", internal::FileKind::kScenario, builtin_scenario_text},
+    {StudyBaseKind::kCwu, "cwu", internal::FileKind::kCwuScenario, builtin_cwu_scenario_text},
+    {StudyBaseKind::kChoose, "choose", internal::FileKind::kChooseTask, builtin_choose_task_text},
+};
+// What `base` may be, for the messages.
+constexpr const char* kBaseKindsText =
+    "a scenario (simulate), a CWU scenario (cwu), a choose task (choose) or {workspace: MODEL}";
+
+// A workspace base is a mapping of `cdprsim workspace`'s settings (its options' names with _):
+// the model, the scenario of the actuator criterion, the grid and the task.
+constexpr std::string_view kWorkspaceKeys[] = {"workspace",   "scenario",  "resolution",
+                                               "v_max",       "a_max",     "wrench_box",
+                                               "orientation", "directions"};
+
+// A list of numbers at key (empty when absent); nullopt after an error.
+std::optional<std::vector<double>> read_numbers(ReadContext& context, const MapReader& m,
+                                                std::string_view key) {
+  std::vector<double> out;
+  const YAML::Node node = m.get(key, false);
+  if (!node.IsDefined()) return out;
+  if (!node.IsSequence()) {
+    context.error(node, m.child_path(key), "expected a list of numbers");
+    return std::nullopt;
+  }
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    const auto x =
+        internal::read_number(context, node[k], fmt::format("{}[{}]", m.child_path(key), k));
+    if (!x) return std::nullopt;
+    out.push_back(*x);
+  }
+  return out;
+}
+
+// The settings of a workspace base (at `path`: "base" in the study, "" in a variant's tree).
+WorkspaceRequest read_workspace_settings(ReadContext& context, const YAML::Node& node,
+                                         const std::string& path, const std::string& base_dir) {
+  const MapReader m(
+      context, node, path,
+      std::span<const std::string_view>(std::begin(kWorkspaceKeys), std::end(kWorkspaceKeys)));
+  WorkspaceRequest request;
+  if (!m.valid()) return request;
+  const auto resolve = [&](const std::string& name, bool model) {
+    const bool builtin =
+        model ? !builtin_model_text(name).empty() : !builtin_scenario_text(name).empty();
+    return builtin ? name : resolve_path(base_dir, name);
+  };
+  if (const auto model = m.string("workspace", true)) request.model = resolve(*model, true);
+  if (const auto scenario = m.string("scenario", false)) {
+    request.scenario = resolve(*scenario, false);
+  }
+  request.resolution = m.integer("resolution", false).value_or(request.resolution);
+  request.v_max = m.number("v_max", false);
+  request.a_max = m.number("a_max", false);
+  request.wrench_box = read_numbers(context, m, "wrench_box").value_or(std::vector<double>{});
+  request.orientation = read_numbers(context, m, "orientation").value_or(std::vector<double>{});
+  if (const YAML::Node d = m.get("directions", false); d.IsDefined()) {
+    if (!d.IsSequence()) {
+      context.error(d, m.child_path("directions"), "expected a list of [DX, DY, DZ]");
     } else {
-      std::filesystem::path path(*base);
-      if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
-      study.base_file = path.string();
-      study.base_dir = path.parent_path().string();
-      study.scenario_text = read_text_file(study.base_file);
+      for (std::size_t k = 0; k < d.size(); ++k) {
+        const std::string at = fmt::format("{}[{}]", m.child_path("directions"), k);
+        if (const auto v = internal::read_vec3(context, d[k], at)) {
+          request.directions.insert(request.directions.end(), {v->x(), v->y(), v->z()});
+        }
+      }
     }
-    const Scenario scenario = parse_scenario(study.scenario_text, study.base_file, study.base_dir);
-    study.robot = scenario.robot.has_value();
-    study.model_text = scenario.model_text;
-    // the model's origin, for the variants' diagnostics
-    const YAML::Node document = YAML::Load(study.scenario_text);
-    const std::string reference = document["model"].as<std::string>();
-    study.model_name = builtin_model_text(reference).empty()
-                           ? (std::filesystem::path(study.base_dir) / reference).string()
-                           : "builtin:" + reference;
+  }
+  request.threads = 1;  // the sweep runs the variants in parallel
+  return request;
+}
+
+// A workspace base {workspace: MODEL, ...}: its settings are the tree its parameters are set in
+// (as a scenario's keys are), its model (or its scenario's, with the actuator criterion) the
+// tree of the `model.` ones. Checked by prepare_workspace(), which `cdprsim workspace` calls.
+bool read_workspace_base(ReadContext& context, const YAML::Node& at, const MapReader& m,
+                         const std::string& base_dir, Study& study) {
+  study.kind = StudyBaseKind::kWorkspace;
+  study.base = m.string("workspace", true).value_or("");
+  study.base_dir = base_dir;
+  YAML::Emitter out;
+  out << at;
+  study.scenario_text = std::string(out.c_str()) + "\n";
+  const WorkspaceRequest request = read_workspace_settings(context, at, "base", base_dir);
+  if (!context.ok()) return false;
+  try {
+    WorkspaceSetup setup;
+    prepare_workspace(request, setup);
+    study.base_file = setup.source;
+    if (!request.scenario.empty()) {
+      study.model_text = load_scenario(request.scenario).model_text;
+    } else {
+      const std::string_view builtin = builtin_model_text(request.model);
+      study.model_text = builtin.empty() ? read_text_file(request.model) : std::string(builtin);
+    }
+    study.model_name = setup.source;
   } catch (const FileError& e) {
     for (const auto& d : e.diagnostics()) {
-      context.error(at, "base", "the base scenario is not valid: " + d.str());
+      context.error(at, "base", "the base workspace is not valid: " + d.str());
+    }
+    return false;
+  } catch (const InvalidArgument& e) {
+    context.error(at, "base", std::string("the base workspace is not valid: ") + e.what());
+    return false;
+  }
+  return true;
+}
+
+// The base's kind and file from `base`: a built-in name (of one kind only), a file told by its
+// top-level keys (internal::detect_file_kind(), the table the loaders use to refuse a file of
+// another kind), or a mapping {KIND: NAME} that says the kind. False after recording an error.
+bool read_base_kind(ReadContext& context, const YAML::Node& at, const std::string& base_dir,
+                    Study& study) {
+  std::string name;
+  const BaseKindInfo* explicit_kind = nullptr;
+  if (at.IsMap()) {
+    std::vector<std::string_view> keys;
+    for (const auto& info : kBaseKinds) keys.push_back(info.key);
+    keys.insert(keys.end(), std::begin(kWorkspaceKeys), std::end(kWorkspaceKeys));
+    const MapReader m(context, at, "base", std::span<const std::string_view>(keys));
+    if (!m.valid()) return false;
+    if (m.has("workspace")) return read_workspace_base(context, at, m, base_dir, study);
+    for (const auto key : kWorkspaceKeys) {
+      if (m.has(key)) {
+        context.error(m.get(key, false), m.child_path(key),
+                      "a setting of a workspace base: base: {workspace: MODEL, " +
+                          std::string(key) + ": ...}");
+        return false;
+      }
+    }
+    for (const auto& info : kBaseKinds) {
+      if (!m.has(info.key)) continue;
+      if (explicit_kind != nullptr) {
+        context.error(at, "base", "name one base: one of simulate, cwu, choose, workspace");
+        return false;
+      }
+      explicit_kind = &info;
+    }
+    if (explicit_kind == nullptr) {
+      context.error(
+          at, "base",
+          "name the base's kind: {simulate: SCENARIO}, {cwu: SCENARIO}, {choose: TASK} or "
+          "{workspace: MODEL, ...}");
+      return false;
+    }
+    const auto value = m.string(explicit_kind->key, true);
+    if (!value) return false;
+    name = *value;
+  } else {
+    const auto value = internal::read_string(context, at, "base");
+    if (!value) return false;
+    name = *value;
+  }
+  study.base = name;
+  // a built-in name: of the kind given, else of the one kind that has it
+  std::vector<const BaseKindInfo*> builtin;
+  for (const auto& info : kBaseKinds) {
+    if ((explicit_kind == nullptr || explicit_kind == &info) && !info.builtin(name).empty()) {
+      builtin.push_back(&info);
+    }
+  }
+  if (builtin.size() > 1) {
+    context.error(at, "base",
+                  fmt::format("'{}' is a built-in {} and a built-in {}: say which, e.g. base: "
+                              "{{{}: {}}}",
+                              excerpt(name), builtin[0]->key, builtin[1]->key, builtin[1]->key,
+                              excerpt(name)));
+    return false;
+  }
+  if (builtin.size() == 1) {
+    study.kind = builtin[0]->kind;
+    study.base_file = "builtin:" + name;
+    study.scenario_text = std::string(builtin[0]->builtin(name));
+    return true;
+  }
+  study.base_file = resolve_path(base_dir, name);
+  study.base_dir = std::filesystem::path(study.base_file).parent_path().string();
+  study.scenario_text = read_text_file(study.base_file);
+  if (explicit_kind != nullptr) {
+    study.kind = explicit_kind->kind;
+    return true;
+  }
+  // the file's kind by its keys; a file that is no YAML map is left to the scenario loader,
+  // which reports it at its line
+  std::optional<internal::FileKind> file_kind;
+  std::string looks_like;
+  try {
+    file_kind = internal::detect_file_kind(YAML::Load(study.scenario_text), &looks_like);
+  } catch (const YAML::Exception&) {
+    file_kind.reset();
+  }
+  study.kind = StudyBaseKind::kSimulate;
+  if (!file_kind) return true;
+  for (const auto& info : kBaseKinds) {
+    if (info.file_kind == *file_kind) {
+      study.kind = info.kind;
+      return true;
+    }
+  }
+  context.error(at, "base",
+                fmt::format("{} is {}: a study's base is {}", excerpt(study.base_file), looks_like,
+                            kBaseKindsText));
+  return false;
+}
+
+// The base's texts and kind, checked by its kind's loader; errors at the `base` key.
+void read_base(ReadContext& context, const MapReader& root, const std::string& base_dir,
+               Study& study) {
+  const YAML::Node at = root.get("base", true);
+  if (!at.IsDefined()) return;
+  study.base_position = position_of(at);
+  const auto what = [&] {
+    return study.kind == StudyBaseKind::kCwu      ? "CWU scenario"
+           : study.kind == StudyBaseKind::kChoose ? "choose task"
+                                                  : "scenario";
+  };
+  try {
+    if (!read_base_kind(context, at, base_dir, study)) return;
+    if (study.kind == StudyBaseKind::kWorkspace) return;  // checked by read_workspace_base()
+    try {
+      if (study.kind == StudyBaseKind::kCwu) {
+        (void)parse_cwu_scenario(study.scenario_text, study.base_file);
+        return;
+      }
+      if (study.kind == StudyBaseKind::kChoose) {
+        study.model_text = parse_choose_task(study.scenario_text, study.base_file, study.base_dir,
+                                             builtin_catalogue())
+                               .model_text;
+      } else {
+        const Scenario scenario =
+            parse_scenario(study.scenario_text, study.base_file, study.base_dir);
+        study.robot = scenario.robot.has_value();
+        study.model_text = scenario.model_text;
+      }
+      // the model's origin, for the variants' diagnostics
+      const YAML::Node document = YAML::Load(study.scenario_text);
+      const std::string reference = document["model"].as<std::string>();
+      study.model_name = builtin_model_text(reference).empty()
+                             ? (std::filesystem::path(study.base_dir) / reference).string()
+                             : "builtin:" + reference;
+    } catch (const FileError& e) {
+      for (const auto& d : e.diagnostics()) {
+        context.error(at, "base", fmt::format("the base {} is not valid: {}", what(), d.str()));
+      }
+    }
+  } catch (const FileError& e) {  // an unreadable base file
+    for (const auto& d : e.diagnostics()) {
+      context.error(at, "base", fmt::format("the base {} is not valid: {}", what(), d.str()));
     }
   }
 }
@@ -404,6 +641,20 @@ std::vector<KeyStep> parse_key_path(std::string_view path) {
     }
   }
   return steps;
+}
+
+const char* to_string(StudyBaseKind kind) {
+  switch (kind) {
+    case StudyBaseKind::kCwu:
+      return "cwu";
+    case StudyBaseKind::kChoose:
+      return "choose";
+    case StudyBaseKind::kWorkspace:
+      return "workspace";
+    case StudyBaseKind::kSimulate:
+      break;
+  }
+  return "simulate";
 }
 
 long Study::runs() const {
@@ -477,7 +728,9 @@ Study parse_study(std::string_view text, const std::string& file_name,
         context.error(item.first, at, e.what());
         continue;
       }
-      p.in_model = steps.size() > 1 && steps[0].index < 0 && steps[0].key == "model";
+      // a CWU scenario names no model: `model.` is then a key of its own file
+      p.in_model = steps.size() > 1 && steps[0].index < 0 && steps[0].key == "model" &&
+                   study.kind != StudyBaseKind::kCwu;
       p.target_path = p.in_model ? p.path.substr(6) : p.path;
       if (p.in_model) steps.erase(steps.begin());
       varies_model_keys = varies_model_keys || p.in_model;
@@ -485,9 +738,17 @@ Study parse_study(std::string_view text, const std::string& file_name,
       if (!p.in_model && (p.path == "schema_version" || p.path == "name")) {
         context.error(item.first, at, "not a parameter (each run is named by its number)");
       }
+      if (study.kind == StudyBaseKind::kWorkspace &&
+          (p.path == "workspace" || p.path == "scenario")) {
+        context.error(item.first, at,
+                      "not a parameter of a workspace base: vary the model's keys (model.KEY) "
+                      "or the grid's settings");
+      }
       read_parameter(context, item.second, p, study.design);
       if (!study.scenario_text.empty()) {
-        const std::string where = p.in_model ? "the model " + study.model_name : study.base_file;
+        const std::string where = p.in_model ? "the model " + study.model_name
+                                  : study.kind == StudyBaseKind::kWorkspace ? "the workspace base"
+                                                                            : study.base_file;
         const std::string missing =
             walk(p.in_model ? model_tree : scenario_tree, steps, where, nullptr);
         if (!missing.empty()) context.error(item.first, at, missing);
@@ -500,8 +761,13 @@ Study parse_study(std::string_view text, const std::string& file_name,
                     "both: the keys are checked against the base's model");
     }
   }
-  const std::span<const std::string_view> keys =
-      summary_keys(study.robot ? SummaryKind::kRobot : SummaryKind::kSimulate);
+  const SummaryKind summary_kind = study.kind == StudyBaseKind::kCwu      ? SummaryKind::kCwu
+                                   : study.kind == StudyBaseKind::kChoose ? SummaryKind::kChoose
+                                   : study.kind == StudyBaseKind::kWorkspace
+                                       ? SummaryKind::kWorkspace
+                                   : study.robot ? SummaryKind::kRobot
+                                                 : SummaryKind::kSimulate;
+  const std::span<const std::string_view> keys = summary_keys(summary_kind);
   const YAML::Node metrics = root.get("metrics", true);
   if (metrics.IsDefined() && (!metrics.IsSequence() || metrics.size() == 0)) {
     context.error(metrics, "metrics", "expected a list of summary.json key paths");
@@ -545,7 +811,11 @@ Study parse_study(std::string_view text, const std::string& file_name,
           const std::string hint = internal::suggest(top, keys);
           context.error(metrics[k], at,
                         fmt::format("'{}' is not a summary.json key of a {} run{}", excerpt(top),
-                                    study.robot ? "general robot's" : "3-DOF",
+                                    summary_kind == SummaryKind::kCwu         ? "CWU"
+                                    : summary_kind == SummaryKind::kChoose    ? "choose"
+                                    : summary_kind == SummaryKind::kWorkspace ? "workspace"
+                                    : summary_kind == SummaryKind::kRobot     ? "general robot's"
+                                                                              : "3-DOF",
                                     hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
         }
       } catch (const InvalidArgument& e) {
@@ -554,6 +824,19 @@ Study parse_study(std::string_view text, const std::string& file_name,
       }
       study.metrics.push_back(*name);
     }
+  }
+  // a sampled design holds every run's draw of every parameter (8 bytes each) from the start
+  constexpr double kMaxDraws = 1e7;
+  if (study.design != StudyDesign::kGrid &&
+      static_cast<double>(study.samples) * static_cast<double>(study.parameters.size()) >
+          kMaxDraws) {
+    context.error(root.get("design", true), "design.samples",
+                  fmt::format("{} samples of {} parameters are {:.3g} draws, each held in memory: "
+                              "at most {:g} (split the study into several)",
+                              study.samples, study.parameters.size(),
+                              static_cast<double>(study.samples) *
+                                  static_cast<double>(study.parameters.size()),
+                              kMaxDraws));
   }
   context.throw_if_errors();
   if (study.design != StudyDesign::kGrid) draw_samples(study);
@@ -667,6 +950,20 @@ Shard parse_shard(std::string_view text) {
     throw InvalidArgument(fmt::format("--shard '{}': i must be in 1..N and N >= 1", excerpt(text)));
   }
   return shard;
+}
+
+WorkspaceRequest workspace_request(const Study& study, const Variant& variant, long run) {
+  const std::string file = fmt::format("{} base (sweep run {})", study.file, run);
+  ReadContext context(file);
+  const auto document = internal::parse_document(context, variant.scenario_text);
+  context.throw_if_errors();
+  WorkspaceRequest request = read_workspace_settings(context, *document, "", study.base_dir);
+  context.throw_if_errors();
+  if (!variant.model_text.empty()) {
+    request.model_text =
+        ModelText{variant.model_text, fmt::format("{} (sweep run {})", study.model_name, run)};
+  }
+  return request;
 }
 
 }  // namespace cdpr::io

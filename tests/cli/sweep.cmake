@@ -14,8 +14,8 @@ check_run(sweep_files --out ${OUT}/sweep_files
   --match "^sweep cli-mass-kp: 4 runs \\(4 completed\\). results: "
   -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_STUDY} --out ${OUT}/sweep_files)
 # the same table on 1 and 2 threads, and from two shards merged
-add_test(NAME cli.sweep_jobs_and_shards_identical
-  COMMAND bash -c "rm -rf \"$2\" && mkdir -p \"$2\" && \"$0\" sweep \"$1\" --out \"$2/j1\" --jobs 1 >/dev/null && \"$0\" sweep \"$1\" --out \"$2/j2\" --jobs 2 >/dev/null && cmp \"$2/j1/results.csv\" \"$2/j2/results.csv\" && \"$0\" sweep \"$1\" --out \"$2/s1\" --shard 1/2 >/dev/null && \"$0\" sweep \"$1\" --out \"$2/s2\" --shard 2/2 >/dev/null && \"$0\" sweep merge \"$2/s2\" \"$2/s1\" --out \"$2/m\" >/dev/null && cmp \"$2/j1/results.csv\" \"$2/m/results.csv\" && cmp \"$2/j1/index.json\" \"$2/m/index.json\""
+set(SWEEP_IDENTICAL_COMMAND bash -c "rm -rf \"$2\" && mkdir -p \"$2\" && \"$0\" sweep \"$1\" --out \"$2/j1\" --jobs 1 >/dev/null && \"$0\" sweep \"$1\" --out \"$2/j2\" --jobs 2 >/dev/null && cmp \"$2/j1/results.csv\" \"$2/j2/results.csv\" && \"$0\" sweep \"$1\" --out \"$2/s1\" --shard 1/2 >/dev/null && \"$0\" sweep \"$1\" --out \"$2/s2\" --shard 2/2 >/dev/null && \"$0\" sweep merge \"$2/s2\" \"$2/s1\" --out \"$2/m\" >/dev/null && cmp \"$2/j1/results.csv\" \"$2/m/results.csv\" && cmp \"$2/j1/index.json\" \"$2/m/index.json\"")
+add_test(NAME cli.sweep_jobs_and_shards_identical COMMAND ${SWEEP_IDENTICAL_COMMAND}
   $<TARGET_FILE:cdprsim> ${SWEEP_STUDY} ${OUT}/sweep_identical)
 add_test(NAME cli.sweep_interrupt_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_interrupt.sh ${OUT}/sweep_interrupt
@@ -50,3 +50,39 @@ if(SCRIPT_PROGRAM)
 endif()
 check_run(sweep_progress_piped --out ${OUT}/sweep_progress_piped --no-match "ETA"
   -- $<TARGET_FILE:cdprsim> sweep ${SWEEP_STUDY} --out ${OUT}/sweep_progress_piped)
+
+# The other bases (docs/sweep.md sec. 1.1), one study of 4 runs each: the sweep (its header,
+# base_kind and the kept run's folder of that command: FILE in it), the table the same for any
+# --jobs and from shards, and the report with the kept run's own report (and CHECK, a bash test
+# on it in $1, if given).
+function(sweep_base_cases name study header kept file)
+  set(check "${ARGN}")
+  if(NOT check)
+    set(check "true")
+  endif()
+  check_run(sweep_${name} --out ${OUT}/sweep_${name}
+    --header results.csv "${header}"
+    --lines results.csv 5
+    --exists runs/${kept}/${file}
+    --json-eq index.json study.base_kind ${name}
+    --json-eq index.json status_counts.completed 4
+    -- $<TARGET_FILE:cdprsim> sweep ${study} --out ${OUT}/sweep_${name})
+  add_test(NAME cli.sweep_${name}_jobs_and_shards_identical COMMAND ${SWEEP_IDENTICAL_COMMAND}
+    $<TARGET_FILE:cdprsim> ${study} ${OUT}/sweep_${name}_identical)
+  add_test(NAME cli.report_sweep_${name}
+    COMMAND bash -c "rm -rf \"$1\" && \"$0\" sweep \"$2\" --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report\\.html$' && test -s \"$1/runs/$3/report.html\" && grep -q \"runs/$3/report.html\" \"$1/report.html\" && ${check}"
+    $<TARGET_FILE:cdprsim> ${OUT}/sweep_${name}_report ${study} ${kept})
+endfunction()
+# a CWU base told by its built-in name (its kept run's report is a CWU report)
+sweep_base_cases(cwu ${DATA}/sweep-cwu-study.yaml
+  "run,load.mass,controller.kp,theta_total,load_error_max,voltage_max,limits.torque_limit.peak_ratio,status,events,message"
+  run-000001 timeseries.csv "grep -q winch_type \"$1/runs/run-000001/report.html\"")
+# a choose base told by its file's keys (the kept choose folder's duty run gets its report too)
+sweep_base_cases(choose ${DATA}/sweep-choose-study.yaml
+  "run,payload_mass[1],v_max,chosen,feasible,ranking[0].feasible_fraction,ranking[0].gearbox,status,events,message"
+  run-000001 choices.csv "test -s \"$1/runs/run-000001/chosen/run/report.html\"")
+# a workspace base {workspace: MODEL, ...}
+sweep_base_cases(workspace ${DATA}/sweep-workspace-study.yaml
+  "run,model.carrier.mass,v_max,fraction.actuator,fraction.static,volume_m3.actuator,inscribed_box.volume_m3,status,events,message"
+  run-000003 points.csv)
+cli_case(sweep_workspace_bad_base 2 "base: the base workspace is not valid: --resolution must be 2\\.\\.201" sweep ${DATA}/sweep-bad-workspace-study.yaml --out ${OUT}/sweep_workspace_bad)
