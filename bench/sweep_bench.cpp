@@ -20,14 +20,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// carrier mass x kp: 2 x 4 = 8 runs of the paper case
+// carrier mass x kp: 4 x 8 = 32 runs of the paper case; with 8 runs the last run's imbalance
+// between two threads (up to half a run of 35 ms) and the study's fixed costs held the ratio
+// of 1 to 2 threads at 1.6x, with 32 it shows how the runs themselves scale
 constexpr const char* kStudy =
     "schema_version: 1\n"
     "name: bench-mass-kp\n"
     "base: cpr-a\n"
     "parameters:\n"
-    "  model.carrier.mass: [18.0, 22.0]\n"
-    "  controller.kp: {range: [300, 500], count: 4}\n"
+    "  model.carrier.mass: [18.0, 19.0, 21.0, 22.0]\n"
+    "  controller.kp: {range: [300, 500], count: 8}\n"
     "metrics: [carrier_error_max, tension_min, voltage_max]\n";
 
 void BM_SweepPaperCase(benchmark::State& state) {

@@ -304,7 +304,9 @@ TEST(TensionDistribution, PointMassClosedFormEqualsTheGeneralPath) {
         const double tolerance = 1e-9 * std::max(1.0, general.tensions.cwiseAbs().maxCoeff());
         EXPECT_LT((fast.tensions - general.tensions).cwiseAbs().maxCoeff(), tolerance)
             << "m " << m << " case " << i;
-        if (method == TensionMethod::kExact) EXPECT_EQ(fast.iterations > 0, general.iterations > 0);
+        if (method == TensionMethod::kExact) {
+          EXPECT_EQ(fast.iterations > 0, general.iterations > 0);
+        }
         ++compared;
         active += fast.feasible && fast.iterations > 0;
         infeasible += !fast.feasible;

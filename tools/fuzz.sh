@@ -11,8 +11,9 @@ build=${BUILD:-build-fuzz}
 jobs=${JOBS:-1}
 targets=${TARGETS:-"model scenario cwu catalogue choose study"}
 
+# no precompiled headers: they are proven with g++ (Release, ASan), not yet with clang here
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_FLAGS_FUZZ=-O1 \
-  -DCDPR_BUILD_FUZZERS=ON -DCDPR_BUILD_TESTS=OFF >/dev/null
+  -DCDPR_BUILD_FUZZERS=ON -DCDPR_BUILD_TESTS=OFF -DCDPR_PCH=OFF >/dev/null
 # shellcheck disable=SC2086
 cmake --build "$build" -j "$jobs" --target $(printf 'fuzz_%s ' $targets)
 
