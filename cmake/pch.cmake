@@ -1,7 +1,10 @@
 # Precompiled headers: the standard, Eigen, fmt and nlohmann/json headers that most sources
-# include are parsed once per target instead of once per source. Parsing was about half of the
-# compile time of an I/O source (report.cpp: 42 s of CPU without, 18 s with; docs/validation.md
-# sec. 5), and CI compiles the project three times (Release, sanitizers, fuzzers).
+# include are parsed once per target instead of once per source. CI compiles the project three
+# times (Release, sanitizers, fuzzers). Measured per source (user + sys CPU, g++ 12, Release):
+# report.cpp 28 -> 18 s, commands.cpp 21.7 -> 18.5 s, sweep_study.cpp 15.1 -> 12.9 s,
+# scenario_io_test.cpp 9.2 -> 8.3 s; cable_plant.cpp (optimiser-bound) 39.7 s either way. Local
+# builds with ccache may prefer -DCDPR_PCH=OFF (ccache caches a PCH build only with its
+# pch_defines,time_macros sloppiness).
 option(CDPR_PCH "Precompile the common headers of each target" ON)
 
 set(CDPR_PCH_STD <algorithm> <array> <cmath> <cstdint> <filesystem> <fstream> <functional>
