@@ -15,21 +15,21 @@ include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
 include(cmake/pch.cmake)
 
-if(CDPR_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
-
 if(CDPR_BUILD_FUZZERS)
   # libFuzzer ships with clang only; g++ has no -fsanitize=fuzzer.
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "CDPR_BUILD_FUZZERS=ON needs clang (found ${CMAKE_CXX_COMPILER_ID}). "
                         "Configure a separate build dir, e.g. CC=clang-14 CXX=clang++-14 cmake -S . "
-                        "-B build-fuzz -DCDPR_BUILD_FUZZERS=ON, or run tools/fuzz.sh.")
+                        "-B build-asan -DCDPR_SANITIZE=ON -DCDPR_BUILD_FUZZERS=ON, or run "
+                        "`make asan` or tools/fuzz.sh.")
   endif()
-  # Every project source gets coverage and sanitizers; only the harnesses link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+  # Every project source gets coverage and sanitizers; only the harnesses link libFuzzer's main,
+  # so the same objects also serve the test suite under the sanitizers (`make asan`, CI).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+elseif(CDPR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

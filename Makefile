@@ -31,16 +31,21 @@ bench: deps
 	cmake --build build-bench -j $(JOBS) --target cdpr_bench
 	./build-bench/bench/cdpr_bench
 
+# The suite under ASan + UBSan, built by clang 14 together with the libFuzzer harnesses: one
+# sanitized tree serves both (clang compiles this code base 2-3x faster than g++ with the
+# sanitizers on; docs/validation.md sec. 9).
+ASAN_BUILD ?= build-asan
 asan: deps
-	cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCDPR_SANITIZE=ON \
-	  -DCMAKE_CXX_FLAGS_DEBUG="-g -O1 -fno-omit-frame-pointer"
-	cmake --build build-asan -j $(JOBS)
+	CC=clang-14 CXX=clang++-14 cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+	  -DCDPR_SANITIZE=ON -DCDPR_BUILD_FUZZERS=ON -DCMAKE_CXX_FLAGS_DEBUG="-O1"
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir build-asan --output-on-failure -j $(JOBS)
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
 
-# libFuzzer on the four YAML loaders (clang 14), FUZZ_SECONDS per target (docs/validation.md).
+# libFuzzer on the YAML loaders, FUZZ_SECONDS per target (docs/validation.md); reuses the tree of
+# `make asan` when there is one.
 fuzz: deps
-	bash tools/fuzz.sh $(FUZZ_SECONDS)
+	BUILD=$(ASAN_BUILD) bash tools/fuzz.sh $(FUZZ_SECONDS)
 
 format:
 	clang-format-14 -i $$(git ls-files '*.cpp' '*.hpp')

@@ -2,6 +2,9 @@
 add_library(cdpr_warnings INTERFACE)
 target_compile_options(cdpr_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wold-style-cast
-  -Wnon-virtual-dtor -Woverloaded-virtual -Wimplicit-fallthrough -Wdouble-promotion
-  # g++ 12 raises false positives inside Eigen's fixed-size expressions at -O2.
-  -Wno-maybe-uninitialized -Wno-array-bounds)
+  -Wnon-virtual-dtor -Woverloaded-virtual -Wimplicit-fallthrough -Wdouble-promotion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # g++ 12 raises false positives inside Eigen's fixed-size expressions at -O2 (clang has
+  # neither option).
+  target_compile_options(cdpr_warnings INTERFACE -Wno-maybe-uninitialized -Wno-array-bounds)
+endif()

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Fuzzes the five YAML loaders and the sweep's study loader with libFuzzer (tests/fuzz/):
-# configures build-fuzz with clang 14, builds the harnesses, runs each for SECONDS_PER_TARGET
-# (default 60) and fails on any crash, sanitizer report, leak or timeout, printing the input that
-# triggered it.
+# builds the harnesses in BUILD (configured with clang 14 unless it is a fuzzer tree already),
+# runs each for SECONDS_PER_TARGET (default 60) and fails on any crash, sanitizer report, leak or
+# timeout, printing the input that triggered it.
 #   tools/fuzz.sh [SECONDS_PER_TARGET]      env: BUILD (build-fuzz), JOBS (1), TARGETS
 set -euo pipefail
 cd "$(git rev-parse --show-toplevel)"
@@ -11,9 +11,12 @@ build=${BUILD:-build-fuzz}
 jobs=${JOBS:-1}
 targets=${TARGETS:-"model scenario cwu catalogue choose study"}
 
-# no precompiled headers: they are proven with g++ (Release, ASan), not yet with clang here
-CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_FLAGS_FUZZ=-O1 \
-  -DCDPR_BUILD_FUZZERS=ON -DCDPR_BUILD_TESTS=OFF -DCDPR_PCH=OFF >/dev/null
+# A tree configured with the fuzzers on (e.g. `make asan`'s, which also builds the test suite) is
+# used as it is; any other is configured here with clang 14, without the tests.
+if ! grep -qs '^CDPR_BUILD_FUZZERS:BOOL=ON' "$build/CMakeCache.txt"; then
+  CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Fuzz \
+    -DCMAKE_CXX_FLAGS_FUZZ=-O1 -DCDPR_BUILD_FUZZERS=ON -DCDPR_BUILD_TESTS=OFF >/dev/null
+fi
 # shellcheck disable=SC2086
 cmake --build "$build" -j "$jobs" --target $(printf 'fuzz_%s ' $targets)
 
