@@ -228,12 +228,12 @@ PlantInverse plant_inverse_dynamics(const CablePlant& plant, const Pose& pose, c
   }
   PlantInverse r;
   const CableState cables = cable_state(plant.cables, pose);
-  WinchKinematics k;
-  winch_kinematics(plant, cables, nu, k);
-  const WinchJacobian& J = k.jacobian;
-  r.winch_angles = k.angles;
-  r.winch_rates = k.rates;
-  r.winch_accel = J * nu_dot + k.bias;
+  WinchKinematics wk;
+  winch_kinematics(plant, cables, nu, wk);
+  const WinchJacobian& J = wk.jacobian;
+  r.winch_angles = wk.angles;
+  r.winch_rates = wk.rates;
+  r.winch_accel = J * nu_dot + wk.bias;
 
   // M_A nu' + b = w_ext + w_gravity + w_c (sec. 12)
   r.required_wrench = mass_matrix(plant.body, R) * nu_dot -
@@ -257,7 +257,7 @@ PlantInverse plant_inverse_dynamics(const CablePlant& plant, const Pose& pose, c
   // the torques: from bounded tensions where each cable has its winch, else least squares
   bool bounded = true;
   // cable forces t = Theta^T diag(R_ref / R_eff) M
-  const WinchVector scale = reference_radii(plant).cwiseQuotient(k.radius);
+  const WinchVector scale = reference_radii(plant).cwiseQuotient(wk.radius);
   const WinchCableMatrix theta_s = scale.asDiagonal() * plant.angle_map;
   const auto theta_t = theta_s.transpose();
   // each cable on a winch of its own (Theta a scaled permutation): the bounds are on t

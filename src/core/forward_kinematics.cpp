@@ -9,6 +9,7 @@
 #include "cdpr/kinematics/inverse_kinematics.hpp"
 #include "cdpr/kinematics/workspace.hpp"
 #include "kinematics_tables.hpp"
+#include "levenberg_marquardt.hpp"
 
 namespace cdpr {
 namespace {
@@ -36,10 +37,41 @@ SearchRegion search_region(const RobotModel& model) {
           model.anchor_plane_z() - 1e-3 * scale, scale};
 }
 
-constexpr double kLambdaInitial = 1e-8;  // near-Newton from the start: warm starts are close
-constexpr double kLambdaMax = 1e12;      // beyond this the solve has stalled
+// Least squares on the tables' angles theta_lin(p) = u(p) / R_ref (kinematics_tables.hpp), the
+// search kept inside the region.
+struct AngleFit {
+  const RobotModel& model;
+  const SearchRegion& region;
+  const Vec3& angles;
+  double tolerance;
+  Vec3 p;
+  InverseKinematicsResult ik;
+  Vec3 r;
+  double cost;
+  Vec3 p_next{};
+  InverseKinematicsResult ik_next{};
+  Vec3 r_next{};
 
-// Levenberg-Marquardt on the tables' angles theta_lin(p) = u(p) / R_ref (kinematics_tables.hpp).
+  [[nodiscard]] bool done() const { return !(cost > tolerance); }
+  void normal_equations(Mat3& JtJ, Vec3& g) const {
+    JtJ = ik.jacobian.transpose() * ik.jacobian;
+    g = ik.jacobian.transpose() * r;
+  }
+  bool try_step(const Vec3& delta) {
+    p_next = p + delta;
+    if (!region.contains(p_next)) return false;
+    ik_next = internal::table_kinematics(model, p_next);
+    r_next = angles - ik_next.winch_angles;
+    return r_next.norm() < cost;
+  }
+  void accept() {
+    p = p_next;
+    ik = ik_next;
+    r = r_next;
+    cost = r.norm();
+  }
+};
+
 FkResult solve_linear(const RobotModel& model, const Vec3& angles, const Vec3& initial_guess,
                       const FkOptions& options) {
   FkResult result;
@@ -51,47 +83,18 @@ FkResult solve_linear(const RobotModel& model, const Vec3& angles, const Vec3& i
   // itself: start a guess on or above it a little below.
   Vec3 p = initial_guess.cwiseMax(region.lower).cwiseMin(region.upper);
   p.z() = std::min(p.z(), region.start_z_max);
-  InverseKinematicsResult ik = internal::table_kinematics(model, p);
-  Vec3 r = angles - ik.winch_angles;
-  double cost = r.norm();
-  double lambda = kLambdaInitial;
+  const InverseKinematicsResult ik = internal::table_kinematics(model, p);
+  const Vec3 r = angles - ik.winch_angles;
+  AngleFit fit{model, region, angles, options.tolerance, p, ik, r, r.norm()};
+  const internal::LmOutcome lm =
+      internal::levenberg_marquardt<Mat3, Vec3>(fit, options.max_iterations);
 
-  // Levenberg-Marquardt with Marquardt's diagonal scaling on theta(p) = angles.
-  int iteration = 0;
-  while (cost > options.tolerance && iteration < options.max_iterations) {
-    ++iteration;
-    const Mat3 JtJ = ik.jacobian.transpose() * ik.jacobian;
-    const Vec3 gradient = ik.jacobian.transpose() * r;
-    Mat3 damped = JtJ;
-    damped.diagonal() += lambda * JtJ.diagonal();
-    const Vec3 step = damped.ldlt().solve(gradient);
-    const Vec3 candidate = p + step;
-    bool accepted = false;
-    if (step.allFinite() && region.contains(candidate)) {
-      const InverseKinematicsResult ik_new = internal::table_kinematics(model, candidate);
-      const Vec3 r_new = angles - ik_new.winch_angles;
-      const double cost_new = r_new.norm();
-      if (cost_new < cost) {
-        p = candidate;
-        ik = ik_new;
-        r = r_new;
-        cost = cost_new;
-        lambda = std::max(lambda * 0.1, 1e-15);
-        accepted = true;
-      }
-    }
-    if (!accepted) {
-      lambda *= 10.0;
-      if (lambda > kLambdaMax) break;
-    }
-  }
-
-  result.position = p;
-  result.iterations = iteration;
-  result.residual = cost;
-  if (cost <= options.tolerance) {
-    result.status = inside_box(model, p) ? FkStatus::kConverged : FkStatus::kOutsideBox;
-  } else if (lambda > kLambdaMax || region.near_boundary(p, 1e-3 * region.scale)) {
+  result.position = fit.p;
+  result.iterations = lm.iterations;
+  result.residual = fit.cost;
+  if (fit.cost <= options.tolerance) {
+    result.status = inside_box(model, fit.p) ? FkStatus::kConverged : FkStatus::kOutsideBox;
+  } else if (lm.stalled || region.near_boundary(fit.p, 1e-3 * region.scale)) {
     // stalled, or pushed against the edge of the region where the rope model holds
     result.status = FkStatus::kUnreachable;
   } else {

@@ -9,6 +9,7 @@
 
 #include "cable_geometry_internal.hpp"
 #include "cdpr/error.hpp"
+#include "levenberg_marquardt.hpp"
 #include "number_text.hpp"
 
 namespace cdpr {
@@ -23,24 +24,8 @@ using SquareUnknowns =
 using PoseVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 using PoseSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
 
-// Levenberg-Marquardt damping as in forward_kinematics.cpp (docs/conventions.md sec. 6):
-// near-Newton from the start, x0.1 after an accepted step, x10 after a rejected one.
-constexpr double kLambdaInitial = 1e-8;
-constexpr double kLambdaMin = 1e-15;
-constexpr double kLambdaMax = 1e12;
 // cond(J) above ~1e8 (J^T J's eigenvalue ratio below 1e-16): the Jacobian has lost rank.
 constexpr double kSingularRatio = 1e-16;
-
-// Marquardt's scaling: damp each unknown by its own curvature, so the step does not depend on
-// units (metres, radians, newtons); a zero curvature (a direction no equation sees) gets the
-// largest one, which keeps the damped matrix positive definite.
-template <typename Matrix>
-void add_damping(Matrix& damped, double lambda) {
-  const double floor = 1e-12 * std::max(damped.diagonal().maxCoeff(), 1e-300);
-  for (Index i = 0; i < damped.rows(); ++i) {
-    damped(i, i) += lambda * std::max(damped(i, i), floor);
-  }
-}
 
 template <typename Matrix>
 bool lost_rank(const Matrix& JtJ) {
@@ -98,57 +83,57 @@ LengthError length_error(const CableState& state, const CableVector& lengths) {
 }
 
 // Geometric problem: min |l(x) - L|^2 with dl/dx = -A (n = 6 rows, or 3 for a point mass).
-PoseSolveResult solve_geometric(const CableSet& cables, const CableVector& lengths,
-                                const Pose& guess, int n, const PoseSolveOptions& options) {
-  PoseSolveResult result;
-  Pose x = guess;
-  CableState state = cable_state(cables, x);  // throws on a zero-length cable at the guess
-  LengthError e = length_error(state, lengths);
-  double cost = e.r.squaredNorm();
-  double lambda = kLambdaInitial;
-  bool stalled = false;
-  int iteration = 0;
-  while (e.max_abs > options.tolerance && iteration < options.max_iterations) {
-    ++iteration;
+struct LengthFit {
+  const CableSet& cables;
+  const CableVector& lengths;
+  int n;
+  double tolerance;
+  Pose x;
+  CableState state;
+  LengthError e;
+  double cost;
+  Pose x_next{};
+  CableState state_next{};
+  LengthError e_next{};
+
+  [[nodiscard]] bool done() const { return !(e.max_abs > tolerance); }
+  void normal_equations(PoseSquare& JtJ, PoseVector& g) const {
     // J = -A (m x n): J^T J = A^T A, -J^T r = A^T r
     const auto S = state.structure.topRows(n);
-    const PoseSquare JtJ = S * S.transpose();
-    const PoseVector rhs = S * e.r;
-    bool accepted = false;
-    while (!accepted) {
-      PoseSquare damped = JtJ;
-      add_damping(damped, lambda);
-      const PoseVector delta = damped.ldlt().solve(rhs);
-      const Pose candidate = moved(x, delta);
-      CableState next;
-      if (delta.allFinite() && internal::fill_cable_state(cables, candidate, next)) {
-        const LengthError e_next = length_error(next, lengths);
-        if (e_next.r.squaredNorm() < cost) {
-          x = candidate;
-          state = next;
-          e = e_next;
-          cost = e.r.squaredNorm();
-          lambda = std::max(lambda * 0.1, kLambdaMin);
-          accepted = true;
-          continue;
-        }
-      }
-      lambda *= 10.0;
-      if (lambda > kLambdaMax) break;
-    }
-    if (!accepted) {
-      stalled = true;
-      break;
-    }
+    JtJ = S * S.transpose();
+    g = S * e.r;
   }
-  result.pose = x;
-  result.iterations = iteration;
-  result.residual = e.max_abs;
-  if (e.max_abs <= options.tolerance) {
+  bool try_step(const PoseVector& delta) {
+    x_next = moved(x, delta);
+    if (!internal::fill_cable_state(cables, x_next, state_next)) return false;
+    e_next = length_error(state_next, lengths);
+    return e_next.r.squaredNorm() < cost;
+  }
+  void accept() {
+    x = x_next;
+    state = state_next;
+    e = e_next;
+    cost = e.r.squaredNorm();
+  }
+};
+
+PoseSolveResult solve_geometric(const CableSet& cables, const CableVector& lengths,
+                                const Pose& guess, int n, const PoseSolveOptions& options) {
+  CableState state = cable_state(cables, guess);  // throws on a zero-length cable at the guess
+  const LengthError e = length_error(state, lengths);
+  LengthFit fit{cables, lengths, n, options.tolerance, guess, state, e, e.r.squaredNorm()};
+  const internal::LmOutcome lm =
+      internal::levenberg_marquardt<PoseSquare, PoseVector>(fit, options.max_iterations);
+  PoseSolveResult result;
+  result.pose = fit.x;
+  result.iterations = lm.iterations;
+  result.residual = fit.e.max_abs;
+  if (fit.e.max_abs <= options.tolerance) {
     result.status = PoseSolveStatus::kConverged;
-  } else if (stalled) {
-    const auto S = state.structure.topRows(n);
-    const PoseSquare JtJ = S * S.transpose();
+  } else if (lm.stalled) {
+    PoseSquare JtJ;
+    PoseVector g;
+    fit.normal_equations(JtJ, g);
     result.status = lost_rank(JtJ) ? PoseSolveStatus::kSingular : PoseSolveStatus::kStalled;
   } else {
     result.status = PoseSolveStatus::kMaxIterations;
@@ -191,6 +176,48 @@ struct Equilibrium {
   }
 };
 
+// The iterate of the equilibrium solve: (x, t), with its residual.
+struct EquilibriumFit {
+  const Equilibrium& eq;
+  double tolerance;
+  double wrench_tolerance;
+  Pose x;
+  CableVector t;
+  CableState state;
+  Unknowns F{};
+  double wrench_norm{0.0};
+  double cost{0.0};
+  Pose x_next{};
+  CableVector t_next{};
+  CableState state_next{};
+  Unknowns F_next{};
+  double wrench_next{0.0};
+
+  [[nodiscard]] bool done() const {
+    return F.tail(eq.m).cwiseAbs().maxCoeff() <= tolerance && wrench_norm <= wrench_tolerance;
+  }
+  void normal_equations(SquareUnknowns& JtJ, Unknowns& g) const {
+    SquareUnknowns J;
+    eq.jacobian(x, t, state, J);
+    JtJ = J.transpose() * J;
+    g = -(J.transpose() * F);
+  }
+  bool try_step(const Unknowns& delta) {
+    x_next = moved(x, delta.head(eq.n));
+    t_next = t + delta.tail(eq.m);
+    return eq.residual(x_next, t_next, state_next, F_next, wrench_next) &&
+           F_next.squaredNorm() < cost;
+  }
+  void accept() {
+    x = x_next;
+    t = t_next;
+    state = state_next;
+    F = F_next;
+    wrench_norm = wrench_next;
+    cost = F.squaredNorm();
+  }
+};
+
 PoseSolveResult solve_equilibrium(const CableSet& cables, const CableVector& lengths,
                                   const Pose& guess, const Vec6& wrench, int n,
                                   const PoseSolveOptions& options) {
@@ -202,70 +229,28 @@ PoseSolveResult solve_equilibrium(const CableSet& cables, const CableVector& len
                        n,
                        m,
                        std::max(1.0, wrench.norm() + options.weight.force.norm())};
-  PoseSolveResult result;
-  Pose x = guess;
-  CableState state = cable_state(cables, x);  // throws on a zero-length cable at the guess
+  CableState state = cable_state(cables, guess);  // throws on a zero-length cable at the guess
   // start: the least-squares tensions at the guess
-  CableVector t = state.structure.topRows(n).colPivHouseholderQr().solve(
-      -external_wrench(wrench, options.weight, x).head(n));
-  Unknowns F;
-  double wrench_norm = 0.0;
-  (void)eq.residual(x, t, state, F, wrench_norm);
-  double cost = F.squaredNorm();
-  double lambda = kLambdaInitial;
-  bool stalled = false;
-  int iteration = 0;
-  const auto done = [&] {
-    return F.tail(m).cwiseAbs().maxCoeff() <= options.tolerance &&
-           wrench_norm <= options.wrench_tolerance;
-  };
-  SquareUnknowns J;
-  while (!done() && iteration < options.max_iterations) {
-    ++iteration;
-    eq.jacobian(x, t, state, J);
-    const SquareUnknowns JtJ = J.transpose() * J;
-    const Unknowns rhs = -(J.transpose() * F);
-    bool accepted = false;
-    while (!accepted) {
-      SquareUnknowns damped = JtJ;
-      add_damping(damped, lambda);
-      const Unknowns delta = damped.ldlt().solve(rhs);
-      const Pose x_next = moved(x, delta.head(n));
-      const CableVector t_next = t + delta.tail(m);
-      CableState state_next;
-      Unknowns F_next;
-      double wrench_next = 0.0;
-      if (delta.allFinite() && eq.residual(x_next, t_next, state_next, F_next, wrench_next) &&
-          F_next.squaredNorm() < cost) {
-        x = x_next;
-        t = t_next;
-        state = state_next;
-        F = F_next;
-        wrench_norm = wrench_next;
-        cost = F.squaredNorm();
-        lambda = std::max(lambda * 0.1, kLambdaMin);
-        accepted = true;
-        continue;
-      }
-      lambda *= 10.0;
-      if (lambda > kLambdaMax) break;
-    }
-    if (!accepted) {
-      stalled = true;
-      break;
-    }
-  }
-  result.pose = x;
-  result.iterations = iteration;
-  result.residual = F.tail(m).cwiseAbs().maxCoeff();
-  result.wrench_residual = wrench_norm;
-  result.tensions = t;
-  if (done()) {
-    result.status = t.minCoeff() < -options.wrench_tolerance ? PoseSolveStatus::kSlackCable
-                                                             : PoseSolveStatus::kConverged;
-  } else if (stalled) {
-    eq.jacobian(x, t, state, J);
-    const SquareUnknowns JtJ = J.transpose() * J;
+  const CableVector t = state.structure.topRows(n).colPivHouseholderQr().solve(
+      -external_wrench(wrench, options.weight, guess).head(n));
+  EquilibriumFit fit{eq, options.tolerance, options.wrench_tolerance, guess, t, state};
+  (void)eq.residual(fit.x, fit.t, fit.state, fit.F, fit.wrench_norm);
+  fit.cost = fit.F.squaredNorm();
+  const internal::LmOutcome lm =
+      internal::levenberg_marquardt<SquareUnknowns, Unknowns>(fit, options.max_iterations);
+  PoseSolveResult result;
+  result.pose = fit.x;
+  result.iterations = lm.iterations;
+  result.residual = fit.F.tail(m).cwiseAbs().maxCoeff();
+  result.wrench_residual = fit.wrench_norm;
+  result.tensions = fit.t;
+  if (fit.done()) {
+    result.status = fit.t.minCoeff() < -options.wrench_tolerance ? PoseSolveStatus::kSlackCable
+                                                                 : PoseSolveStatus::kConverged;
+  } else if (lm.stalled) {
+    SquareUnknowns JtJ;
+    Unknowns g;
+    fit.normal_equations(JtJ, g);
     result.status = lost_rank(JtJ) ? PoseSolveStatus::kSingular : PoseSolveStatus::kStalled;
   } else {
     result.status = PoseSolveStatus::kMaxIterations;
