@@ -213,7 +213,7 @@ void check_reproduced_by_simulate(const Rig& s, const DriveTrains& drives,
       for (int ix = 0; ix < ws.resolution; ++ix) {
         const WrenchWorkspacePoint& p = ws.at(ix, iy, iz);
         if (!p.wrench_feasible) continue;
-        const double ratio = p.actuator_ratio;
+        const double ratio = static_cast<double>(p.actuator_ratio);
         const Vec3 x = ws.position(ix, iy, iz);
         SCOPED_TRACE(::testing::Message()
                      << "point " << x.transpose() << " " << to_string(p.actuator_limit) << " ratio "

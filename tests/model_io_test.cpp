@@ -11,6 +11,7 @@
 #include "cdpr/cdpr.hpp"
 #include "test_support/builtin_models.hpp"
 #include "test_support/diagnostics.hpp"
+#include "test_support/seed_scenarios.hpp"
 
 namespace cdpr {
 namespace {
@@ -67,6 +68,12 @@ TEST(ModelIo, ValidFixtureLoads) {
   EXPECT_EQ(model.num_runs(), 3);
   EXPECT_EQ(model.anchors().size(), 4U);
   EXPECT_EQ(model.spec().mapping, MomentMapping::kExact);
+}
+
+// The test parameter lists are fixed (test_support): they must be what the data says.
+TEST(BuiltinLists, MatchTheData) {
+  EXPECT_EQ(test::point_mass_builtin_names(), test::point_mass_builtin_names_loaded());
+  EXPECT_EQ(test::seed_scenario_names(), test::seed_scenario_names_loaded());
 }
 
 TEST(ModelIo, EveryBuiltinLoadsAndRoundTripsThroughYamlAndJson) {

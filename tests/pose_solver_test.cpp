@@ -238,7 +238,8 @@ TEST(PoseSolver, BadInputIsInvalidArgument) {
   PoseSolveOptions bad;
   bad.tolerance = 0.0;
   EXPECT_THAT(message(L, Pose{}, bad), HasSubstr("tolerance"));
-  EXPECT_THROW((void)pose_from_lengths(cables, L, Pose{}, Vec6::Constant(INFINITY)),
+  EXPECT_THROW((void)pose_from_lengths(cables, L, Pose{},
+                                       Vec6::Constant(std::numeric_limits<double>::infinity())),
                InvalidArgument);
 }
 

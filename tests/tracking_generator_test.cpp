@@ -197,7 +197,7 @@ TEST(OnlineTrajectory, RefusesBadLimits) {
   bad = good;
   bad.v_max.x() = std::numeric_limits<double>::infinity();
   EXPECT_THROW(OnlineTrajectory(bad, Vec3::Zero()), InvalidArgument);
-  EXPECT_THROW(OnlineTrajectory(good, Vec3(NAN, 0, 0)), InvalidArgument);
+  EXPECT_THROW(OnlineTrajectory(good, Vec3(std::nan(""), 0, 0)), InvalidArgument);
 }
 
 }  // namespace

@@ -164,7 +164,7 @@ TEST(ObjectTrack, GeneratorsAreSeededAndStayInTheirArea) {
   const ObjectTrack rows = row_track(0.5, 2.0, 0.6, 0.3, 3, 0.25, 1.0);
   EXPECT_NEAR(rows.end_time(), 3 * (1.5 / 0.25 + 1.0) + 2 * 0.3 / 0.25, 1e-12);
   EXPECT_EQ(rows.position(1e9), Vec2(2.0, 1.2));
-  EXPECT_THROW(vehicle_track({Vec2(1, 1), Vec2(1, 1)}, 0.5, 10), InvalidArgument);
+  EXPECT_THROW((void)vehicle_track({Vec2(1, 1), Vec2(1, 1)}, 0.5, 10), InvalidArgument);
   EXPECT_THROW(ObjectTrack({0.0, 0.0}, {Vec2::Zero(), Vec2::Ones()}), InvalidArgument);
 }
 

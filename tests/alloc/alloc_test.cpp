@@ -596,6 +596,7 @@ TEST(WorkspaceAllocation, ClassifyDoesNotAllocate) {
       EXPECT_EQ(counts.total(), 0) << name << ": " << counts.new_calls << " operator new and "
                                    << counts.malloc_calls << " malloc calls for 200 points";
       EXPECT_GT(kinematic, 0) << name;
+      EXPECT_GE(kinematic, feasible) << name << ": a wrench-feasible point is kinematic";
     }
   }
 }

@@ -14,6 +14,7 @@ add_custom_target(cdpr_fuzz_seeds)
 foreach(target model scenario cwu catalogue choose study)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE cdpr_io cdpr_warnings)
+  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer-no-link)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   # relative file references in fuzzed scenarios resolve inside the repository
   target_compile_definitions(fuzz_${target} PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
