@@ -15,20 +15,31 @@ include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
 include(cmake/pch.cmake)
 
+# The fuzz harnesses' coverage instrumentation (what guides libFuzzer): every project source
+# ("all", tools/fuzz.sh's own tree), or only the loaders' library cdpr_io and the harnesses ("io",
+# `make asan`'s tree, which also runs the test suite: instrumenting cdpr_core's numerical code made
+# the suite about 3x slower).
+set(CDPR_FUZZ_COVERAGE "all" CACHE STRING "Coverage instrumentation of a fuzzer build: all or io")
+set_property(CACHE CDPR_FUZZ_COVERAGE PROPERTY STRINGS all io)
 if(CDPR_BUILD_FUZZERS)
   # libFuzzer ships with clang only; g++ has no -fsanitize=fuzzer.
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "CDPR_BUILD_FUZZERS=ON needs clang (found ${CMAKE_CXX_COMPILER_ID}). "
                         "Configure a separate build dir, e.g. CC=clang-14 CXX=clang++-14 cmake -S . "
-                        "-B build-asan -DCDPR_SANITIZE=ON -DCDPR_BUILD_FUZZERS=ON, or run "
-                        "`make asan` or tools/fuzz.sh.")
+                        "-B build-fuzz -DCDPR_BUILD_FUZZERS=ON, or run `make asan` or tools/fuzz.sh.")
   endif()
-  # Every project source gets coverage and sanitizers; only the harnesses link libFuzzer's main,
-  # so the same objects also serve the test suite under the sanitizers (`make asan`, CI).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -gline-tables-only)
-  add_link_options(-fsanitize=address,undefined)
-elseif(CDPR_SANITIZE)
+  if(NOT CDPR_FUZZ_COVERAGE MATCHES "^(all|io)$")
+    message(FATAL_ERROR "CDPR_FUZZ_COVERAGE must be all or io, got '${CDPR_FUZZ_COVERAGE}'")
+  endif()
+  set(CDPR_SANITIZE ON)  # the harnesses run under ASan + UBSan
+  add_compile_options(-gline-tables-only)
+  if(CDPR_FUZZ_COVERAGE STREQUAL "all")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+endif()
+# ASan + UBSan on every project source; only the fuzz harnesses link libFuzzer's main, so one
+# sanitized tree can serve both the test suite and the harnesses.
+if(CDPR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -157,6 +168,9 @@ add_library(cdpr_io
 add_library(cdpr::io ALIAS cdpr_io)
 set_target_properties(cdpr_io PROPERTIES EXPORT_NAME io)
 cdpr_precompile(cdpr_io EIGEN IO)
+if(CDPR_BUILD_FUZZERS AND CDPR_FUZZ_COVERAGE STREQUAL "io")
+  target_compile_options(cdpr_io PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 # the embedded files are byte arrays: nothing to precompile
 set_source_files_properties(${PROJECT_BINARY_DIR}/generated/builtin_choose_tasks.cpp
   ${PROJECT_BINARY_DIR}/generated/web_assets.cpp ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp

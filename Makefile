@@ -33,11 +33,12 @@ bench: deps
 
 # The suite under ASan + UBSan, built by clang 14 together with the libFuzzer harnesses: one
 # sanitized tree serves both (clang compiles this code base 2-3x faster than g++ with the
-# sanitizers on; docs/validation.md sec. 9).
+# sanitizers on; docs/validation.md sec. 9). The fuzz coverage is on the loaders (cdpr_io) only
+# here; tools/fuzz.sh's own tree (BUILD=build-fuzz) instruments everything.
 ASAN_BUILD ?= build-asan
 asan: deps
 	CC=clang-14 CXX=clang++-14 cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug \
-	  -DCDPR_SANITIZE=ON -DCDPR_BUILD_FUZZERS=ON -DCMAKE_CXX_FLAGS_DEBUG="-O1"
+	  -DCDPR_SANITIZE=ON -DCDPR_BUILD_FUZZERS=ON -DCDPR_FUZZ_COVERAGE=io -DCMAKE_CXX_FLAGS_DEBUG="-O1"
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)

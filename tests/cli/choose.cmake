@@ -12,22 +12,26 @@ check_run(choose_study --out ${OUT}/choose_study
   --json-eq summary.json power_comparison.lower_power_wins true
   --json-eq summary.json files.run chosen/run
   --match "^ +1 maxon-"
-  -- $<TARGET_FILE:cdprsim> choose nominal-power-study --out ${OUT}/choose_study)
+  -- $<TARGET_FILE:cdprsim> choose nominal-power-study --threads 2 --out ${OUT}/choose_study)
+# the folder the thread-count and report cases below read (the study runs once for them)
+set_tests_properties(cli.choose_study PROPERTIES FIXTURES_SETUP choose_study)
 # the contract for scripts: ranking entries with motor, gearbox, drum_radius, feasible_fraction,
 # rejected_by when infeasible; every rejected candidate says which check rejected it
 add_test(NAME cli.choose_contract
   COMMAND bash -c "\"$0\" choose nominal-power-study --json --threads 2 | python3 -c \"import json,sys; s=json.load(sys.stdin); r=s['ranking']; assert len(r)==21; [e[k] for e in r for k in ('motor','gearbox','drum_radius','feasible_fraction')]; assert all(e['rejected_by'] for e in r if not e['feasible']); assert all('rejected_by' not in e for e in r if e['feasible']); assert r[0]['feasible']\""
           $<TARGET_FILE:cdprsim>)
-# the same choices.csv and ranking on 1 and 2 threads
+# the same choices.csv and ranking on 1 thread as choose_study's on 2
 add_test(NAME cli.choose_threads_identical
-  COMMAND bash -c "rm -rf \"$1\" \"$2\" && \"$0\" choose nominal-power-study --threads 1 --out \"$1\" >/dev/null && \"$0\" choose nominal-power-study --threads 2 --out \"$2\" >/dev/null && cmp \"$1/choices.csv\" \"$2/choices.csv\" && cmp \"$1/chosen/workspace/points.csv\" \"$2/chosen/workspace/points.csv\" && python3 -c \"import json,sys; a,b=(json.load(open(d+'/summary.json')) for d in sys.argv[1:]); [x.pop('threads') for x in (a,b)]; assert a == b\" \"$1\" \"$2\""
-          $<TARGET_FILE:cdprsim> ${OUT}/choose_threads_1 ${OUT}/choose_threads_2)
+  COMMAND bash -c "rm -rf \"$2\" && \"$0\" choose nominal-power-study --threads 1 --out \"$2\" >/dev/null && cmp \"$1/choices.csv\" \"$2/choices.csv\" && cmp \"$1/chosen/workspace/points.csv\" \"$2/chosen/workspace/points.csv\" && python3 -c \"import json,sys; a,b=(json.load(open(d+'/summary.json')) for d in sys.argv[1:]); assert (a['threads'], b['threads']) == (2, 1); [x.pop('threads') for x in (a,b)]; assert a == b\" \"$1\" \"$2\""
+          $<TARGET_FILE:cdprsim> ${OUT}/choose_study ${OUT}/choose_threads_1)
+set_tests_properties(cli.choose_threads_identical PROPERTIES FIXTURES_REQUIRED choose_study)
 cli_case(choose_unknown_builtin 2 "no built-in task 'nominal-power'" choose nominal-power)
 cli_case(choose_bad_task 2 "bad_task.yaml:4:1: v_maxx: unknown key" choose ${DATA}/bad_task.yaml)
 cli_case(choose_threads_bad 64 "--threads must be 0\\.\\.1024" choose nominal-power-study --threads -1)
 cli_case(choose_missing_task 64 "TASK" choose)
 # report on a choose folder: the front, the chosen workspace's slices and the duty run's report
 add_test(NAME cli.choose_report
-  COMMAND bash -c "rm -rf \"$1\" && \"$0\" choose nominal-power-study --out \"$1\" >/dev/null && \"$0\" report \"$1\" | grep -q 'report.html$' && grep -q 'Pareto front' \"$1/report.html\" && grep -q 'cdprsim-workspace-view/1' \"$1/report.html\" && grep -q 'chosen/run/report.html' \"$1/report.html\" && test -s \"$1/chosen/run/report.html\""
-          $<TARGET_FILE:cdprsim> ${OUT}/choose_report)
+  COMMAND bash -c "\"$0\" report \"$1\" | grep -q 'report.html$' && grep -q 'Pareto front' \"$1/report.html\" && grep -q 'cdprsim-workspace-view/1' \"$1/report.html\" && grep -q 'chosen/run/report.html' \"$1/report.html\" && test -s \"$1/chosen/run/report.html\""
+          $<TARGET_FILE:cdprsim> ${OUT}/choose_study)
+set_tests_properties(cli.choose_report PROPERTIES FIXTURES_REQUIRED choose_study)
 cli_case(choose_scenario_given 2 "not a choose task file: it looks like a scenario file" choose ${PROJECT_SOURCE_DIR}/scenarios/cpr-a.yaml)
