@@ -100,5 +100,55 @@ void BM_WorkspaceActuatorPoint_cpr_a_maxon(benchmark::State& state) {
 }
 BENCHMARK(BM_WorkspaceActuatorPoint_cpr_a_maxon)->Arg(1)->Arg(2);
 
+// The general plant's actuator criterion (any robot): IPAnema 1 on the drives of its scenario
+// (maxon RE 65 + GP 81 A, 2:1 belt), the scenario's task (0.25 m/s, 0.5 m/s^2) and its gust
+// (+-20 N along y, 2 vertices): 79 instants per vertex, each one plant_inverse_dynamics() with
+// the exact tension distribution of the 8 cables.
+WrenchWorkspaceOptions ipanema1_actuator_options(const io::Scenario& sc) {
+  WrenchWorkspaceOptions o;
+  o.wrench_half_widths(1) = 20.0;
+  o.actuators = WrenchWorkspaceOptions::Actuators{};
+  o.actuators->robot_drives = sc.robot_drives;
+  o.actuators->task.speed = 0.25;
+  o.actuators->task.acceleration = 0.5;
+  return o;
+}
+
+// One wrench-feasible point per iteration, all criteria. Items/s = points/s.
+void BM_WorkspaceActuatorPoint_ipanema1(benchmark::State& state) {
+  const io::Scenario sc = io::load_scenario("ipanema1");
+  const io::AnyModel any = io::parse_any_model(sc.model_text, "ipanema1");
+  const WrenchWorkspaceEvaluator ev(any.robot, ipanema1_actuator_options(sc));
+  std::vector<Vec3> points;
+  for (const Vec3& p : box_points(any.robot.box(), 4096)) {
+    if (ev.classify(p).wrench_feasible) points.push_back(p);
+  }
+  std::size_t k = 0;
+  int feasible = 0;
+  for (auto _ : state) {
+    const WrenchWorkspacePoint p = ev.classify(points[k++ % points.size()]);
+    feasible += p.actuator_feasible ? 1 : 0;
+    benchmark::DoNotOptimize(feasible);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_WorkspaceActuatorPoint_ipanema1);
+
+// A whole 21^3 grid of IPAnema 1 with the actuator criterion on one thread (every grid point,
+// the 56 % that are wrench-feasible reaching the actuator check). Items/s = grid points/s.
+void BM_WorkspaceActuatorGrid_ipanema1(benchmark::State& state) {
+  const io::Scenario sc = io::load_scenario("ipanema1");
+  const io::AnyModel any = io::parse_any_model(sc.model_text, "ipanema1");
+  WrenchWorkspaceOptions o = ipanema1_actuator_options(sc);
+  o.resolution = 21;
+  o.threads = 1;
+  for (auto _ : state) {
+    const WrenchWorkspaceResult r = evaluate_wrench_workspace(any.robot, o);
+    benchmark::DoNotOptimize(r.actuator.points);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 21 * 21 * 21);
+}
+BENCHMARK(BM_WorkspaceActuatorGrid_ipanema1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 }  // namespace
 }  // namespace cdpr

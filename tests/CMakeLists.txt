@@ -40,6 +40,7 @@ add_executable(cdpr_tests
   tracking_generator_test.cpp
   tracking_scenario_test.cpp
   workspace_view_test.cpp
+  workspace_actuator_general_test.cpp
   regression/series.cpp)
 # src/ for the io target's internal headers (io/shortest_double.hpp)
 target_include_directories(cdpr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -73,3 +73,6 @@ endfunction()
 report_workspace_case(workspace workspace points.csv workspace cpr-a --scenario cpr-a-maxon --resolution 9)
 report_workspace_case(workspace_ipanema1_41 workspace-ipanema1-41 points.csv workspace ipanema1 --resolution 41)
 report_workspace_case(workspace_choose choose chosen/workspace/points.csv choose nominal-power-study)
+# ipanema1 with the actuator criterion on the general plant (its scenario's drives, a brisk 20 m/s^2
+# so that cable_tension binds somewhere)
+report_workspace_case(workspace_ipanema1_actuator workspace-ipanema1-actuator points.csv workspace ipanema1 --scenario ipanema1 --resolution 11 --a-max 20)

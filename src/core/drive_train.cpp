@@ -1,5 +1,6 @@
 #include "cdpr/dynamics/drive_train.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -97,17 +98,24 @@ DriveTrain drive_train_from_coefficients(double gv, double lv, double sv, double
   return drive;
 }
 
-DriveTrains model_drive_trains(const RobotModel& model, const GearOptions& gear) {
-  DriveTrains drives;
-  for (int i = 0; i < kNumWinches; ++i) {
-    const Winch& winch = model.spec().winches[static_cast<std::size_t>(i)];
+std::vector<DriveTrain> model_drive_trains(const ModelSpec& spec, const GearOptions& gear) {
+  std::vector<DriveTrain> drives;
+  for (std::size_t i = 0; i < spec.winches.size(); ++i) {
+    const Winch& winch = spec.winches[i];
     if (!winch.motor) {
       throw InvalidArgument("winches[" + std::to_string(i) + "] (" + winch.name +
                             ") declares no motor: the dynamics need one per winch");
     }
-    drives[static_cast<std::size_t>(i)] =
-        make_drive_train(*winch.motor, winch.gearbox.value_or(Gearbox{}), winch.drum_inertia, gear);
+    drives.push_back(make_drive_train(*winch.motor, winch.gearbox.value_or(Gearbox{}),
+                                      winch.drum_inertia, gear));
   }
+  return drives;
+}
+
+DriveTrains model_drive_trains(const RobotModel& model, const GearOptions& gear) {
+  const std::vector<DriveTrain> all = model_drive_trains(model.spec(), gear);
+  DriveTrains drives;
+  std::copy_n(all.begin(), kNumWinches, drives.begin());
   return drives;
 }
 

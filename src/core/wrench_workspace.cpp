@@ -139,17 +139,23 @@ WrenchWorkspaceEvaluator::WrenchWorkspaceEvaluator(const CableRobot& robot,
     }
     vertices_.at(static_cast<std::size_t>(v)) = w;
     vertex_codes_.at(static_cast<std::size_t>(v)) = code;
-    vertex_forces_.at(static_cast<std::size_t>(v)) = w.head<3>();
   }
 
   if (options.actuators) {
     const auto& a = *options.actuators;
-    if (a.model == nullptr || robot.is_rigid_body() || robot.num_winches() != kNumWinches) {
-      throw InvalidArgument("workspace: the actuator criterion needs a point-mass model on " +
-                            std::to_string(kNumWinches) + " winches (the seed's core), and '" +
-                            robot.name() + "' is not one");
+    if (a.model != nullptr) {
+      if (robot.is_rigid_body() || robot.num_winches() != kNumWinches) {
+        throw InvalidArgument(
+            "workspace: the point-mass actuator path needs a point-mass model "
+            "on " +
+            std::to_string(kNumWinches) + " winches (the seed's core), and '" + robot.name() +
+            "' is not one: give robot_drives instead");
+      }
+      actuators_.emplace(*a.model, a.drives, a.task);
+    } else {
+      // the general plant, at the grid's orientation and the static criterion's bounds
+      actuators_.emplace(robot, a.robot_drives, a.task, orientation_, t_min_, t_max_);
     }
-    actuators_.emplace(*a.model, a.drives, a.task);
   }
 }
 
@@ -265,8 +271,7 @@ WrenchWorkspacePoint WrenchWorkspaceEvaluator::classify(const Vec3& position) co
   out.wrench_feasible = true;
   if (actuators_) {
     const ActuatorCheck c = actuators_->check(
-        position,
-        std::span<const Vec3>(vertex_forces_.data(), static_cast<std::size_t>(num_vertices_)));
+        position, std::span<const Vec6>(vertices_.data(), static_cast<std::size_t>(num_vertices_)));
     out.actuator_feasible = c.feasible;
     out.actuator_limit = c.limit;
     out.actuator_winch = static_cast<std::int8_t>(c.winch);

@@ -132,13 +132,12 @@ void prepare_workspace(const WorkspaceRequest& o, WorkspaceSetup& setup) {
   setup.any = o.model_text ? parse_any_model(o.model_text->text, o.model_text->file_name)
                            : load_any_model(o.model);
   if (scenario) {
-    if (!scenario->model || scenario->model->name() != setup.any->robot.name()) {
+    const std::string& runs = scenario->model ? scenario->model->name() : scenario->robot->name();
+    if (runs != setup.any->robot.name()) {
       throw InvalidArgument(fmt::format(
-          "scenario '{}' runs model '{}', not '{}'; the actuator criterion takes a 3-winch "
-          "point-mass scenario of the same model",
-          escape_text(scenario->name),
-          escape_text(scenario->model ? scenario->model->name() : scenario->robot->name()),
-          escape_text(setup.any->robot.name())));
+          "scenario '{}' runs model '{}', not '{}'; the actuator criterion takes a scenario of "
+          "the same model (its drives)",
+          escape_text(scenario->name), escape_text(runs), escape_text(setup.any->robot.name())));
     }
     setup.any = parse_any_model(scenario->model_text, scenario->file);
   }
@@ -168,12 +167,12 @@ void prepare_workspace(const WorkspaceRequest& o, WorkspaceSetup& setup) {
   }
 
   // the actuator criterion: the scenario's drives and task, or the model's own motors (hold
-  // only unless --v-max / --a-max)
+  // only unless --v-max / --a-max); a 3-winch point mass on its RobotModel (the moment map),
+  // every other robot on the general plant
   setup.actuator_source = nullptr;
-  bool model_drives = any.point_mass.has_value();
-  if (model_drives) {
-    for (const Winch& w : any.point_mass->spec().winches) model_drives = model_drives && w.motor;
-  }
+  const ModelSpec& spec = any.point_mass ? any.point_mass->spec() : robot.spec();
+  bool model_drives = !spec.winches.empty();
+  for (const Winch& w : spec.winches) model_drives = model_drives && w.motor;
   if ((!o.directions.empty() || o.v_max || o.a_max) && !scenario && !model_drives) {
     throw InvalidArgument(fmt::format(
         "--direction, --v-max and --a-max need drives: give --scenario (model '{}' declares no "
@@ -182,11 +181,12 @@ void prepare_workspace(const WorkspaceRequest& o, WorkspaceSetup& setup) {
   }
   if (scenario || model_drives) {
     WrenchWorkspaceOptions::Actuators a;
-    a.model = &*any.point_mass;
+    a.model = any.point_mass ? &*any.point_mass : nullptr;
     std::vector<std::string> sources;
     if (scenario) {
       const ScenarioEnvelope e = scenario_envelope(*scenario);
       a.drives = scenario->drives;
+      a.robot_drives = scenario->robot_drives;
       a.task.mapping = scenario->settings.mapping;
       a.task.speed = o.v_max.value_or(e.speed);
       a.task.acceleration = o.a_max.value_or(e.acceleration);
@@ -194,14 +194,18 @@ void prepare_workspace(const WorkspaceRequest& o, WorkspaceSetup& setup) {
       if (o.wrench_box.empty()) options.wrench_half_widths.head<3>() = e.force;
     } else {
       try {
-        a.drives = model_drive_trains(*any.point_mass);
+        if (any.point_mass) {
+          a.drives = model_drive_trains(*any.point_mass);
+        } else {
+          a.robot_drives = model_drive_trains(spec);
+        }
       } catch (const InvalidArgument& e) {
         throw FileError({{o.model, 0, 0, "winches", e.what()}});
       }
       a.task.speed = o.v_max.value_or(0.0);
       a.task.acceleration = o.a_max.value_or(0.0);
-      a.task.mapping = any.point_mass->spec().mapping;
-      for (const Winch& w : any.point_mass->spec().winches) {
+      a.task.mapping = spec.mapping;
+      for (const Winch& w : spec.winches) {
         sources.push_back(w.name + ": model file motor '" + w.motor->name + "'");
       }
     }
@@ -209,7 +213,11 @@ void prepare_workspace(const WorkspaceRequest& o, WorkspaceSetup& setup) {
       a.task.directions.emplace_back(o.directions[k], o.directions[k + 1], o.directions[k + 2]);
     }
     Json supply = Json::array();
-    for (const DriveTrain& d : a.drives) supply.push_back(d.voltage_max);
+    if (a.model != nullptr) {
+      for (const DriveTrain& d : a.drives) supply.push_back(d.voltage_max);
+    } else {
+      for (const DriveTrain& d : a.robot_drives) supply.push_back(d.voltage_max);
+    }
     setup.actuator_source = Json{
         {"drives", scenario ? Json("scenario") : Json("model")},
         {"scenario", scenario ? Json(scenario->file) : Json(nullptr)},
@@ -219,7 +227,7 @@ void prepare_workspace(const WorkspaceRequest& o, WorkspaceSetup& setup) {
         {"directions", a.task.directions.empty() ? Json("grid26") : Json(a.task.directions.size())},
         {"modes", "hold; start (0, a d); accelerate (v d, a d); brake (v d, -a d)"},
         {"supply_voltage_V", supply},
-        {"mapping", to_string(a.task.mapping)}};
+        {"mapping", to_string(a.model != nullptr ? a.task.mapping : MomentMapping::kExact)}};
     options.actuators = std::move(a);
   }
   setup.source = builtin_model_text(o.model).empty() ? o.model : "builtin:" + o.model;

@@ -84,3 +84,31 @@ cli_case(workspace_model_drives_moving 0 "actuator binding: .*amplifier_current:
 # a scenario whose reference is too long to sample at every control instant is refused, not
 # sampled for ever (1e9 s at 1 ms: 1e12 instants)
 cli_case(workspace_actuator_scenario_too_long 64 "its 1e\\+09 s at a 0\\.001 s control period are 1e\\+12 instants" workspace cpr-a --scenario ${DATA}/scenario_huge_duration.yaml --resolution 3)
+# the actuator criterion of any robot (issues 11, 12): IPAnema 1 on the drives of its scenario,
+# demands from the general plant's inverse dynamics; the report opens with the binding limits;
+# identical for 1 and 2 threads; a scenario of another model and point-mass-only options refused
+check_run(workspace_actuator_ipanema1 --out ${OUT}/workspace_actuator_ipanema1
+  --header points.csv "${WS_HEADER},actuator,actuator_binding,actuator_ratio"
+  --lines points.csv 1332
+  --json-gt summary.json fraction.actuator 0.01
+  --json-gt summary.json fraction.static 0.1
+  --json-eq summary.json wrench_box.vertices 2
+  --json-eq summary.json actuator.drives scenario
+  --json-eq summary.json actuator.mapping exact
+  --match "^actuator +[0-9]+ "
+  --match "actuator binding: .*:W[1-8]"
+  -- $<TARGET_FILE:cdprsim> workspace ipanema1 --scenario ${PROJECT_SOURCE_DIR}/scenarios/ipanema1.yaml --resolution 11 --out ${OUT}/workspace_actuator_ipanema1)
+add_test(NAME cli.workspace_actuator_ipanema1_report
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" workspace ipanema1 --scenario ipanema1 --resolution 11 --a-max 20 --out \"$1\" >/dev/null && grep -q 'cable_tension:W' \"$1/points.csv\" && grep -q '\"cable_tension:W' \"$1/summary.json\" && ! grep -q 'inf' \"$1/points.csv\" && \"$0\" report \"$1\" | grep -q 'report.html$' && grep -q 'cdprsim-workspace-view/1' \"$1/report.html\" && grep -q 'cable_tension' \"$1/report.html\""
+          $<TARGET_FILE:cdprsim> ${OUT}/workspace_actuator_ipanema1_report)
+add_test(NAME cli.workspace_actuator_ipanema1_threads_identical
+  COMMAND bash -c "rm -rf \"$1\" \"$2\" && \"$0\" workspace ipanema1 --scenario ipanema1 --resolution 9 --threads 1 --out \"$1\" >/dev/null && \"$0\" workspace ipanema1 --scenario ipanema1 --resolution 9 --threads 2 --out \"$2\" >/dev/null && cmp \"$1/points.csv\" \"$2/points.csv\" && python3 -c \"import json,sys; a,b=(json.load(open(d+'/summary.json')) for d in sys.argv[1:]); [x.pop(k) for x in (a,b) for k in ('wall_time_s','points_per_s','threads')]; assert a == b and a['fraction']['actuator'] is not None\" \"$1\" \"$2\""
+          $<TARGET_FILE:cdprsim> ${OUT}/workspace_actuator_ipanema1_t1 ${OUT}/workspace_actuator_ipanema1_t2)
+cli_case(workspace_actuator_other_robot 64 "scenario 'ipanema1' runs model 'ipanema1', not 'cogiro'. the actuator criterion takes a scenario of the same model" workspace cogiro --scenario ipanema1 --resolution 3)
+cli_case(workspace_actuator_point_mass_orientation 64 "--orientation applies to rigid-body models only" workspace cpr-a --scenario cpr-a-maxon --orientation 0 0 0.1)
+cli_case(workspace_actuator_rigid_no_drives 64 "need drives: give --scenario \\(model 'ipanema1' declares no motors\\)" workspace ipanema1 --v-max 0.2)
+cli_case(workspace_actuator_greenhouse 0 "\"actuator\": 0" workspace greenhouse --scenario greenhouse --resolution 3 --json)
+# a rigid-body model whose winches declare motors is judged on them without a scenario (hold only
+# unless --v-max / --a-max)
+cli_case(workspace_model_drives_rigid 0 "\"drives\": \"model\"" workspace ${DATA}/ipanema1_model_motors.yaml --resolution 4 --json)
+cli_case(workspace_model_drives_rigid_moving 0 "actuator binding: .*:W[1-8]" workspace ${DATA}/ipanema1_model_motors.yaml --resolution 5 --v-max 0.2 --a-max 0.5)

@@ -20,6 +20,16 @@
   const LIMIT_PALETTE = ["#0072b2", "#d55e00", "#cc79a7", "#e69f00", "#56b4e9", "#8c564b",
                          "#f0e442", "#555555", "#b2182b", "#5e3c99"];
   const CLOSURE_COLOURS = ["#0072b2", "#d5d8de"];
+  // What each binding limit means (the legend's hover text; the names of docs/workspace.md
+  // sec. 1.1 and 1.2, the binding text up to its ':').
+  const LIMIT_MEANING = {
+    above_anchors: "a point mass not below the lowest anchor", outside_box: "a cable's attachment point outside the frame",
+    zero_length: "a cable of zero length", singular: "cond(M) above the bound", t_min: "a rope slack at rest (below t_min)",
+    t_max: "a rope over its rated load at rest (above t_max)", supply_voltage: "outside the motor's torque-speed envelope at the supply",
+    amplifier_current: "the amplifier's current band", peak_current: "the motor's peak current", motor_speed: "the motor's maximum speed",
+    gear_input_speed: "the gearbox's maximum input speed", gear_torque: "the gearbox's peak torque",
+    gear_rated_torque: "holding: the gearbox's rated torque", continuous_current: "holding: the motor's continuous current",
+    cable_tension: "the motion needs a cable tension outside [t_min, t_max]" };
   const BOX_COLOURS = { wrench_feasible: "#0b3d91", actuator: "#b2182b" };
   const BACKGROUND = [251, 251, 253];
   // A point is drawn as a square this fraction of its cell wide, so that the grid stays readable
@@ -85,7 +95,8 @@
     const limitGroups = [{ name: "feasible", label: classGroups[0].label, colour: CLASS_COLOURS.feasible, count: classGroups[0].count, visible: true }];
     keys.forEach((key, i) => {
       limitIndex.set(key, i + 1);
-      limitGroups.push({ name: key, label: key, colour: i < LIMIT_PALETTE.length ? LIMIT_PALETTE[i] : goldenHue(i), count: counts.get(key), visible: true });
+      limitGroups.push({ name: key, label: key, colour: i < LIMIT_PALETTE.length ? LIMIT_PALETTE[i] : goldenHue(i), count: counts.get(key), visible: true,
+                         meaning: LIMIT_MEANING[key.split(":")[0]] });
     });
     const limit = new Uint16Array(n);
     for (let k = 0; k < n; k++) limit[k] = cls[k] === 0 ? 0 : limitIndex.get(keyOf[w.binding[k]]);
@@ -182,7 +193,9 @@
           const box = el("input", { type: "checkbox" });
           box.checked = g.visible;
           box.addEventListener("change", () => { g.visible = box.checked; refresh(); });
-          return el("li", { class: "cdpr-ws3d-group", "data-group": g.name, "data-count": String(g.count), "data-colour": g.colour, "data-index": String(i) },
+          const attrs = { class: "cdpr-ws3d-group", "data-group": g.name, "data-count": String(g.count), "data-colour": g.colour, "data-index": String(i) };
+          if (g.meaning) attrs.title = g.meaning;
+          return el("li", attrs,
             el("label", {}, box, el("span", { class: "cdpr-ws3d-swatch", style: `background:${g.colour}` }), el("span", { class: "cdpr-ws3d-name" }, g.label), " ", el("span", { class: "cdpr-ws3d-count" }, String(g.count))));
         }));
     }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "cdpr/model/robot_model.hpp"
 #include "cdpr/types.hpp"
@@ -197,6 +198,9 @@ struct GearOptions {
 /// The drive trains a model declares (every winch must have a motor; gearbox optional, ratio 1).
 /// Throws InvalidArgument naming the winch that lacks one.
 [[nodiscard]] DriveTrains model_drive_trains(const RobotModel& model, const GearOptions& gear = {});
+/// The same for any model (one per winch, in winch order: the general plant's drives).
+[[nodiscard]] std::vector<DriveTrain> model_drive_trains(const ModelSpec& spec,
+                                                         const GearOptions& gear = {});
 
 /// Mesh factors e_k of n drives that agree with the mesh powers they produce: the root of
 /// r(e) = mesh_factor(P(e)) - e, with `power(e, P)` writing the mesh powers P_k of the plant solved

@@ -9,10 +9,9 @@
 /// - wrench-feasible: kinematic, and for gravity plus EVERY vertex of the external wrench box some
 ///   run tensions T in [t_min, t_max] give M T + w = 0 (exact: distribute_tensions, kExact);
 /// - wrench-closure: kinematic, runs > dof, and some T >= 1 N lies in ker M (exact: an LP);
-/// - actuator (with a scenario's drives, 3-winch point masses): wrench-feasible, and the drives
-///   can hold the carrier there and move it through the point with the task's speed and
-///   acceleration along every direction, under every vertex of the wrench box
-///   (ActuatorEvaluator, drive_envelope.hpp).
+/// - actuator (with drives, any robot): wrench-feasible, and the drives can hold the carrier
+///   there and move it through the point with the task's speed and acceleration along every
+///   direction, under every vertex of the wrench box (ActuatorEvaluator, drive_envelope.hpp).
 ///
 /// M is A^T B^T because the bounds hold per rope run and a run over several cables pulls on each
 /// of them (f = B^T T); with one cable per run B = I and M = A^T.
@@ -55,11 +54,14 @@ struct WrenchWorkspaceOptions {
   std::optional<double> min_tension;
   std::optional<double> max_tension;
   double max_condition{kMaxJacobianCondition};  ///< bound on cond(M) [-]
-  /// The actuator criterion: the robot's 3-DOF core (the same geometry; it must outlive the
-  /// evaluation), the drives and the task. Empty: not evaluated.
+  /// The actuator criterion: the drives and the task. Empty: not evaluated.
   struct Actuators {
+    /// The 3-winch point-mass path: the robot's 3-DOF core (the same geometry; it must outlive
+    /// the evaluation) and its `drives`, in the task's moment map. Null: the general plant of
+    /// the robot (any carrier and winch count) on `robot_drives`.
     const RobotModel* model{nullptr};
     DriveTrains drives{};
+    std::vector<DriveTrain> robot_drives;  ///< one per winch, in winch order (general plant)
     ActuatorTask task;
   };
   std::optional<Actuators> actuators;
@@ -155,7 +157,8 @@ class WrenchWorkspaceEvaluator {
  public:
   /// Throws InvalidArgument on bad options (resolution out of bounds, non-finite or negative
   /// half-widths, moments on a point mass, an orientation for a point mass, bad bounds or
-  /// max_condition, threads < 0).
+  /// max_condition, threads < 0; actuators: a RobotModel for a robot that is not a 3-winch
+  /// point mass, drives not one per winch, an unbounded t_max on the general plant).
   WrenchWorkspaceEvaluator(const CableRobot& robot, const WrenchWorkspaceOptions& options);
 
   [[nodiscard]] WrenchWorkspacePoint classify(const Vec3& position) const;
@@ -199,7 +202,6 @@ class WrenchWorkspaceEvaluator {
   std::array<Vec6, 64> vertices_{};
   std::array<int, 64> vertex_codes_{};
   std::optional<ActuatorEvaluator> actuators_;
-  std::array<Vec3, 64> vertex_forces_{};  // force part of each vertex (point mass: all of it)
 };
 
 /// Classifies every grid point in parallel (TBB) and summarises; the points and figures are
