@@ -80,7 +80,7 @@ void BM_WorkspaceActuatorPoint_cpr_a_maxon(benchmark::State& state) {
   const io::AnyModel any = io::parse_any_model(sc.model_text, "cpr-a");
   WrenchWorkspaceOptions o;
   if (state.range(0) == 2) o.wrench_half_widths(1) = 110.0;
-  o.actuators = WrenchWorkspaceOptions::Actuators{&*sc.model, sc.drives, {}};
+  o.actuators = WrenchWorkspaceOptions::Actuators{&*sc.model, sc.drives, {}, {}};
   o.actuators->task.speed = 0.417;
   o.actuators->task.acceleration = 0.77;
   const WrenchWorkspaceEvaluator ev(any.robot, o);

@@ -294,3 +294,46 @@ TEST(GeneralActuatorCriterion, RefusesUnboundedTensionsAndWrongDriveCounts) {
 
 }  // namespace
 }  // namespace cdpr
+
+namespace cdpr {
+namespace {
+
+// Every built-in model runs the criterion on the general plant (the ipanema1 scenario's drive on
+// each winch): rigid bodies (ipanema1, cogiro, greenhouse) and the point masses alike, with
+// finite ratios, the actuator class inside the static one, and, where points are wrench-feasible,
+// the criterion evaluated at every one of them.
+TEST(GeneralActuatorCriterion, RunsOnEveryBuiltInModel) {
+  const io::Scenario ip = io::load_scenario("ipanema1");
+  int evaluated_models = 0;
+  for (const std::string& name : io::builtin_model_names()) {
+    SCOPED_TRACE(name);
+    const CableRobot robot = io::load_cable_robot(name);
+    WrenchWorkspaceOptions o;
+    o.resolution = 5;
+    o.actuators = WrenchWorkspaceOptions::Actuators{};
+    o.actuators->robot_drives.assign(static_cast<std::size_t>(robot.num_winches()),
+                                     ip.robot_drives.front());
+    o.actuators->task.speed = 0.25;
+    o.actuators->task.acceleration = 0.5;
+    o.actuators->task.directions = {Vec3(1, 0, 0), Vec3(0, 1, 1)};
+    const WrenchWorkspaceResult r = evaluate_wrench_workspace(robot, o);
+    ASSERT_TRUE(r.actuator_evaluated);
+    int evaluated = 0;
+    for (const WrenchWorkspacePoint& p : r.points) {
+      if (p.actuator_feasible) {
+        EXPECT_TRUE(p.wrench_feasible);
+      }
+      if (p.wrench_feasible) {
+        EXPECT_TRUE(std::isfinite(p.actuator_ratio));
+        EXPECT_GE(p.actuator_winch, 0);
+        ++evaluated;
+      }
+    }
+    EXPECT_EQ(static_cast<std::size_t>(evaluated), r.wrench_feasible.points);
+    evaluated_models += evaluated > 0 ? 1 : 0;
+  }
+  EXPECT_GE(evaluated_models, 8);  // all but greenhouse (no kinematic point at a fixed pose)
+}
+
+}  // namespace
+}  // namespace cdpr

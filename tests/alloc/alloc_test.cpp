@@ -600,6 +600,49 @@ TEST(WorkspaceAllocation, ClassifyDoesNotAllocate) {
   }
 }
 
+// The actuator criterion at a point on the general plant (ipanema1 on its scenario's drives:
+// plant_inverse_dynamics with the exact tension distribution at every instant, and the closed
+// form where it is infeasible) and on the RobotModel path (cpr-a-maxon) touches no heap.
+TEST(WorkspaceAllocation, ActuatorCriterionDoesNotAllocate) {
+  for (const std::string name : {"ipanema1", "cpr-a-maxon"}) {
+    const io::Scenario sc = io::load_scenario(name);
+    const io::AnyModel any = io::parse_any_model(sc.model_text, name);
+    WrenchWorkspaceOptions o;
+    o.wrench_half_widths(1) = 20.0;
+    o.actuators = WrenchWorkspaceOptions::Actuators{};
+    o.actuators->task.speed = 0.5;
+    o.actuators->task.acceleration = 20.0;  // brisk: the tensions leave their bounds somewhere
+    if (sc.model) {
+      o.actuators->model = &*sc.model;
+      o.actuators->drives = sc.drives;
+    } else {
+      o.actuators->robot_drives = sc.robot_drives;
+    }
+    const WrenchWorkspaceEvaluator ev(any.robot, o);
+    std::vector<Vec3> points;
+    const Box& b = any.robot.box();
+    for (int k = 0; k < 100; ++k) {
+      const double t = 0.37 * k;
+      points.emplace_back(b.d * (0.5 + 0.45 * std::sin(t)), b.s * (0.5 + 0.45 * std::cos(1.3 * t)),
+                          -b.v * (0.5 + 0.45 * std::sin(0.7 * t)));
+    }
+    int checked = 0, tension = 0;
+    arm();
+    for (const Vec3& p : points) {
+      const WrenchWorkspacePoint pt = ev.classify(p);
+      checked += pt.wrench_feasible ? 1 : 0;
+      tension += pt.actuator_limit == ActuatorLimit::kCableTension ? 1 : 0;
+    }
+    const AllocCounts counts = disarm();
+    EXPECT_EQ(counts.total(), 0) << name << ": " << counts.new_calls << " operator new and "
+                                 << counts.malloc_calls << " malloc calls for 100 points";
+    EXPECT_GT(checked, 0) << name;
+    if (!sc.model) {
+      EXPECT_GT(tension, 0) << name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cdpr
 
