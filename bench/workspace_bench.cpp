@@ -70,6 +70,24 @@ void BM_WorkspaceGrid_ipanema1(benchmark::State& state) { grid(state, "ipanema1"
 BENCHMARK(BM_WorkspaceGrid_rscpr)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WorkspaceGrid_ipanema1)->Unit(benchmark::kMillisecond);
 
+// One wrench-feasible point classified per iteration, all criteria (only those points reach the
+// actuator criterion): items/s = points/s.
+void classify_feasible_points(benchmark::State& state, const WrenchWorkspaceEvaluator& ev,
+                              const Box& box) {
+  std::vector<Vec3> points;
+  for (const Vec3& p : box_points(box, 4096)) {
+    if (ev.classify(p).wrench_feasible) points.push_back(p);
+  }
+  std::size_t k = 0;
+  int feasible = 0;
+  for (auto _ : state) {
+    const WrenchWorkspacePoint p = ev.classify(points[k++ % points.size()]);
+    feasible += p.actuator_feasible ? 1 : 0;
+    benchmark::DoNotOptimize(feasible);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
 // The actuator criterion at one point (cpr-a on the maxon RE 65 + GP 81 A drives of the
 // cpr-a-maxon scenario): the plant's inverse dynamics at the hold and at 78 moving instants (26
 // grid directions x start / accelerate / brake) under range(0) wrench-box vertices (1: gravity
@@ -83,20 +101,7 @@ void BM_WorkspaceActuatorPoint_cpr_a_maxon(benchmark::State& state) {
   o.actuators = WrenchWorkspaceOptions::Actuators{&*sc.model, sc.drives, {}, {}};
   o.actuators->task.speed = 0.417;
   o.actuators->task.acceleration = 0.77;
-  const WrenchWorkspaceEvaluator ev(any.robot, o);
-  // only wrench-feasible points reach the actuator criterion: keep those
-  std::vector<Vec3> points;
-  for (const Vec3& p : box_points(any.robot.box(), 4096)) {
-    if (ev.classify(p).wrench_feasible) points.push_back(p);
-  }
-  std::size_t k = 0;
-  int feasible = 0;
-  for (auto _ : state) {
-    const WrenchWorkspacePoint p = ev.classify(points[k++ % points.size()]);
-    feasible += p.actuator_feasible ? 1 : 0;
-    benchmark::DoNotOptimize(feasible);
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  classify_feasible_points(state, WrenchWorkspaceEvaluator(any.robot, o), any.robot.box());
 }
 BENCHMARK(BM_WorkspaceActuatorPoint_cpr_a_maxon)->Arg(1)->Arg(2);
 
@@ -114,23 +119,12 @@ WrenchWorkspaceOptions ipanema1_actuator_options(const io::Scenario& sc) {
   return o;
 }
 
-// One wrench-feasible point per iteration, all criteria. Items/s = points/s.
+// One wrench-feasible point per iteration.
 void BM_WorkspaceActuatorPoint_ipanema1(benchmark::State& state) {
   const io::Scenario sc = io::load_scenario("ipanema1");
   const io::AnyModel any = io::parse_any_model(sc.model_text, "ipanema1");
-  const WrenchWorkspaceEvaluator ev(any.robot, ipanema1_actuator_options(sc));
-  std::vector<Vec3> points;
-  for (const Vec3& p : box_points(any.robot.box(), 4096)) {
-    if (ev.classify(p).wrench_feasible) points.push_back(p);
-  }
-  std::size_t k = 0;
-  int feasible = 0;
-  for (auto _ : state) {
-    const WrenchWorkspacePoint p = ev.classify(points[k++ % points.size()]);
-    feasible += p.actuator_feasible ? 1 : 0;
-    benchmark::DoNotOptimize(feasible);
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  classify_feasible_points(
+      state, WrenchWorkspaceEvaluator(any.robot, ipanema1_actuator_options(sc)), any.robot.box());
 }
 BENCHMARK(BM_WorkspaceActuatorPoint_ipanema1);
 

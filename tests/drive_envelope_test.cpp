@@ -7,7 +7,6 @@
 
 #include <bit>
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,6 +17,7 @@
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/statics/wrench_workspace.hpp"
+#include "test_support/workspace_fixture.hpp"
 
 namespace cdpr {
 namespace {
@@ -100,16 +100,8 @@ TEST(ActuatorCriterion, GridDirectionsAreTheTwentySixUnitNeighbours) {
   EXPECT_LT(sum.norm(), 1e-14);  // symmetric: each with its reverse
 }
 
-struct Rig {
-  io::Scenario scenario;
-  io::AnyModel any;
-};
-
-Rig maxon_rig() {
-  io::Scenario scenario = io::load_scenario("cpr-a-maxon");
-  io::AnyModel any = io::parse_any_model(scenario.model_text, "cpr-a");
-  return Rig{std::move(scenario), std::move(any)};
-}
+using Rig = test::ScenarioRig;
+Rig maxon_rig() { return test::scenario_rig("cpr-a-maxon"); }
 
 WrenchWorkspaceOptions actuator_options(const Rig& s, const DriveTrains& drives, double v, double a,
                                         int resolution) {
@@ -133,10 +125,7 @@ TEST(ActuatorCriterion, NestsInTheStaticCriterionAndIsIdenticalForAnyThreadCount
   const WrenchWorkspaceResult one = evaluate_wrench_workspace(s.any.robot, o);
   o.threads = 2;
   const WrenchWorkspaceResult two = evaluate_wrench_workspace(s.any.robot, o);
-  ASSERT_EQ(one.points.size(), two.points.size());
-  EXPECT_EQ(std::memcmp(one.points.data(), two.points.data(),
-                        one.points.size() * sizeof(WrenchWorkspacePoint)),
-            0);
+  EXPECT_TRUE(test::same_points(one, two));
   ASSERT_TRUE(one.actuator_evaluated);
   EXPECT_GT(one.actuator.points, 0U);
   EXPECT_LT(one.actuator.points, one.wrench_feasible.points);

@@ -5,7 +5,6 @@
 // within the tension bounds; and the general path agrees with the seed's RobotModel path on a
 // 3-winch point mass in the exact map.
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <random>
 #include <string>
@@ -19,21 +18,14 @@
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/statics/wrench_workspace.hpp"
+#include "test_support/workspace_fixture.hpp"
 
 namespace cdpr {
 namespace {
 
 // IPAnema 1 as its scenario runs it: the robot, its drives and the grid options with them.
-struct GeneralRig {
-  io::Scenario scenario;
-  io::AnyModel any;
-};
-
-GeneralRig ipanema_rig() {
-  io::Scenario scenario = io::load_scenario("ipanema1");
-  io::AnyModel any = io::parse_any_model(scenario.model_text, "ipanema1");
-  return GeneralRig{std::move(scenario), std::move(any)};
-}
+using GeneralRig = test::ScenarioRig;
+GeneralRig ipanema_rig() { return test::scenario_rig("ipanema1"); }
 
 WrenchWorkspaceOptions general_options(const GeneralRig& r, double v, double a) {
   WrenchWorkspaceOptions o;
@@ -264,16 +256,12 @@ TEST(GeneralActuatorCriterion, IdenticalForAnyThreadCountAndNestedInTheStaticCri
   const WrenchWorkspaceResult one = evaluate_wrench_workspace(r.any.robot, o);
   o.threads = 2;
   const WrenchWorkspaceResult two = evaluate_wrench_workspace(r.any.robot, o);
-  ASSERT_EQ(one.points.size(), two.points.size());
-  EXPECT_EQ(std::memcmp(one.points.data(), two.points.data(),
-                        one.points.size() * sizeof(WrenchWorkspacePoint)),
-            0);
+  EXPECT_TRUE(test::same_points(one, two));
   ASSERT_TRUE(one.actuator_evaluated);
   EXPECT_GT(one.actuator.points, 0U);
+  EXPECT_LT(one.actuator.points, one.wrench_feasible.points);
   for (const WrenchWorkspacePoint& p : one.points) {
-    if (p.actuator_feasible) {
-      EXPECT_TRUE(p.wrench_feasible);
-    }
+    EXPECT_TRUE(!p.actuator_feasible || p.wrench_feasible);
   }
 }
 

@@ -563,6 +563,17 @@ TEST(SimulationAllocation, TrajectorySampleDoesNotAllocate) {
   EXPECT_GT(sum, 0.0);
 }
 
+// n points spread over a frame box (a fixed pseudo-random walk, the same every run).
+std::vector<Vec3> box_walk(const Box& b, int n) {
+  std::vector<Vec3> points;
+  for (int k = 0; k < n; ++k) {
+    const double t = 0.37 * k;
+    points.emplace_back(b.d * (0.5 + 0.45 * std::sin(t)), b.s * (0.5 + 0.45 * std::cos(1.3 * t)),
+                        -b.v * (0.5 + 0.45 * std::sin(0.7 * t)));
+  }
+  return points;
+}
+
 // The workspace grid's per-point classification (kinematic, closure LP, exact tension
 // distribution per wrench-box vertex) touches no heap, routed or not, bounded or not.
 TEST(WorkspaceAllocation, ClassifyDoesNotAllocate) {
@@ -577,14 +588,7 @@ TEST(WorkspaceAllocation, ClassifyDoesNotAllocate) {
       }
       if (!bounded) o.max_tension = std::numeric_limits<double>::infinity();
       const WrenchWorkspaceEvaluator ev(robot, o);
-      std::vector<Vec3> points;
-      const Box& b = robot.box();
-      for (int k = 0; k < 200; ++k) {
-        const double t = 0.37 * k;
-        points.emplace_back(b.d * (0.5 + 0.45 * std::sin(t)),
-                            b.s * (0.5 + 0.45 * std::cos(1.3 * t)),
-                            -b.v * (0.5 + 0.45 * std::sin(0.7 * t)));
-      }
+      const std::vector<Vec3> points = box_walk(robot.box(), 200);
       int feasible = 0, kinematic = 0;
       arm();
       for (const Vec3& p : points) {
@@ -619,13 +623,7 @@ TEST(WorkspaceAllocation, ActuatorCriterionDoesNotAllocate) {
       o.actuators->robot_drives = sc.robot_drives;
     }
     const WrenchWorkspaceEvaluator ev(any.robot, o);
-    std::vector<Vec3> points;
-    const Box& b = any.robot.box();
-    for (int k = 0; k < 100; ++k) {
-      const double t = 0.37 * k;
-      points.emplace_back(b.d * (0.5 + 0.45 * std::sin(t)), b.s * (0.5 + 0.45 * std::cos(1.3 * t)),
-                          -b.v * (0.5 + 0.45 * std::sin(0.7 * t)));
-    }
+    const std::vector<Vec3> points = box_walk(any.robot.box(), 100);
     int checked = 0, tension = 0;
     arm();
     for (const Vec3& p : points) {
