@@ -245,6 +245,13 @@ async function main() {
     const expected = { feasible: points.classCounts.feasible, ...points.limitCounts };
     check("toggle: the legend lists the binding limits with points.csv's counts", sameCounts(limits, expected),
           `${JSON.stringify(limits)} vs ${JSON.stringify(expected)}`);
+    // every limit group says what its limit means (hover text), cable_tension its bounds
+    const titles = await page.evaluate(() => Object.fromEntries([...document.querySelectorAll("section.cdpr-ws3d .cdpr-ws3d-group")]
+      .filter((li) => li.dataset.group !== "feasible").map((li) => [li.dataset.group, li.title])));
+    check("toggle: every binding limit's legend entry names its meaning",
+          Object.values(titles).every((t) => t.length > 0) &&
+          Object.entries(titles).every(([g, t]) => !g.startsWith("cable_tension") || t.includes("[t_min, t_max]")),
+          JSON.stringify(titles));
     const summaryLimits = { ...summary.binding, ...(summary.actuator_binding ? summary.actuator_binding.limits : {}) };
     check("toggle: the binding-limit counts equal summary.json's binding and actuator_binding",
           sameCounts(points.limitCounts, summaryLimits), JSON.stringify(summaryLimits));

@@ -111,8 +111,8 @@ struct ActuatorCheck {
   ActuatorMode mode{ActuatorMode::kHold};
   int direction{-1};  ///< index into the (doubled) direction list; -1 for hold
   int force{-1};      ///< index into `wrenches`
-  double ratio{
-      0.0};  ///< worst value / limit over all drives and instants, <= kUnboundedActuatorRatio
+  /// worst value / limit over all drives and instants, <= kUnboundedActuatorRatio
+  double ratio{0.0};
 };
 
 /// What every drive must deliver at one instant, and the tensions' verdict.
@@ -130,7 +130,7 @@ struct ActuatorDemand {
 /// map) or the general plant of any robot (make_cable_plant(), plant_inverse_dynamics() with the
 /// exact tension distribution in [t_min, t_max]). The modes, directions, wrenches and the worst
 /// instant are judged by one loop, check(). check() is const and thread-safe; it allocates
-/// nothing. Keeps a reference to the model or robot.
+/// nothing. Keeps a reference to the RobotModel; the general plant is its own copy.
 class ActuatorEvaluator {
  public:
   /// The 3-winch point mass. Throws InvalidArgument for a negative or non-finite speed or
