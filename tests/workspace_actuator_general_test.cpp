@@ -265,6 +265,33 @@ TEST(GeneralActuatorCriterion, IdenticalForAnyThreadCountAndNestedInTheStaticCri
   }
 }
 
+// A demand no drive can deliver (here a zero supply: |u| / 0) is exceeded with the documented
+// finite ratio, on either source, so that points.csv and the report carry it (HUGE_VAL cast to
+// the point's float used to write "inf").
+TEST(GeneralActuatorCriterion, NonFiniteRatioIsExceededWithTheFiniteCap) {
+  const GeneralRig r = ipanema_rig();
+  WrenchWorkspaceOptions o = general_options(r, 0.0, 0.0);
+  for (DriveTrain& d : o.actuators->robot_drives) d.voltage_max = 0.0;
+  const WrenchWorkspaceEvaluator general(r.any.robot, o);
+  const test::ScenarioRig seed = test::scenario_rig("cpr-a-maxon");
+  WrenchWorkspaceOptions s;
+  s.actuators = WrenchWorkspaceOptions::Actuators{};
+  s.actuators->model = &*seed.scenario.model;
+  s.actuators->drives = seed.scenario.drives;
+  for (DriveTrain& d : s.actuators->drives) d.voltage_max = 0.0;
+  const WrenchWorkspaceEvaluator point_mass(seed.any.robot, s);
+  for (const WrenchWorkspaceEvaluator* ev : {&general, &point_mass}) {
+    const std::vector<Vec3> points = feasible_points(ev->robot(), *ev, 5, 3);
+    ASSERT_EQ(points.size(), 5U);
+    for (const Vec3& p : points) {
+      const WrenchWorkspacePoint pt = ev->classify(p);
+      EXPECT_FALSE(pt.actuator_feasible);
+      EXPECT_EQ(pt.actuator_limit, ActuatorLimit::kSupplyVoltage);
+      EXPECT_EQ(pt.actuator_ratio, static_cast<float>(kUnboundedActuatorRatio));
+    }
+  }
+}
+
 TEST(GeneralActuatorCriterion, RefusesUnboundedTensionsAndWrongDriveCounts) {
   const GeneralRig r = ipanema_rig();
   WrenchWorkspaceOptions o = general_options(r, 0.0, 0.0);
