@@ -78,10 +78,12 @@ bool brute_force_feasible(const MatrixXd& M, const VectorXd& w, double lo, doubl
   std::vector<VectorXd> a;
   std::vector<double> c;
   for (int j = 0; j < n; ++j) {
-    a.push_back(N.row(j).transpose());
+    // no kernel (r = 0): empty rows, without indexing N's empty storage (UB on a null pointer)
+    const VectorXd row = r > 0 ? VectorXd(N.row(j).transpose()) : VectorXd::Zero(0);
+    a.push_back(row);
     c.push_back(lo - tp(j));
     if (std::isfinite(hi)) {
-      a.push_back(-N.row(j).transpose());
+      a.push_back(-row);
       c.push_back(tp(j) - hi);
     }
   }
