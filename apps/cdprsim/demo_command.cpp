@@ -15,10 +15,10 @@
 #include "cdpr/io/report.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/safe_text.hpp"
+#include "cdpr/io/workspace_run.hpp"
 #include "cdpr/kinematics/cable_geometry.hpp"
 #include "cdpr/model/cable_robot.hpp"
 #include "cdpr/statics/tension_distribution.hpp"
-#include "cdpr/statics/wrench_workspace.hpp"
 #include "choose_command.hpp"
 #include "cwu_command.hpp"
 #include "exit_codes.hpp"
@@ -133,9 +133,24 @@ int run_demo(const std::string& out) {
     worst = std::max(worst, run_track(track, &track_summary));
   }
 
+  // Issues 11 and 12: the feasible workspace of a rigid-body robot on its scenario's drives
+  // (cdprsim workspace ipanema1 --scenario ipanema1): kinematic, wrench-feasible, wrench-closure
+  // and actuator-feasible points, with the limit that binds each.
+  const std::string workspace_dir = (fs::path(out) / "ipanema1-workspace").string();
+  Json workspace_summary;
+  {
+    io::WorkspaceRequest request;
+    request.model = "ipanema1";
+    request.scenario = "ipanema1";
+    request.resolution = 13;
+    io::WorkspaceSetup setup;
+    io::prepare_workspace(request, setup);
+    workspace_summary = io::run_workspace(setup, workspace_dir, true, nullptr).summary;
+  }
+
   std::vector<IndexEntry> entries;
   {
-    Progress progress(10);
+    Progress progress(11);
     progress.step(1, "report compare");
     ReportOptions report;
     report.progress = false;
@@ -220,6 +235,16 @@ int run_demo(const std::string& out) {
          "every control period inside the closed loop, a pan/tilt gimbal aims the camera; the "
          "3-D view shows the player's path on the floor and the camera's view cone, the charts "
          "the view error and the lag when the player outruns v_max."});
+    progress.step(11, "report ipanema1-workspace");
+    report.dir = workspace_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(),
+         "IPAnema 1's feasible workspace on its drives (cdprsim workspace)",
+         "A 13^3 grid of the frame at the reference orientation: the points where the platform "
+         "is kinematically sound, where tensions in [10, 720] N hold gravity and a 20 N gust, "
+         "and where the maxon RE 65 + GP 81 A drives also hold it and move it through at the "
+         "scenario's 0.25 m/s and 0.5 m/s^2 in 26 directions; each point coloured by the limit "
+         "that binds it."});
   }
   const std::string index = (fs::path(out) / "index.html").string();
   io::write_text_file(index, index_html(entries));
@@ -313,17 +338,14 @@ int run_demo(const std::string& out) {
         t["target_faster_time_s"].get<double>(),
         1e3 * track_summary["carrier_error_max"].get<double>());
   }
-  {
-    // the wrench-feasible workspace of the same robot (cdprsim workspace ipanema1)
-    const CableRobot robot = io::load_cable_robot("ipanema1");
-    WrenchWorkspaceOptions options;
-    options.resolution = 21;
-    const WrenchWorkspaceResult ws = evaluate_wrench_workspace(robot, options);
+  if (workspace_summary.is_object()) {
+    const Json& f = workspace_summary["fraction"];
     fmt::print(
-        "ipanema1 workspace ({}^3 grid, reference orientation): wrench-feasible {:.1f} % of the "
-        "frame ({:.2f} m^3), wrench-closure {:.1f} % (cdprsim workspace ipanema1)\n",
-        ws.resolution, 100 * ws.wrench_feasible.fraction, ws.wrench_feasible.volume_m3,
-        100 * ws.wrench_closure.fraction);
+        "ipanema1 workspace (13^3 grid, reference orientation, its scenario's drives): "
+        "wrench-feasible {:.1f} % of the frame, actuator-feasible {:.1f} %, wrench-closure "
+        "{:.1f} % (cdprsim workspace ipanema1 --scenario ipanema1)\n",
+        100 * f["static"].get<double>(), 100 * f["actuator"].get<double>(),
+        100 * f["wrench_closure"].get<double>());
   }
   const Json study = Json::parse(
       io::read_text_file((fs::path(study_dir) / "summary.json").string()), nullptr, false);

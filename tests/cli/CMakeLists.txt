@@ -375,6 +375,9 @@ check_run(demo --out ${OUT}/demo
   --match "^track-player \\(camera following a player on CPR-A\\): view error max [0-9.]+ rad, lag max [0-9.]+ m"
   --exists track-player/report.html --exists track-player/timeseries.csv
   --contains index.html "href=\"track-player/report.html\""
+  --match "^ipanema1 workspace \\(13\\^3 grid, reference orientation, its scenario's drives\\): wrench-feasible [0-9.]+ % of the frame, actuator-feasible [0-9.]+ %"
+  --exists ipanema1-workspace/points.csv --exists ipanema1-workspace/report.html
+  --contains index.html "href=\"ipanema1-workspace/report.html\""
   -- $<TARGET_FILE:cdprsim> demo --out ${OUT}/demo)
 # progress goes to a terminal only: piped stderr holds none; under script(1) it shows
 check_run(progress_piped --out ${OUT}/progress_piped --no-match "\\[[0-9]+/[0-9]+\\]"
