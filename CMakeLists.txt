@@ -102,7 +102,7 @@ cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_scenarios.cpp
   FILES scenarios/rscpr.yaml scenarios/rfcpr.yaml scenarios/cpr-a.yaml scenarios/cpr-b.yaml
         scenarios/cpr-c.yaml scenarios/cpr-d.yaml scenarios/cpr-a-two-cylinder.yaml
         scenarios/cpr-a-maxon.yaml scenarios/greenhouse.yaml scenarios/ipanema1.yaml
-        scenarios/track-player.yaml)
+        scenarios/cogiro.yaml scenarios/track-player.yaml)
 cdpr_embed_files(OUTPUT ${PROJECT_BINARY_DIR}/generated/builtin_choose_tasks.cpp
   NAMESPACE cdpr::internal SYMBOL kBuiltinChooseTasks
   FILES tasks/nominal-power-study.yaml)

@@ -4,6 +4,7 @@
 // 8-cable robot follows a move with feedforward.
 #include "cdpr/sim/robot_simulation.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <cmath>
@@ -168,6 +169,45 @@ TEST(RobotSimulation, FullyConstrainedRobotFollowsAMove) {
   EXPECT_LT(r.orientation_error_max.value, 1e-2);
   EXPECT_LT(r.energy_residual_max, 1e-7 * std::max(1.0, r.energy_input));
   EXPECT_NEAR((keep.samples.back().pose.position - move.end_position()).norm(), 0.0, 1e-3);
+}
+
+// The built-in cogiro scenario: a suspended 8-cable robot of 91 kg on catalogue drives. Every
+// rating is met at every step point: the RMS current (thermal) and the motor speed with the
+// margins its file states (0.80, 0.79 of the ratings), the rest with a wide one.
+TEST(RobotSimulation, CogiroMovesInsideEveryRating) {
+  const io::Scenario sc = io::load_scenario("cogiro");
+  const CablePlant plant = make_cable_plant(*sc.robot, sc.robot_drives);
+  KeepSamples keep;
+  const RobotSimulationResult r =
+      simulate_robot(*sc.robot, plant, sc.trajectory, sc.disturbance, sc.robot_settings, keep);
+  ASSERT_EQ(r.status, SimulationStatus::kCompleted);
+  double current_rms = 0.0, speed = 0.0, torque = 0.0;
+  const auto& current = r.limits[static_cast<std::size_t>(LimitKind::kMotorCurrent)];
+  const auto& motor_speed = r.limits[static_cast<std::size_t>(LimitKind::kMotorSpeed)];
+  const auto& gear_torque = r.limits[static_cast<std::size_t>(LimitKind::kGearTorque)];
+  for (std::size_t w = 0; w < 8; ++w) {
+    const DriveLimits& lim = sc.robot_drives[w].limits;
+    ASSERT_TRUE(lim.current_nominal && motor_speed[w].limit && gear_torque[w].limit);
+    current_rms = std::max(current_rms, current[w].rms / *lim.current_nominal);
+    speed = std::max(speed, motor_speed[w].peak / *motor_speed[w].limit);
+    torque = std::max(torque, gear_torque[w].peak / *gear_torque[w].limit);
+  }
+  std::printf(
+      "[ cogiro computed torque: position error max %.2e m, orientation %.2e rad, tensions "
+      "%.1f..%.1f N in [%.0f, %.0f]; of the ratings: RMS current %.3f, speed %.3f, gearbox "
+      "torque %.3f ]\n",
+      r.position_error_max.value, r.orientation_error_max.value, r.tension_min, r.tension_max,
+      sc.robot->min_tension(), sc.robot->max_tension(), current_rms, speed, torque);
+  for (const EventTrace& e : r.events) EXPECT_EQ(e.steps, 0);
+  EXPECT_GE(r.tension_min, sc.robot->min_tension());
+  EXPECT_LE(r.tension_max, sc.robot->max_tension());
+  EXPECT_LT(current_rms, 0.9);
+  EXPECT_LT(speed, 0.9);
+  EXPECT_LT(torque, 0.5);
+  EXPECT_LT(r.position_error_max.value, 1e-3);
+  EXPECT_LT(r.orientation_error_max.value, 1e-3);
+  EXPECT_LT(r.energy_residual_max, 2e-6 * r.energy_input);
+  EXPECT_NEAR((keep.samples.back().pose.position - sc.trajectory.end_position()).norm(), 0.0, 1e-3);
 }
 
 // The built-in ipanema1 scenario: computed torque in pose space with the exact tension

@@ -252,7 +252,7 @@ TEST(ScenarioIo, EveryBuiltinLoads) {
   const auto names = io::builtin_scenario_names();
   ASSERT_EQ(names, (std::vector<std::string>{"rscpr", "rfcpr", "cpr-a", "cpr-b", "cpr-c", "cpr-d",
                                              "cpr-a-two-cylinder", "cpr-a-maxon", "greenhouse",
-                                             "ipanema1", "track-player"}));
+                                             "ipanema1", "cogiro", "track-player"}));
   for (const auto& name : names) {
     const io::Scenario s = io::load_scenario(name);
     if (name == "ipanema1") {
@@ -260,6 +260,13 @@ TEST(ScenarioIo, EveryBuiltinLoads) {
       EXPECT_EQ(s.robot_drives.size(), 8U);
       EXPECT_EQ(s.robot_settings.controller.law, RobotControlLaw::kComputedTorque);
       EXPECT_EQ(s.robot_settings.controller.pose_kp, 2500.0);
+      continue;
+    }
+    if (name == "cogiro") {
+      ASSERT_TRUE(s.robot.has_value());
+      EXPECT_EQ(s.robot_drives.size(), 8U);
+      EXPECT_EQ(s.robot_settings.controller.law, RobotControlLaw::kComputedTorque);
+      EXPECT_DOUBLE_EQ(s.robot_drives[0].limits.motor_ratio, 100.0588);
       continue;
     }
     if (name == "greenhouse") {
@@ -693,6 +700,84 @@ TEST(ScenarioIo, MotorWithoutGearbox) {
   for (const DriveTrain& d : direct.drives) {
     expect_same_drive(d, make_drive_train(motor, Gearbox{}, 2e-3));
   }
+}
+
+// actuators.winches.NAME: one winch's drive differs from the shared one; the others keep it.
+TEST(ScenarioIo, PerWinchDrivesReplaceTheSharedOne) {
+  const std::string text =
+      replace(kValid, "  neglect_inductance: true\n",
+              "  neglect_inductance: true\n  winches:\n"
+              "    M3: {motor: maxon-RE40-150W-48V-148877, gearbox: maxon-GP42C-26-203119}\n"
+              "    M1: {gear_ratio: 60, drum_inertia: 1.0e-3}\n");
+  const io::Scenario s = io::parse_scenario(text, kFile, "");
+  const io::Catalogue& cat = io::builtin_catalogue();
+  Motor shared = cat.motors.at("heinzmann-sl100f");
+  shared.armature_inductance = 0.0;
+  Gearbox belt = cat.gearboxes.at("hfuc-14-50");
+  belt.stage_ratio = belt.ratio;
+  belt.ratio = 60.0;
+  expect_same_drive(s.drives[0], make_drive_train(shared, belt, 1e-3));
+  expect_same_drive(s.drives[1], make_drive_train(shared, cat.gearboxes.at("hfuc-14-50"), 2e-3));
+  Motor re40 = cat.motors.at("maxon-RE40-150W-48V-148877");
+  re40.armature_inductance = 0.0;  // neglect_inductance holds for every winch
+  expect_same_drive(s.drives[2],
+                    make_drive_train(re40, cat.gearboxes.at("maxon-GP42C-26-203119"), 2e-3));
+  ASSERT_EQ(s.actuator_sources.size(), 3U);
+  EXPECT_THAT(s.actuator_sources[0], HasSubstr("total ratio set to 60"));
+  EXPECT_THAT(s.actuator_sources[2], HasSubstr("maxon-RE40-150W-48V-148877"));
+  EXPECT_THAT(s.actuator_sources[2], HasSubstr("maxon-GP42C-26-203119"));
+  EXPECT_NE(s.drives[2].torque_constant, s.drives[1].torque_constant);
+}
+
+// A winch that names its own gearbox takes the gearbox's ratio, not the shared belt's.
+TEST(ScenarioIo, PerWinchGearboxDropsTheSharedBeltRatio) {
+  const std::string text = replace(kValid, "  neglect_inductance: true\n",
+                                   "  neglect_inductance: true\n  gear_ratio: 100\n  winches:\n"
+                                   "    M2: {gearbox: maxon-GP42C-26-203119}\n");
+  const io::Scenario s = io::parse_scenario(text, kFile, "");
+  const io::Catalogue& cat = io::builtin_catalogue();
+  EXPECT_DOUBLE_EQ(s.drives[0].limits.motor_ratio, 100.0);
+  EXPECT_DOUBLE_EQ(s.drives[1].limits.motor_ratio, cat.gearboxes.at("maxon-GP42C-26-203119").ratio);
+  EXPECT_DOUBLE_EQ(s.drives[2].limits.motor_ratio, 100.0);
+  EXPECT_DOUBLE_EQ(s.drives[1].limits.belt_ratio, 1.0);
+  EXPECT_DOUBLE_EQ(s.drives[0].limits.belt_ratio, 100.0 / cat.gearboxes.at("hfuc-14-50").ratio);
+}
+
+// Every winch may bring its own motor; then the shared one may be absent.
+TEST(ScenarioIo, PerWinchMotorsWithoutASharedOne) {
+  const std::string each =
+      "  winches:\n    M1: {motor: heinzmann-sl100f}\n    M2: {motor: heinzmann-sl100f}\n"
+      "    M3: {motor: maxon-RE40-150W-48V-148877}\n";
+  const io::Scenario s =
+      io::parse_scenario(replace(kValid, "  motor: heinzmann-sl100f\n", each), kFile, "");
+  EXPECT_NE(s.drives[2].torque_constant, s.drives[0].torque_constant);
+  // one winch left without a motor is named
+  const std::string two =
+      "  winches:\n    M1: {motor: heinzmann-sl100f}\n    M3: {motor: heinzmann-sl100f}\n";
+  expect_error(replace(kValid, "  motor: heinzmann-sl100f\n", two), "actuators.winches", 7,
+               "winch(es) M2 have no motor: give actuators.motor for all");
+}
+
+TEST(ScenarioIo, PerWinchBlocksAreStrict) {
+  const auto with = [](const std::string& winches) {
+    return replace(kValid, "  neglect_inductance: true\n",
+                   "  neglect_inductance: true\n  winches:\n" + winches);
+  };
+  expect_error(with("    M4: {gear_ratio: 60}\n"), "actuators.winches.M4", 11,
+               "the model has no winch 'M4' (its winches: M1, M2, M3)");
+  expect_error(with("    M1: {gear_ratios: 60}\n"), "actuators.winches.M1.gear_ratios", 11,
+               "unknown key (did you mean 'gear_ratio'?)");
+  expect_error(with("    M1: {neglect_inductance: false}\n"),
+               "actuators.winches.M1.neglect_inductance", 11, "unknown key");
+  expect_error(with("    M1: {motor: heinzmann-sl200}\n"), "actuators.winches.M1.motor", 11,
+               "unknown catalogue motor 'heinzmann-sl200'");
+  expect_error(with("    M1: {gear_ratio: -3}\n"), "actuators.winches.M1.gear_ratio", 11,
+               "must be > 0, got -3");
+  expect_error(with("    M1: {drum_inertia: -1}\n"), "actuators.winches.M1.drum_inertia", 11,
+               "must be >= 0, got -1");
+  expect_error(replace(kValid, "  neglect_inductance: true\n",
+                       "  neglect_inductance: true\n  winches: [M1, M2]\n"),
+               "actuators.winches", 10, "expected a mapping from winch names");
 }
 
 TEST(ScenarioIo, MissingMotor) {

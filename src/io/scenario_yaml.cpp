@@ -114,6 +114,52 @@ void read_model(ReadContext& context, const MapReader& root, const std::string& 
   }
 }
 
+// One winch's drive as a scenario names it: a motor, a gearbox, the total ratio with a belt after
+// the gearbox, the drum inertia (absent: the model's).
+struct DriveChoice {
+  std::optional<Motor> motor;
+  std::string motor_label;
+  std::optional<Gearbox> box;
+  std::string box_label;
+  std::optional<double> ratio;
+  std::optional<double> drum_inertia;
+
+  [[nodiscard]] Gearbox gearbox() const {
+    Gearbox g = box.value_or(Gearbox{});
+    if (ratio) {
+      // the belt sits after the gearbox: its output torque is the drum's over the belt ratio
+      if (!g.stage_ratio) g.stage_ratio = g.ratio;
+      g.ratio = *ratio;
+    }
+    return g;
+  }
+  [[nodiscard]] std::string gearbox_label() const {
+    std::string label = box ? box_label : std::string("no gearbox (ratio 1)");
+    if (ratio) label += fmt::format(", total ratio set to {} (belt included)", *ratio);
+    return label;
+  }
+};
+
+// Reads the motor, gearbox, gear_ratio and drum_inertia keys of block into choice: a key that is
+// there replaces what choice holds.
+void read_drive_choice(ReadContext& context, const MapReader& block, const std::string& path,
+                       bool motor_required, DriveChoice& choice) {
+  if (block.has("motor") || motor_required) {
+    choice.motor = internal::read_motor_reference(context, block.get("motor", motor_required),
+                                                  path + ".motor", choice.motor_label);
+  }
+  if (block.has("gearbox")) {
+    choice.box = internal::read_gearbox_reference(context, block.get("gearbox", false),
+                                                  path + ".gearbox", choice.box_label);
+  }
+  if (block.has("gear_ratio")) {
+    choice.ratio = internal::positive(context, block, "gear_ratio", false, 1.0);
+  }
+  if (block.has("drum_inertia")) {
+    choice.drum_inertia = internal::positive(context, block, "drum_inertia", false, 0.0, true);
+  }
+}
+
 // Drive trains: the actuators block for all winches, or each winch's own motor blocks.
 void read_actuators(ReadContext& context, const MapReader& root, Scenario& scenario) {
   if (!scenario.model && !scenario.robot) return;
@@ -149,11 +195,11 @@ void read_actuators(ReadContext& context, const MapReader& root, Scenario& scena
   }
   const MapReader block(context, root.get("actuators", false), "actuators",
                         {"motor", "gearbox", "gear_ratio", "drum_inertia", "neglect_inductance",
-                         "coefficients", "gear_efficiency", "gear_power_band"});
+                         "coefficients", "gear_efficiency", "gear_power_band", "winches"});
   if (!block.valid()) return;
   if (block.has("coefficients")) {
     for (const char* key : {"motor", "gearbox", "gear_ratio", "neglect_inductance", "drum_inertia",
-                            "gear_efficiency", "gear_power_band"}) {
+                            "gear_efficiency", "gear_power_band", "winches"}) {
       if (block.has(key)) {
         context.error(block.get(key, false), block.child_path(key),
                       "not allowed with coefficients (G_v, L_v, S_v given directly)");
@@ -174,36 +220,70 @@ void read_actuators(ReadContext& context, const MapReader& root, Scenario& scena
     }
     return;
   }
-  std::string motor_label;
-  std::optional<Motor> motor = internal::read_motor_reference(context, block.get("motor", true),
-                                                              "actuators.motor", motor_label);
-  std::string gearbox_label = "no gearbox (ratio 1)";
-  Gearbox gearbox = internal::read_gearbox_reference(context, block.get("gearbox", false),
-                                                     "actuators.gearbox", gearbox_label)
-                        .value_or(Gearbox{});
-  if (const auto ratio = block.number("gear_ratio", false)) {
-    // the belt sits after the gearbox: its output torque is the drum's over the belt ratio
-    if (!gearbox.stage_ratio) gearbox.stage_ratio = gearbox.ratio;
-    gearbox.ratio = *ratio;
-    gearbox_label += fmt::format(", total ratio set to {} (belt included)", *ratio);
-  }
-  // absent: each winch keeps the drum inertia its model file declares
-  const std::optional<double> drum_inertia = block.number("drum_inertia", false);
+  // the drive every winch gets, then each `winches.NAME` block's changes to it
+  const bool per_winch = block.has("winches");
+  DriveChoice base;
+  read_drive_choice(context, block, "actuators", !per_winch, base);
+  const GearOptions gear = internal::read_gear_options(context, block);
   const bool neglect = block.has("neglect_inductance") &&
                        internal::read_bool(context, block.get("neglect_inductance", false),
                                            "actuators.neglect_inductance")
                            .value_or(false);
-  const GearOptions gear = internal::read_gear_options(context, block);
-  if (!motor) return;
-  if (neglect) motor->armature_inductance = 0.0;
+  std::vector<DriveChoice> choices(winches, base);
+  if (per_winch) {
+    const YAML::Node node = block.get("winches", false);
+    if (!node.IsMap()) {
+      context.error(node, "actuators.winches",
+                    "expected a mapping from winch names to {motor, gearbox, gear_ratio, "
+                    "drum_inertia} blocks");
+      return;
+    }
+    if (!internal::check_named_map(context, node, "actuators.winches")) return;
+    std::string known;
+    for (const Winch& w : spec.winches) known += (known.empty() ? "" : ", ") + w.name;
+    for (const auto& item : node) {
+      const std::string name = item.first.Scalar();
+      const std::string path = "actuators.winches." + name;
+      const auto it = std::find_if(spec.winches.begin(), spec.winches.end(),
+                                   [&](const Winch& w) { return w.name == name; });
+      if (it == spec.winches.end()) {
+        context.error(
+            item.first, path,
+            "the model has no winch '" + excerpt(name) + "' (its winches: " + known + ")");
+        continue;
+      }
+      const MapReader w(context, item.second, path,
+                        {"motor", "gearbox", "gear_ratio", "drum_inertia"});
+      if (!w.valid()) continue;
+      DriveChoice& choice = choices[static_cast<std::size_t>(it - spec.winches.begin())];
+      // a winch that names its own gearbox takes no belt ratio from the shared block
+      if (w.has("gearbox")) choice.ratio.reset();
+      read_drive_choice(context, w, path, false, choice);
+    }
+    std::string missing;
+    for (std::size_t i = 0; i < winches; ++i) {
+      if (!choices[i].motor) missing += (missing.empty() ? "" : ", ") + spec.winches[i].name;
+    }
+    if (!missing.empty() && !block.has("motor")) {
+      context.error(block.get("winches", false), "actuators.winches",
+                    "winch(es) " + missing +
+                        " have no motor: give actuators.motor for all, or a motor in each "
+                        "winch's block");
+    }
+  }
+  for (const DriveChoice& c : choices) {
+    if (!c.motor) return;  // reported above
+  }
   try {
     std::vector<DriveTrain> drives;
     for (std::size_t i = 0; i < winches; ++i) {
-      const double inertia = drum_inertia.value_or(spec.winches[i].drum_inertia);
-      drives.push_back(make_drive_train(*motor, gearbox, inertia, gear));
+      DriveChoice& c = choices[i];
+      if (neglect) c.motor->armature_inductance = 0.0;
+      const double inertia = c.drum_inertia.value_or(spec.winches[i].drum_inertia);
+      drives.push_back(make_drive_train(*c.motor, c.gearbox(), inertia, gear));
+      scenario.actuator_sources.push_back(c.motor_label + "; " + c.gearbox_label());
     }
     assign(drives);
-    scenario.actuator_sources.assign(winches, motor_label + "; " + gearbox_label);
   } catch (const InvalidArgument& e) {
     context.error_at_path("actuators", e.what());
   }

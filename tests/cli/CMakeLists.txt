@@ -86,6 +86,11 @@ cli_case(simulate_greenhouse 0 "\"orientation_error_max\": 0\\.1[0-9]+"
   simulate greenhouse --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_greenhouse)
 cli_case(simulate_ipanema1 0 "\"control_law\": \"computed_torque\""
   simulate ipanema1 --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_ipanema1)
+# CoGiRo on catalogue drives: every event count 0, the drives inside their ratings
+cli_case(simulate_cogiro 0 "^events: none. [0-9]+ steps"
+  simulate cogiro --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_cogiro)
+cli_case(workspace_actuator_cogiro 0 "actuator +[0-9]+ +[0-9.]+ +0\\.[0-9]+"
+  workspace cogiro --scenario cogiro --resolution 7 --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/workspace_cogiro)
 cli_case(simulate_greenhouse_mapping 64 "--mapping and --repeat are for the 3-DOF point-mass models"
   simulate greenhouse --mapping exact --force --out ${CMAKE_CURRENT_BINARY_DIR}/out/simulate_greenhouse_mapping)
 cli_case(validate_inertia_not_spd 2 "rigid_inertia_not_spd.yaml:20:3: carrier.inertia: is not positive definite" validate ${DATA}/rigid_inertia_not_spd.yaml)
