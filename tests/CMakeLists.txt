@@ -30,6 +30,7 @@ add_executable(cdpr_tests
   wrench_workspace_test.cpp
   drive_envelope_test.cpp
   actuator_choice_test.cpp
+  choose_general_test.cpp
   pose_solver_test.cpp
   series_writer_test.cpp
   cable_plant_test.cpp

@@ -266,8 +266,8 @@ TEST(ChooseTask, BadTasksAreRefusedAtTheirKey) {
               HasSubstr("payload_mass: must satisfy 0 < min <= max"));
   EXPECT_THAT(task_error(replaced(text, "min: [0.75, 0.55, -1.2]", "min: [0.75, 0.55, -2.2]")),
               HasSubstr("workspace: the required box must lie inside"));
-  EXPECT_THAT(task_error(replaced(text, "model: cpr-a ", "model: ipanema1 ")),
-              HasSubstr("choose takes a 3-winch point-mass model"));
+  // any robot is accepted (choose_general_test.cpp), inside its own frame
+  EXPECT_TRUE(parse(replaced(text, "model: cpr-a ", "model: ipanema1 ")).general);
   EXPECT_THAT(task_error(replaced(text, "resolution: 9", "resolution: 1")),
               HasSubstr("resolution: must be 2..201"));
   EXPECT_THAT(task_error(replaced(text, "{radius: 0.03,", "{radius: 0,")),

@@ -75,6 +75,7 @@ int run_demo(const std::string& out) {
   const std::string maxon_dir = (fs::path(out) / "cpr-a-maxon").string();
   const std::string greenhouse_dir = (fs::path(out) / "greenhouse").string();
   const std::string ipanema_dir = (fs::path(out) / "ipanema1").string();
+  const std::string cogiro_dir = (fs::path(out) / "cogiro").string();
   const std::string study_dir = (fs::path(out) / "nominal-power-study").string();
 
   RunOptions compare;
@@ -109,6 +110,8 @@ int run_demo(const std::string& out) {
   // Issue 11's fully constrained robot: IPAnema 1 on 8 catalogue drives under computed torque in
   // pose space with the exact tension distribution.
   simulate("ipanema1", ipanema_dir);
+  // and the suspended CoGiRo (8 cables, 91 kg) on catalogue drives inside every rating
+  simulate("cogiro", cogiro_dir);
   // Issue 12's multivariable study: CPR-ACM on a ~150 W and a ~400 W catalogue motor, same
   // frame, drums and task (tasks/nominal-power-study.yaml)
   {
@@ -150,7 +153,7 @@ int run_demo(const std::string& out) {
 
   std::vector<IndexEntry> entries;
   {
-    Progress progress(11);
+    Progress progress(12);
     progress.step(1, "report compare");
     ReportOptions report;
     report.progress = false;
@@ -208,6 +211,15 @@ int run_demo(const std::string& out) {
          "tension "
          "distribution: every cable force stays inside [10, 720] N while the pose follows the "
          "reference."});
+    progress.step(12, "report cogiro");
+    report.dir = cogiro_dir;
+    entries.push_back(
+        {fs::relative(write_report(report), out).generic_string(),
+         "CoGiRo under computed torque (8 suspended cables, 91 kg)",
+         "A 2.29 m move of the suspended CoGiRo platform on maxon RE 65 + GP 81 A drives with a "
+         "4:1 belt, controlled in pose space by computed torque with the exact tension "
+         "distribution: every cable force stays inside [100, 5000] N and every drive inside its "
+         "current, speed, torque and thermal ratings."});
     progress.step(8, "report nominal-power-study");
     report.dir = study_dir;
     entries.push_back(
@@ -328,6 +340,20 @@ int run_demo(const std::string& out) {
         nested(ipanema_summary, "orientation_error_max", nullptr),
         nested(ipanema_summary, "tension_min", nullptr),
         nested(ipanema_summary, "tension_max", nullptr));
+  }
+  const Json cogiro_summary = Json::parse(
+      io::read_text_file((fs::path(cogiro_dir) / "summary.json").string()), nullptr, false);
+  if (cogiro_summary.is_object()) {
+    double worst_rating = 0.0;
+    for (const auto& [kind, limit] : cogiro_summary["limits"].items()) {
+      worst_rating = std::max(worst_rating, nested(limit, "peak_ratio", nullptr));
+    }
+    fmt::print(
+        "cogiro (computed torque, 8 suspended cables): max position error {:.3f} mm, cable "
+        "forces {:.1f}..{:.1f} N, drives at most {:.2f} of a rating\n",
+        1e3 * nested(cogiro_summary, "position_error_max", nullptr),
+        nested(cogiro_summary, "tension_min", nullptr),
+        nested(cogiro_summary, "tension_max", nullptr), worst_rating);
   }
   if (track_summary.is_object() && track_summary.contains("tracking")) {
     const Json& t = track_summary["tracking"];

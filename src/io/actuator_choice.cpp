@@ -11,8 +11,10 @@
 
 #include <fmt/format.h>
 
+#include "cdpr/dynamics/cable_plant.hpp"
 #include "cdpr/error.hpp"
 #include "cdpr/io/model_io.hpp"
+#include "cdpr/sim/robot_simulation.hpp"
 
 namespace cdpr::io {
 namespace {
@@ -123,12 +125,61 @@ DriveTrains candidate_drives(const ChooseTask& task, const DriveCandidate& c) {
   return drives;
 }
 
-WrenchWorkspaceOptions candidate_workspace_options(const ChooseTask& task, const RobotModel& model,
-                                                   const DriveTrains& drives) {
+CableRobot candidate_robot(const ChooseTask& task, const DriveCandidate& c, double payload) {
+  ModelSpec spec = task.model;
+  if (spec.inertia) *spec.inertia *= payload / spec.carrier_mass;
+  spec.carrier_mass = payload;
+  for (Winch& w : spec.winches) {
+    w.radius = c.drum.radius;
+    w.drum.reset();
+    w.drum_inertia = c.drum.inertia;
+    w.motor.reset();
+    w.gearbox.reset();
+  }
+  return CableRobot(std::move(spec));
+}
+
+std::vector<DriveTrain> candidate_robot_drives(const ChooseTask& task, const DriveCandidate& c) {
+  Motor motor = c.motor;
+  motor.voltage_max = task.supply_voltage;
+  return std::vector<DriveTrain>(
+      task.model.winches.size(),
+      make_drive_train(motor, c.gearbox.value_or(Gearbox{}), c.drum.inertia));
+}
+
+namespace {
+
+// The workspace options both paths share: grid, wrench box, the task's motion.
+WrenchWorkspaceOptions task_workspace_options(const ChooseTask& task) {
   WrenchWorkspaceOptions o;
   o.resolution = task.resolution;
   o.threads = 1;
   o.wrench_half_widths.head<3>() = task.disturbance_amplitude.cwiseAbs();
+  return o;
+}
+
+}  // namespace
+
+CandidateWorkspace::CandidateWorkspace(const ChooseTask& task, const DriveCandidate& c,
+                                       double payload, int threads)
+    : model(task.general ? std::nullopt : std::optional(candidate_model(task, c, payload))),
+      robot(task.general ? candidate_robot(task, c, payload) : CableRobot(model->spec())) {
+  if (model) {
+    options = candidate_workspace_options(task, *model, candidate_drives(task, c));
+  } else {
+    options = task_workspace_options(task);
+    WrenchWorkspaceOptions::Actuators a;
+    a.robot_drives = candidate_robot_drives(task, c);
+    a.task.speed = task.v_max;
+    a.task.acceleration = task.a_max;
+    options.actuators = std::move(a);
+  }
+  options.threads = threads;
+}
+
+WrenchWorkspaceOptions candidate_workspace_options(const ChooseTask& task, const RobotModel& model,
+                                                   const DriveTrains& drives) {
+  WrenchWorkspaceOptions o = task_workspace_options(task);
   WrenchWorkspaceOptions::Actuators a;
   a.model = &model;
   a.drives = drives;
@@ -169,32 +220,58 @@ Scenario candidate_scenario(const ChooseTask& task, const DriveCandidate& c) {
       fmt::format("cdprsim choose {}: candidate {} ({} + {}, drum radius {} m)", task.name, c.index,
                   c.motor_id, c.gearbox_id.empty() ? "direct drive" : c.gearbox_id, c.drum.radius);
   sc.file = "choose:" + task.file + "#" + std::to_string(c.index);
-  RobotModel model = candidate_model(task, c, task.payload_max);
-  sc.model_text = model_to_yaml(model);
-  sc.model.emplace(std::move(model));
-  sc.drives = candidate_drives(task, c);
-  for (int i = 0; i < kNumWinches; ++i) {
+  for (const Winch& w : task.model.winches) {
     sc.actuator_sources.push_back(fmt::format(
-        "{}: catalogue motor '{}' ({}); {}",
-        sc.model->spec().winches[static_cast<std::size_t>(i)].name, c.motor_id, c.motor.source,
+        "{}: catalogue motor '{}' ({}); {}", w.name, c.motor_id, c.motor.source,
         c.gearbox ? "catalogue gearbox '" + c.gearbox_id + "' (" + c.gearbox->source + ")"
                   : std::string("direct drive")));
   }
   const TrapezoidLegs legs{task.v_max, task.v_max / task.a_max};
   sc.trajectory = Trajectory::waypoints(task.duty_waypoints, legs, task.duty_dwell);
   sc.disturbance = Disturbance::sinusoid(task.disturbance_amplitude, task.disturbance_frequency);
-  SimulationSettings& s = sc.settings;
-  s.mapping = sc.model->spec().mapping;
-  const auto [kp, kv] = placed_gains(task, sc.drives[0], sc.model->mass(), c.drum.radius);
-  s.controller.kp = Vec3::Constant(kp);
-  s.controller.kv = Vec3::Constant(kv);
-  s.controller.period = task.control.period;
-  s.integrator.kind = IntegratorKind::kRk4;
-  s.integrator.step = task.control.step;
-  s.duration = sc.trajectory.duration() + kAutoSettleTime;
-  s.output_period = task.control.period;
+  const double duration = sc.trajectory.duration() + kAutoSettleTime;
   sc.duration_auto = true;
-  choose_reference_pretension(sc);
+  std::string controller;
+  if (task.general) {
+    // computed torque in pose space: the same error dynamics e'' + K_v e' + K_p e = 0 for every
+    // candidate (w_n = 2 pi bandwidth, K_p = w_n^2, K_v = 2 zeta w_n)
+    CableRobot robot = candidate_robot(task, c, task.payload_max);
+    sc.model_text = model_to_yaml(robot);
+    sc.robot.emplace(std::move(robot));
+    sc.robot_drives = candidate_robot_drives(task, c);
+    RobotSimulationSettings& s = sc.robot_settings;
+    const double wn = 2.0 * std::numbers::pi * task.control.bandwidth;
+    s.controller.law = RobotControlLaw::kComputedTorque;
+    s.controller.pose_kp = wn * wn;
+    s.controller.pose_kv = 2.0 * task.control.damping * wn;
+    s.controller.period = task.control.period;
+    s.integrator.kind = IntegratorKind::kRk4;
+    s.integrator.step = task.control.step;
+    s.duration = duration;
+    s.output_period = task.control.period;
+    controller = fmt::format(
+        "controller:\n  law: computed_torque\n  pose_kp: {}\n  pose_kv: {}\n  period: {}\n",
+        num(s.controller.pose_kp), num(s.controller.pose_kv), num(s.controller.period));
+  } else {
+    RobotModel model = candidate_model(task, c, task.payload_max);
+    sc.model_text = model_to_yaml(model);
+    sc.model.emplace(std::move(model));
+    sc.drives = candidate_drives(task, c);
+    SimulationSettings& s = sc.settings;
+    s.mapping = sc.model->spec().mapping;
+    const auto [kp, kv] = placed_gains(task, sc.drives[0], sc.model->mass(), c.drum.radius);
+    s.controller.kp = Vec3::Constant(kp);
+    s.controller.kv = Vec3::Constant(kv);
+    s.controller.period = task.control.period;
+    s.integrator.kind = IntegratorKind::kRk4;
+    s.integrator.step = task.control.step;
+    s.duration = duration;
+    s.output_period = task.control.period;
+    choose_reference_pretension(sc);
+    controller =
+        fmt::format("controller:\n  kp: {}\n  kv: {}\n  feedforward: false\n  period: {}\n",
+                    num(kp), num(kv), num(s.controller.period));
+  }
 
   // the scenario file of this run, next to a model.yaml of model_text
   Motor motor = c.motor;
@@ -218,19 +295,120 @@ Scenario candidate_scenario(const ChooseTask& task, const DriveCandidate& c) {
   text += fmt::format(
       "disturbance:\n  type: sinusoid\n  amplitude: [{}, {}, {}]\n  frequency: [{}, {}, {}]\n",
       num(a.x()), num(a.y()), num(a.z()), num(f.x()), num(f.y()), num(f.z()));
-  text += fmt::format(
-      "controller:\n  kp: {}\n  kv: {}\n  feedforward: false\n  period: {}\n"
-      "integrator:\n  method: rk4\n  step: {}\nduration: auto\noutput:\n  period: {}\n",
-      num(kp), num(kv), num(s.controller.period), num(s.integrator.step), num(s.output_period));
+  text += controller;
+  text +=
+      fmt::format("integrator:\n  method: rk4\n  step: {}\nduration: auto\noutput:\n  period: {}\n",
+                  num(task.control.step), num(task.control.period));
   sc.text = std::move(text);
   return sc;
 }
 
+namespace {
+
+// What a duty run gives the verdict, from either loop.
+struct DutyRun {
+  bool ran{false};        ///< false: refused before it started (`failure` says why)
+  bool completed{false};  ///< SimulationStatus::kCompleted
+  std::string status;     ///< SimulationStatus, or why it could not run
+  std::string failure;    ///< the check that failed when it did not run
+  unsigned events{0};     ///< Event bits that held at some step point
+  double carrier_error_max{0.0}, carrier_error_rms{0.0};  ///< [m]
+  double voltage_peak{0.0}, current_peak{0.0};            ///< [V], [A]
+  double current_rms{0.0};                                ///< worst winch [A]
+  double simulated_time{0.0};                             ///< [s]
+};
+
+unsigned event_bits(const std::array<EventTrace, kNumEventKinds>& events) {
+  unsigned bits = 0;
+  for (int k = 0; k < kNumEventKinds; ++k) {
+    if (events[static_cast<std::size_t>(k)].steps > 0) bits |= 1U << k;
+  }
+  return bits;
+}
+
+// The 3-DOF core: the reference checked as `simulate` checks it, then simulate().
+DutyRun run_point_mass_duty(const ChooseTask& task, const Scenario& sc) {
+  DutyRun d;
+  if (const auto issue =
+          check_trajectory(*sc.model, sc.drives, sc.settings.mapping, sc.trajectory, sc.disturbance,
+                           task.control.period, sc.settings.duration)) {
+    d.status = "refused: " + issue->reason;
+    d.failure = "duty:infeasible_reference";
+    return d;
+  }
+  const SimulationResult run =
+      simulate(*sc.model, sc.drives, sc.trajectory, sc.disturbance, sc.settings);
+  d.ran = true;
+  d.status = to_string(run.status);
+  d.completed = run.status == SimulationStatus::kCompleted;
+  d.events = event_bits(run.events);
+  d.carrier_error_max = run.statistics.carrier_error_max;
+  d.carrier_error_rms = run.statistics.carrier_error_rms;
+  d.voltage_peak = run.statistics.voltage_max;
+  d.current_peak = run.statistics.current_max;
+  for (const LimitTrace& t : run.limits[static_cast<std::size_t>(LimitKind::kMotorCurrent)]) {
+    d.current_rms = std::max(d.current_rms, t.rms);
+  }
+  d.simulated_time = run.simulated_time;
+  return d;
+}
+
+// The RMS of |p - p_ref| over the recorded samples (one per control period in a duty run).
+class ErrorRms final : public RobotSampleSink {
+ public:
+  void write(const RobotSample& s) override {
+    sum_ += (s.pose.position - s.position_ref).squaredNorm();
+    ++count_;
+  }
+  [[nodiscard]] double value() const {
+    return count_ > 0 ? std::sqrt(sum_ / static_cast<double>(count_)) : 0.0;
+  }
+
+ private:
+  double sum_{0.0};
+  long count_{0};
+};
+
+// The general plant: simulate_robot() with computed torque; the tension distribution judges
+// the reference at every control instant (slack_rope, tension_limit events).
+DutyRun run_general_duty(const Scenario& sc) {
+  DutyRun d;
+  const CableRobot& robot = *sc.robot;
+  const CablePlant plant = make_cable_plant(robot, sc.robot_drives);
+  ErrorRms rms;
+  RobotSimulationResult run;
+  try {
+    run = simulate_robot(robot, plant, sc.trajectory, sc.disturbance, sc.robot_settings, rms);
+  } catch (const InvalidArgument& e) {
+    d.status = std::string("refused: ") + e.what();
+    d.failure = "duty:infeasible_reference";
+    return d;
+  }
+  d.ran = true;
+  d.status = to_string(run.status);
+  d.completed = run.status == SimulationStatus::kCompleted;
+  d.events = event_bits(run.events);
+  d.carrier_error_max = run.position_error_max.value;
+  d.carrier_error_rms = rms.value();
+  d.voltage_peak = run.voltage_max;
+  d.current_peak = run.current_max;
+  const auto& current = run.limits[static_cast<std::size_t>(LimitKind::kMotorCurrent)];
+  for (int w = 0; w < robot.num_winches(); ++w) {
+    d.current_rms = std::max(d.current_rms, current[static_cast<std::size_t>(w)].rms);
+  }
+  d.simulated_time =
+      d.completed ? sc.robot_settings.duration : run.stop_time - sc.trajectory.start_time();
+  return d;
+}
+
+}  // namespace
+
 ChoiceResult evaluate_candidate(const ChooseTask& task, const DriveCandidate& c, int threads) {
   ChoiceResult r;
   r.index = c.index;
-  const DriveTrains drives = candidate_drives(task, c);
+  const std::vector<DriveTrain> drives = candidate_robot_drives(task, c);  // all alike
   const DriveTrain& d = drives[0];
+  const double winches = static_cast<double>(drives.size());
   const double radius = c.drum.radius;
   const double eta = d.efficiency;
   r.gear_ratio = c.gearbox ? c.gearbox->ratio : 1.0;
@@ -242,10 +420,10 @@ ChoiceResult evaluate_candidate(const ChooseTask& task, const DriveCandidate& c,
   r.reflected_mass = d.motor_inertia / (radius * radius);
   r.motor_mass = c.motor.mass;
   if (c.motor.mass && (!c.gearbox || c.gearbox->mass)) {
-    r.drive_mass = kNumWinches * (*c.motor.mass + (c.gearbox ? *c.gearbox->mass : 0.0));
+    r.drive_mass = winches * (*c.motor.mass + (c.gearbox ? *c.gearbox->mass : 0.0));
   }
   if (c.motor_price && (!c.gearbox || c.gearbox_price)) {
-    r.drive_price = kNumWinches * (*c.motor_price + (c.gearbox ? *c.gearbox_price : 0.0));
+    r.drive_price = winches * (*c.motor_price + (c.gearbox ? *c.gearbox_price : 0.0));
   }
   // constraints first: they need no computation
   if (task.max_motor_mass) {
@@ -272,10 +450,9 @@ ChoiceResult evaluate_candidate(const ChooseTask& task, const DriveCandidate& c,
   std::vector<std::string> reason;  // the first payload's reason a point fails
   WrenchWorkspaceResult ws;
   for (const double payload : payloads) {
-    const RobotModel model = candidate_model(task, c, payload);
-    const CableRobot robot(model.spec());
-    WrenchWorkspaceOptions o = candidate_workspace_options(task, model, drives);
-    o.threads = threads;
+    const CandidateWorkspace cw(task, c, payload, threads);
+    const CableRobot& robot = cw.robot;
+    const WrenchWorkspaceOptions& o = cw.options;
     const WrenchWorkspaceEvaluator evaluator(robot, o);
     ws = evaluate_wrench_workspace(robot, o);
     if (statics.empty()) {
@@ -322,39 +499,29 @@ ChoiceResult evaluate_candidate(const ChooseTask& task, const DriveCandidate& c,
   }
 
   // the duty run: the heavier payload, the task's disturbance, placed gains
-  Scenario sc = candidate_scenario(task, c);
+  const Scenario sc = candidate_scenario(task, c);
+  const DutyRun duty = task.general ? run_general_duty(sc) : run_point_mass_duty(task, sc);
   r.kp = sc.settings.controller.kp;
   r.kv = sc.settings.controller.kv;
-  const double check_period = task.control.period;
-  if (const auto issue = check_trajectory(*sc.model, sc.drives, sc.settings.mapping, sc.trajectory,
-                                          sc.disturbance, check_period, sc.settings.duration)) {
-    r.duty_status = "refused: " + issue->reason;
-    r.failed.emplace_back("duty:infeasible_reference");
+  r.pose_kp = sc.robot_settings.controller.pose_kp;
+  r.pose_kv = sc.robot_settings.controller.pose_kv;
+  r.duty_status = duty.status;
+  if (!duty.ran) {
+    r.failed.push_back(duty.failure);
   } else {
-    const SimulationResult run =
-        simulate(*sc.model, sc.drives, sc.trajectory, sc.disturbance, sc.settings);
-    r.duty_status = to_string(run.status);
-    for (int k = 0; k < kNumEventKinds; ++k) {
-      if (run.events[static_cast<std::size_t>(k)].steps > 0) r.duty_events |= 1U << k;
-    }
-    if (run.status != SimulationStatus::kCompleted) {
-      r.failed.push_back("duty:" + r.duty_status);
-    }
+    r.duty_events = duty.events;
+    if (!duty.completed) r.failed.push_back("duty:" + r.duty_status);
     for (const Event e : kRejectingEvents) {
       if ((r.duty_events & static_cast<unsigned>(e)) != 0) {
         r.failed.push_back(std::string("duty:") +
                            event_name(std::countr_zero(static_cast<unsigned>(e))));
       }
     }
-    r.carrier_error_max = run.statistics.carrier_error_max;
-    r.carrier_error_rms = run.statistics.carrier_error_rms;
-    r.voltage_peak = run.statistics.voltage_max;
-    r.current_peak = run.statistics.current_max;
-    for (int i = 0; i < kNumWinches; ++i) {
-      const LimitTrace& t = run.limits[static_cast<std::size_t>(LimitKind::kMotorCurrent)]
-                                      [static_cast<std::size_t>(i)];
-      r.current_rms = std::max(r.current_rms, t.rms);
-    }
+    r.carrier_error_max = duty.carrier_error_max;
+    r.carrier_error_rms = duty.carrier_error_rms;
+    r.voltage_peak = duty.voltage_peak;
+    r.current_peak = duty.current_peak;
+    r.current_rms = duty.current_rms;
     r.motor_torque_peak = c.motor.torque_constant * r.current_peak;
     r.motor_torque_rms = c.motor.torque_constant * r.current_rms;
     // the winding: the duty's RMS loss R(T) i_rms^2, R rising with the winding's temperature
@@ -369,7 +536,7 @@ ChoiceResult evaluate_candidate(const ChooseTask& task, const DriveCandidate& c,
         r.winding_rise_run =
             winding_rise_after(loss, task.ambient_temperature, *m.thermal_resistance_winding,
                                *m.thermal_resistance_housing, *m.thermal_time_constant_winding,
-                               *m.thermal_time_constant_motor, run.simulated_time);
+                               *m.thermal_time_constant_motor, duty.simulated_time);
       }
       r.thermal_runaway = !r.winding_rise_continuous;
       if (r.thermal_runaway) {

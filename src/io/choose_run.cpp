@@ -14,6 +14,7 @@
 #include "cdpr/io/csv_table.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/results.hpp"
+#include "cdpr/io/scenario_run.hpp"
 #include "cdpr/io/workspace_results.hpp"
 #include "cdpr/version.hpp"
 
@@ -70,6 +71,12 @@ Json entry_json(const DriveCandidate& c, const ChoiceResult& r, int rank) {
                    {"voltage_peak_V", r.voltage_peak},
                    {"kp_V_per_rad", r.kp.x()},
                    {"kv_V_s_per_rad", r.kv.x()}};
+  if (r.pose_kp > 0.0) {  // the general plant: computed torque in pose space
+    e["duty"].erase("kp_V_per_rad");
+    e["duty"].erase("kv_V_s_per_rad");
+    e["duty"]["pose_kp_per_s2"] = r.pose_kp;
+    e["duty"]["pose_kv_per_s"] = r.pose_kv;
+  }
   e["winding"] = Json{{"rise_one_run_K", known(r.winding_rise_run)},
                       {"rise_continuous_K", rise_json(r)},
                       {"temperature_max_degC", known(r.winding_temperature_max)}};
@@ -219,6 +226,7 @@ ChooseRun run_choose_task(const ChooseTask& task, const ChooseRunOptions& option
   summary["task_source"] = task.file;
   summary["description"] = task.description;
   summary["model"] = task.model.name;
+  summary["control_law"] = task.general ? "computed_torque" : "winch_pd";
   summary["payload_mass_kg"] = Json::array({task.payload_min, task.payload_max});
   summary["required_box_m"] =
       task.required_box ? Json{{"min",
@@ -269,11 +277,9 @@ ChooseRun run_choose_task(const ChooseTask& task, const ChooseRunOptions& option
     if (any_feasible) {
       // the chosen combination: its workspace (heavier payload) and its duty run
       const DriveCandidate& c = candidates[static_cast<std::size_t>(ranking[0])];
-      const RobotModel model = candidate_model(task, c, task.payload_max);
-      const DriveTrains drives = candidate_drives(task, c);
-      const CableRobot robot(model.spec());
-      WrenchWorkspaceOptions wo = candidate_workspace_options(task, model, drives);
-      wo.threads = threads;
+      const CandidateWorkspace cw(task, c, task.payload_max, threads);
+      const CableRobot& robot = cw.robot;
+      const WrenchWorkspaceOptions& wo = cw.options;
       const WrenchWorkspaceEvaluator evaluator(robot, wo);
       const WrenchWorkspaceResult ws = evaluate_wrench_workspace(robot, wo);
       const std::string ws_dir = (dir / "chosen" / "workspace").string();
@@ -288,12 +294,19 @@ ChooseRun run_choose_task(const ChooseTask& task, const ChooseRunOptions& option
                          {"supply_voltage_V", task.supply_voltage}};
       (void)write_workspace_folder(ws_dir, "choose:" + task.name, robot, ws, evaluator, wo, source);
       const Scenario sc = candidate_scenario(task, c);
-      RunFolder run(((dir / "chosen" / "run").string()), sc);
-      RunHooks hooks;
-      hooks.sink = &run.sink();
-      const SimulationResult result =
-          simulate(*sc.model, sc.drives, sc.trajectory, sc.disturbance, sc.settings, hooks);
-      (void)run.finish(result);
+      const std::string run_dir = (dir / "chosen" / "run").string();
+      if (sc.robot) {
+        ScenarioRunOptions run;
+        run.out_dir = run_dir;
+        (void)run_scenario(sc, run);
+      } else {
+        RunFolder run(run_dir, sc);
+        RunHooks hooks;
+        hooks.sink = &run.sink();
+        const SimulationResult result =
+            simulate(*sc.model, sc.drives, sc.trajectory, sc.disturbance, sc.settings, hooks);
+        (void)run.finish(result);
+      }
       files["workspace"] = "chosen/workspace";
       files["run"] = "chosen/run";
     }

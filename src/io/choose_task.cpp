@@ -138,13 +138,9 @@ ChooseTask parse_task(std::string_view text, const std::string& file_name,
         task.model_text = read_text_file(name);
       }
       AnyModel any = parse_any_model(task.model_text, name);
-      if (!any.point_mass) {
-        context.error(root.get("model", false), "model",
-                      "choose takes a 3-winch point-mass model (the seed's core), and '" +
-                          excerpt(*reference) + "' is not one");
-      } else {
-        task.model = any.point_mass->spec();
-      }
+      // a 3-winch point mass runs on the seed's core, any other robot on the general plant
+      task.general = !any.point_mass;
+      task.model = any.point_mass ? any.point_mass->spec() : any.robot.spec();
     } catch (const FileError& e) {
       for (const auto& d : e.diagnostics()) {
         context.error(root.get("model", false), "model", "in " + d.str());

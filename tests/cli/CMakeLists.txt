@@ -383,6 +383,8 @@ check_run(demo --out ${OUT}/demo
   --match "^ipanema1 workspace \\(13\\^3 grid, reference orientation, its scenario's drives\\): wrench-feasible [0-9.]+ % of the frame, actuator-feasible [0-9.]+ %"
   --exists ipanema1-workspace/points.csv --exists ipanema1-workspace/report.html
   --contains index.html "href=\"ipanema1-workspace/report.html\""
+  --match "^cogiro \\(computed torque, 8 suspended cables\\): max position error [0-9.]+ mm, cable forces [0-9.]+\\.\\.[0-9.]+ N, drives at most 0\\.[0-9]+ of a rating"
+  --exists cogiro/report.html --contains index.html "href=\"cogiro/report.html\""
   -- $<TARGET_FILE:cdprsim> demo --out ${OUT}/demo)
 # progress goes to a terminal only: piped stderr holds none; under script(1) it shows
 check_run(progress_piped --out ${OUT}/progress_piped --no-match "\\[[0-9]+/[0-9]+\\]"

@@ -35,3 +35,24 @@ add_test(NAME cli.choose_report
           $<TARGET_FILE:cdprsim> ${OUT}/choose_study)
 set_tests_properties(cli.choose_report PROPERTIES FIXTURES_REQUIRED choose_study)
 cli_case(choose_scenario_given 2 "not a choose task file: it looks like a scenario file" choose ${PROJECT_SOURCE_DIR}/scenarios/cpr-a.yaml)
+# any robot (choose_general_test.cpp): IPAnema 1 on the general plant, its chosen duty run a
+# complete general-robot folder whose carrier error is the one the ranking reports, and reports
+check_run(choose_general --out ${OUT}/choose_general
+  --json-eq summary.json control_law computed_torque
+  --json-eq summary.json model ipanema1
+  --json-eq summary.json candidates 6
+  --json-eq summary.json ranking.0.feasible true
+  --json-eq summary.json files.run chosen/run
+  --json-eq chosen/run/summary.json control_law computed_torque
+  --json-eq chosen/run/summary.json status completed
+  --exists chosen/workspace/points.csv
+  -- $<TARGET_FILE:cdprsim> choose ${DATA}/choose_ipanema1.yaml --threads 2 --out ${OUT}/choose_general)
+set_tests_properties(cli.choose_general PROPERTIES FIXTURES_SETUP choose_general)
+add_test(NAME cli.choose_general_duty_is_the_run
+  COMMAND python3 -c "import json,sys; s=json.load(open(sys.argv[1]+'/summary.json')); r=json.load(open(sys.argv[1]+'/chosen/run/summary.json')); d=s['ranking'][0]['duty']; assert d['carrier_error_max_m'] == r['position_error_max'], (d, r['position_error_max']); assert 'pose_kp_per_s2' in d and 'kp_V_per_rad' not in d; assert abs(s['ranking'][0]['mass_kg'] - 8 * (2.1 + 3.0)) < 1e-9"
+          ${OUT}/choose_general)
+set_tests_properties(cli.choose_general_duty_is_the_run PROPERTIES FIXTURES_REQUIRED choose_general)
+add_test(NAME cli.choose_general_report
+  COMMAND bash -c "\"$0\" report \"$1\" | grep -q 'report.html$' && \"$0\" report \"$1/chosen/run\" | grep -q 'report.html$'"
+          $<TARGET_FILE:cdprsim> ${OUT}/choose_general)
+set_tests_properties(cli.choose_general_report PROPERTIES FIXTURES_REQUIRED choose_general)

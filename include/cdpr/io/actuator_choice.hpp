@@ -50,7 +50,10 @@ struct ChooseTask {
   std::string file;  ///< where it was read from ("builtin:NAME" for the shipped ones)
   std::string text;  ///< the file's text
   std::string model_text;
-  ModelSpec model;          ///< frame and routing (its carrier mass is replaced)
+  ModelSpec model;  ///< frame and routing (its carrier mass is replaced)
+  /// Not a 3-winch point mass (a rigid body, or another winch count): judged on the general
+  /// plant (CableRobot, make_cable_plant) with computed-torque control; else on the 3-DOF core.
+  bool general{false};
   double payload_min{0.0};  ///< suspended mass, carrier + payload, lightest [kg]
   double payload_max{0.0};  ///< heaviest [kg]
   /// The required workspace, lower and upper corners [m]; empty: as much as possible (the frame
@@ -146,7 +149,8 @@ struct ChoiceResult {
   double static_fraction{0.0};      ///< of the required box: wrench-feasible at both payloads
   std::string workspace_binding;    ///< the most frequent reason inside the box ("" if none)
   double gear_ratio{1.0};           ///< motor angle / drum angle [-]
-  Vec3 kp{Vec3::Zero()}, kv{Vec3::Zero()};  ///< the placed gains [V/rad], [V s/rad]
+  Vec3 kp{Vec3::Zero()}, kv{Vec3::Zero()};  ///< the placed gains [V/rad], [V s/rad] (3-DOF)
+  double pose_kp{0.0}, pose_kv{0.0};        ///< computed torque [1/s^2], [1/s] (general)
   // the duty run (heavier payload, the task's disturbance)
   std::string duty_status;                        ///< SimulationStatus, or why it could not run
   unsigned duty_events{0};                        ///< Event bits that held at some step point
@@ -177,6 +181,13 @@ struct ChoiceResult {
                                          double payload);
 /// The drive trains (the task's supply voltage, inductance kept).
 [[nodiscard]] DriveTrains candidate_drives(const ChooseTask& task, const DriveCandidate& c);
+/// A general task's robot: the spec of candidate_model() as a CableRobot; a rigid body's
+/// inertia scales with the mass (the same mass distribution). Throws ModelError.
+[[nodiscard]] CableRobot candidate_robot(const ChooseTask& task, const DriveCandidate& c,
+                                         double payload);
+/// A general task's drive trains, one per winch (as candidate_drives()).
+[[nodiscard]] std::vector<DriveTrain> candidate_robot_drives(const ChooseTask& task,
+                                                             const DriveCandidate& c);
 /// The duty run of a candidate as a scenario (heavier payload): model, drives, placed gains,
 /// trajectory, disturbance and the loop tension chosen for the reference. Its `text` is a
 /// scenario file that reproduces the run next to a model.yaml of `model_text`.
@@ -185,6 +196,19 @@ struct ChoiceResult {
 [[nodiscard]] WrenchWorkspaceOptions candidate_workspace_options(const ChooseTask& task,
                                                                  const RobotModel& model,
                                                                  const DriveTrains& drives);
+
+/// A candidate's workspace at one payload: its robot and the options of the workspace grid with
+/// the actuator criterion on its drives (a 3-DOF task's options point at `model`: the object
+/// stays where it is built).
+struct CandidateWorkspace {
+  CandidateWorkspace(const ChooseTask& task, const DriveCandidate& c, double payload, int threads);
+  CandidateWorkspace(const CandidateWorkspace&) = delete;
+  CandidateWorkspace& operator=(const CandidateWorkspace&) = delete;
+
+  std::optional<RobotModel> model;  ///< the 3-DOF core (empty for a general task)
+  CableRobot robot;
+  WrenchWorkspaceOptions options;
+};
 
 /// Evaluates one candidate (pure: the same result on any thread, in any order). `threads` is
 /// passed to the workspace grid (1 inside a parallel loop over candidates).
