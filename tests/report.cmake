@@ -55,16 +55,20 @@ set_tests_properties(report.browser_track PROPERTIES FIXTURES_REQUIRED report_ht
 # folder's points.csv and summary.json: cpr-a with the actuator criterion (cpr-a-maxon's drives),
 # ipanema1 at 41^3 (the grid size the view is built for; 8 anchors, kinematic failures) and the
 # chosen drive's workspace in a choose report (the same view).
-# report_workspace_case(name folder points-file COMMAND...): writes REPORTS/<folder> with the
+# report_workspace_case(name folder points-file [DECIMATION STEP] COMMAND...): writes REPORTS/<folder> with the
 # command and its report.html, then opens it.
 function(report_workspace_case name folder points)
+  cmake_parse_arguments(PARSE_ARGV 3 WS "" "DECIMATION" "")
+  if(NOT WS_DECIMATION)
+    set(WS_DECIMATION 0)
+  endif()
   add_test(NAME cli.report_results_${name}
     COMMAND bash -c "out=$1 && shift && rm -rf \"$out\" && \"$0\" \"$@\" --out \"$out\" >/dev/null && \"$0\" report \"$out\" >/dev/null"
-            $<TARGET_FILE:cdprsim> ${CDPR_REPORT_RESULTS}/${folder} ${ARGN})
+            $<TARGET_FILE:cdprsim> ${CDPR_REPORT_RESULTS}/${folder} ${WS_UNPARSED_ARGUMENTS})
   set_tests_properties(cli.report_results_${name} PROPERTIES FIXTURES_SETUP report_html_${folder})
   add_test(NAME report.browser_${name}
     COMMAND ${CDPR_NODE} ${PROJECT_SOURCE_DIR}/tests/report/workspace_test.mjs --chromium ${CDPR_CHROMIUM}
-            --screenshots ${PROJECT_BINARY_DIR}/report-screens
+            --screenshots ${PROJECT_BINARY_DIR}/report-screens --expect-decimation ${WS_DECIMATION}
             --points ${CDPR_REPORT_RESULTS}/${folder}/${points}
             ${CDPR_REPORT_RESULTS}/${folder}/report.html
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -72,6 +76,9 @@ function(report_workspace_case name folder points)
 endfunction()
 report_workspace_case(workspace workspace points.csv workspace cpr-a --scenario cpr-a-maxon --resolution 9)
 report_workspace_case(workspace_ipanema1_41 workspace-ipanema1-41 points.csv workspace ipanema1 --resolution 41)
+# a grid beyond what the view turns smoothly (61^3 = 226 981 points): every 2nd point per axis
+report_workspace_case(workspace_rscpr_61 workspace-rscpr-61 points.csv DECIMATION 2
+  workspace rscpr --resolution 61)
 report_workspace_case(workspace_choose choose chosen/workspace/points.csv choose nominal-power-study)
 # ipanema1 with the actuator criterion on the general plant (its scenario's drives, a brisk 20 m/s^2
 # so that cable_tension binds somewhere)

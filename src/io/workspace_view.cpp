@@ -139,6 +139,10 @@ WorkspacePoints read_workspace_points(const std::string& path, int resolution) {
   return p;
 }
 
+// The largest view the script turns smoothly (docs/report-format.md, "Size and speed": a 41^3
+// grid's rotate frame took 34 ms; 150 000 points, about 53^3, about 0.1 s).
+constexpr std::size_t kMaxViewPoints = 150000;
+
 std::string workspace_view_style() {
   return fmt::format("<style>{}</style>", web_asset("workspace3d.css"));
 }
@@ -149,16 +153,39 @@ std::string workspace_view_script() {
 }
 
 std::string workspace_view_section(const WorkspacePoints& points, const Json& summary) {
-  const int M = points.resolution;
+  const auto M = static_cast<std::size_t>(points.resolution);
+  // a grid larger than the view can turn is shown at every step-th point along each axis
+  std::size_t step = 1;
+  const auto cube = [](std::size_t m) { return m * m * m; };
+  while (cube((M + step - 1) / step) > kMaxViewPoints) ++step;
+  std::vector<std::size_t> pick;  // the grid indices shown, per axis
+  for (std::size_t i = 0; i < M; i += step) pick.push_back(i);
+  const std::size_t m = pick.size();
+  std::vector<std::size_t> rows;  // view point -> row of points.csv
+  rows.reserve(cube(m));
+  for (const std::size_t iz : pick) {
+    for (const std::size_t iy : pick) {
+      for (const std::size_t ix : pick) rows.push_back(ix + M * (iy + M * iz));
+    }
+  }
   Json w;
   w["format"] = "cdprsim-workspace-view/1";
-  w["resolution"] = M;
-  w["axes"] = Json{{"x", points.axes[0]}, {"y", points.axes[1]}, {"z", points.axes[2]}};
+  w["resolution"] = m;
+  w["decimation"] =
+      step > 1 ? Json{{"step", step}, {"grid_resolution", M}, {"grid_points", cube(M)}} : Json();
+  Json axes = Json::object();
+  for (std::size_t a = 0; a < 3; ++a) {
+    Json axis = Json::array();
+    for (const std::size_t i : pick) axis.push_back(points.axes[a][i]);
+    axes[std::string(1, static_cast<char>('x' + a))] = std::move(axis);
+  }
+  w["axes"] = std::move(axes);
   // the frame box: the grid's cells, lower corner + M cells
   const Json& grid = summary.at("grid");
   Json lower = grid.at("lower_m"), upper = Json::array();
   for (std::size_t a = 0; a < 3; ++a) {
-    upper.push_back(lower[a].get<double>() + M * grid.at("cell_m")[a].get<double>());
+    upper.push_back(lower[a].get<double>() +
+                    static_cast<double>(M) * grid.at("cell_m")[a].get<double>());
   }
   w["frame_box"] = Json{{"min", lower}, {"max", upper}};
   Json anchors = Json::array();
@@ -169,23 +196,36 @@ std::string workspace_view_section(const WorkspacePoints& points, const Json& su
   }
   w["anchors"] = anchors;
   w["classes"] = classes_json(points.actuator);
-  std::vector<int> cls(points.cls.size());
-  std::transform(points.cls.begin(), points.cls.end(), cls.begin(),
-                 [](PointClass c) { return static_cast<int>(c); });
-  w["class"] = cls;
-  w["closure"] = points.closure;
-  w["bindings"] = points.bindings;
-  w["binding"] = points.binding;
-  if (points.actuator) {
-    // three digits: what a reader compares with 1; NaN (not evaluated) becomes null
-    Json ratio = Json::array();
-    for (const double r : points.ratio) {
-      ratio.push_back(std::isfinite(r) ? Json(std::stod(fmt::format("{:.3g}", r))) : Json());
+  std::vector<int> cls, closure;
+  std::vector<std::uint32_t> binding;
+  // decimated: only the bindings the shown points use (legend groups of none are not drawn)
+  std::vector<std::string> bindings = step == 1 ? points.bindings : std::vector<std::string>{};
+  std::vector<std::int64_t> renumber(points.bindings.size(), -1);
+  Json ratio = Json::array();
+  for (const std::size_t r : rows) {
+    cls.push_back(static_cast<int>(points.cls[r]));
+    closure.push_back(points.closure[r]);
+    if (step == 1) {
+      binding.push_back(points.binding[r]);
+    } else {
+      std::int64_t& b = renumber[points.binding[r]];
+      if (b < 0) {
+        b = static_cast<std::int64_t>(bindings.size());
+        bindings.push_back(points.bindings[points.binding[r]]);
+      }
+      binding.push_back(static_cast<std::uint32_t>(b));
     }
-    w["ratio"] = std::move(ratio);
-  } else {
-    w["ratio"] = nullptr;
+    if (points.actuator) {
+      // three digits: what a reader compares with 1; NaN (not evaluated) becomes null
+      const double x = points.ratio[r];
+      ratio.push_back(std::isfinite(x) ? Json(std::stod(fmt::format("{:.3g}", x))) : Json());
+    }
   }
+  w["class"] = cls;
+  w["closure"] = closure;
+  w["bindings"] = bindings;
+  w["binding"] = binding;
+  w["ratio"] = points.actuator ? std::move(ratio) : Json();
   // a rigid body's grid is at one orientation (roll, pitch, yaw [rad]); null for a point mass
   w["orientation_rpy_rad"] = summary.value("orientation_rpy_rad", Json());
   w["inscribed_box"] = box_json(summary.value("inscribed_box", Json()));

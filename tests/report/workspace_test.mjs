@@ -17,7 +17,7 @@ import { CHROMIUM_ARGS, loadPlaywright, foreignAddresses, shotName, watchPage } 
 
 const USAGE =
   "usage: node tests/report/workspace_test.mjs --chromium PATH --screenshots DIR --points CSV " +
-  "[--summary JSON] [--measure FRAMES] [--node-modules DIR] [--timeout MS] FILE.html";
+  "[--summary JSON] [--measure FRAMES] [--expect-decimation STEP] [--node-modules DIR] [--timeout MS] FILE.html";
 
 function usage(message) {
   if (message) console.error("workspace_test: " + message);
@@ -33,6 +33,7 @@ function options(argv) {
       options: {
         chromium: { type: "string" }, screenshots: { type: "string" }, points: { type: "string" },
         summary: { type: "string" }, measure: { type: "string", default: "0" },
+        "expect-decimation": { type: "string", default: "0" },
         "node-modules": { type: "string" }, timeout: { type: "string", default: "60000" },
         help: { type: "boolean", short: "h" },
       },
@@ -47,9 +48,13 @@ function options(argv) {
   }
   const opts = { chromium: v.chromium, screenshots: v.screenshots, points: v.points, file: parsed.positionals[0],
                  summary: v.summary ?? path.join(path.dirname(v.points), "summary.json"),
-                 measure: Number(v.measure), nodeModules: v["node-modules"], timeout: Number(v.timeout) };
+                 measure: Number(v.measure), nodeModules: v["node-modules"], timeout: Number(v.timeout),
+                 expectDecimation: Number(v["expect-decimation"]) };
   if (!(opts.timeout > 0)) usage("--timeout must be a positive number of milliseconds");
   if (!(Number.isInteger(opts.measure) && opts.measure >= 0)) usage("--measure must be a number of frames >= 0");
+  if (!(Number.isInteger(opts.expectDecimation) && (opts.expectDecimation === 0 || opts.expectDecimation >= 2))) {
+    usage("--expect-decimation must be 0 (none) or a step >= 2");
+  }
   for (const f of [opts.chromium, opts.points, opts.summary, opts.file]) if (!existsSync(f)) usage("no such file " + f);
   return opts;
 }
@@ -89,6 +94,25 @@ function readPoints(file) {
   return { rows, classCounts, limitCounts, closureCounts, actuator };
 }
 
+// A decimated view (docs/report-format.md, "Size and speed") shows every step-th row along each
+// axis: those rows and their counts are what it must show.
+function shownPoints(points, M, step) {
+  const out = { rows: [], classCounts: { feasible: 0, kinematic: 0, static: 0, actuator: 0 }, limitCounts: {},
+                closureCounts: { closure: 0, no_closure: 0 }, actuator: points.actuator };
+  for (let iz = 0; iz < M; iz += step) {
+    for (let iy = 0; iy < M; iy += step) {
+      for (let ix = 0; ix < M; ix += step) {
+        const r = points.rows[ix + M * (iy + M * iz)];
+        out.rows.push(r);
+        out.classCounts[r.cls]++;
+        out.closureCounts[r.closure ? "closure" : "no_closure"]++;
+        if (r.cls !== "feasible") { const key = r.binding.split("@")[0]; out.limitCounts[key] = (out.limitCounts[key] || 0) + 1; }
+      }
+    }
+  }
+  return out;
+}
+
 const sameCounts = (a, b) => {
   const keys = new Set([...Object.keys(a), ...Object.keys(b)]);
   return [...keys].every((k) => (a[k] || 0) === (b[k] || 0));
@@ -125,9 +149,10 @@ function shadeOf(pixel, hex) {
 
 async function main() {
   const opts = options(process.argv.slice(2));
-  const points = readPoints(opts.points);
+  const all = readPoints(opts.points);
+  let points = all;
   const summary = JSON.parse(readFileSync(opts.summary, "utf8"));
-  const n = points.rows.length;
+  let n = points.rows.length;
   check("points.csv has resolution^3 rows", n === summary.resolution ** 3, `${n} rows, resolution ${summary.resolution}`);
   // the summary's counts are the same points seen from the other side
   const s = summary.counts;
@@ -155,6 +180,24 @@ async function main() {
                rep ? JSON.stringify(rep) : `not set within ${opts.timeout} ms`)) return;
     await page.locator("section.cdpr-ws3d").first().scrollIntoViewIfNeeded();
 
+    // a grid larger than the view turns smoothly is shown decimated, and says so
+    const data = await page.evaluate(() => JSON.parse(document.querySelector("script.cdpr-ws3d-data").textContent));
+    const dec = data.decimation;
+    if (opts.expectDecimation) {
+      check(`decimated by ${opts.expectDecimation} to at most 150000 points, the hint naming the grid`,
+            dec && dec.step === opts.expectDecimation && dec.grid_resolution === summary.resolution && dec.grid_points === n &&
+            data.resolution === Math.ceil(summary.resolution / dec.step) && data.resolution ** 3 <= 150000 &&
+            (await page.evaluate(() => document.querySelector("section.cdpr-ws3d .cdpr-ws3d-hint").textContent))
+              .includes(`of the ${n} points of the ${summary.resolution}^3 grid`),
+            JSON.stringify(dec));
+    } else {
+      check("not decimated", dec === null, JSON.stringify(dec));
+    }
+    if (dec) {
+      points = shownPoints(all, summary.resolution, dec.step);
+      n = points.rows.length;
+    }
+
     // the view renders: a good share of the canvas is points and lines
     const before = await canvasFacts(page, null);
     check("the canvas is not blank (over 5 % of it drawn)", before.share > 0.05, `${(100 * before.share).toFixed(1)} %`);
@@ -165,7 +208,6 @@ async function main() {
           `${JSON.stringify(classes)} vs ${JSON.stringify(points.classCounts)}`);
 
     // anchors and inscribed boxes come from summary.json
-    const data = await page.evaluate(() => JSON.parse(document.querySelector("script.cdpr-ws3d-data").textContent));
     check("the anchors of summary.json are drawn", data.anchors.length === (summary.anchors || []).length && data.anchors.length > 0,
           `${data.anchors.length} in the view, ${(summary.anchors || []).length} in summary.json`);
     const box = await page.evaluate(() => document.querySelector('li[data-box="wrench_feasible"]')?.textContent ?? null);
@@ -206,7 +248,7 @@ async function main() {
 
     // the z-slices: one per layer, captioned with points.csv's z, a cell in its point's colour
     // and a click on it naming that point
-    const M = summary.resolution;
+    const M = data.resolution;
     const layers = await page.evaluate(() => [...document.querySelectorAll("section.cdpr-ws3d .cdpr-ws3d-figure")]
       .map((f) => ({ z: Number(f.querySelector("canvas").dataset.z), caption: f.querySelector("figcaption").textContent })));
     const zOf = (iz) => points.rows[iz * M * M].xyz[2].toFixed(3);
@@ -254,7 +296,7 @@ async function main() {
           JSON.stringify(titles));
     const summaryLimits = { ...summary.binding, ...(summary.actuator_binding ? summary.actuator_binding.limits : {}) };
     check("toggle: the binding-limit counts equal summary.json's binding and actuator_binding",
-          sameCounts(points.limitCounts, summaryLimits), JSON.stringify(summaryLimits));
+          sameCounts(all.limitCounts, summaryLimits), JSON.stringify(summaryLimits));
     const after = await canvasFacts(page, at);
     if (check("an infeasible point is on top to probe the colours", !!probe)) {
       const colourAfter = await page.evaluate((k) => document.querySelector("section.cdpr-ws3d").cdprView.colourOf(k), probe.k);
@@ -272,7 +314,7 @@ async function main() {
     await page.click('section.cdpr-ws3d button[data-mode="closure"]');
     const closure = await legendCounts(page);
     check("closure mode: the legend's counts equal points.csv's and summary.json's wrench_closure",
-          sameCounts(closure, points.closureCounts) && closure.closure === summary.counts.wrench_closure,
+          sameCounts(closure, points.closureCounts) && all.closureCounts.closure === summary.counts.wrench_closure,
           `${JSON.stringify(closure)} vs ${JSON.stringify(points.closureCounts)}, summary ${summary.counts.wrench_closure}`);
     await page.click('section.cdpr-ws3d button[data-mode="limit"]');
 

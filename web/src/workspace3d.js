@@ -63,6 +63,9 @@
     need(Array.isArray(w.closure) && w.closure.length === n, `closure does not hold ${n} flags`);
     need(w.ratio == null || (Array.isArray(w.ratio) && w.ratio.length === n), `ratio does not hold ${n} values`);
     need(Array.isArray(w.anchors), "anchors is missing");
+    const d = w.decimation;
+    need(d == null || (Number.isInteger(d.step) && d.step >= 2 && Number.isInteger(d.grid_resolution) &&
+                       Math.ceil(d.grid_resolution / d.step) === M), "decimation (step, grid_resolution) does not match resolution");
   }
 
   const hex = (c) => [1, 3, 5].map((i) => parseInt(c.slice(i, i + 2), 16));
@@ -143,6 +146,7 @@
     }
     const lo = w.frame_box.min, hi = w.frame_box.max;
     const cell = Math.min((hi[0] - lo[0]) / M, (hi[1] - lo[1]) / M, (hi[2] - lo[2]) / M);
+    const gridM = w.decimation ? w.decimation.grid_resolution : M;
     const modes = groupsOf(w);
     let mode = "class";
     const boxes = [["wrench_feasible", w.inscribed_box], ["actuator", w.inscribed_box_actuator]]
@@ -162,7 +166,11 @@
       el("div", { class: "cdpr-ws3d-main" }, el("div", { class: "cdpr-ws3d-stage" }, canvas, readout), el("div", { class: "cdpr-ws3d-side" }, legend, boxLegend)),
       el("p", { class: "cdpr-ws3d-hint" }, "Drag to rotate, wheel to zoom, double-click to reset; click a point to name it; " +
         "untick a group to hide its points. Each point stands for its grid cell (drawn smaller, so that points behind show through). " +
-        "Boxes: the cells of the largest inscribed axis-aligned box of summary.json. Black dots: the anchors."));
+        "Boxes: the cells of the largest inscribed axis-aligned box of summary.json. Black dots: the anchors." +
+        (w.decimation ? ` Shown: one grid point in ${w.decimation.step} along each axis, ${n} of the ` +
+          `${w.decimation.grid_points} points of the ${w.decimation.grid_resolution}^3 grid (the view turns smoothly up to about 150 000); ` +
+          "the counts are those of the points shown, points.csv and summary.json hold every point." : "")));
+    if (w.decimation) section.dataset.decimation = String(w.decimation.step);
     // the z-slices: one map per grid layer, top first, x to the right and y up, in the colours
     // of the view's mode; hover or click a cell to name its point
     const cellPx = Math.max(4, Math.min(14, Math.floor(220 / M)));
@@ -332,7 +340,7 @@
       // the inscribed boxes around their cells: corner points +- half a cell
       for (const b of boxes) {
         if (!b.visible) continue;
-        const h = [0, 1, 2].map((i) => 0.5 * (hi[i] - lo[i]) / M);
+        const h = [0, 1, 2].map((i) => 0.5 * (hi[i] - lo[i]) / gridM);   // the grid's own cells
         ctx.strokeStyle = BOX_COLOURS[b.name]; ctx.lineWidth = 2.2; ctx.setLineDash(b.name === "actuator" ? [6, 4] : []);
         wireBox(ctx, b.box.min_m.map((x, i) => x - h[i]), b.box.max_m.map((x, i) => x + h[i]));
         ctx.setLineDash([]);
