@@ -780,6 +780,23 @@ TEST(ScenarioIo, PerWinchBlocksAreStrict) {
                "actuators.winches", 10, "expected a mapping from winch names");
 }
 
+// ambient_temperature: around the motors and their windings' start (WindingTrace) [degC]
+TEST(ScenarioIo, AmbientTemperature) {
+  EXPECT_EQ(io::parse_scenario(kValid, kFile, "").settings.ambient_temperature, 25.0);
+  const io::Scenario warm =
+      io::parse_scenario(std::string(kValid) + "ambient_temperature: 40\n", kFile, "");
+  EXPECT_EQ(warm.settings.ambient_temperature, 40.0);
+  const int line = 1 + static_cast<int>(std::count(kValid, kValid + std::strlen(kValid), '\n'));
+  expect_error(std::string(kValid) + "ambient_temperature: -300\n", "ambient_temperature", line,
+               "must be above -273.15 and at most 1000 degC, got -300");
+  expect_error(std::string(kValid) + "ambient_temperature: warm\n", "ambient_temperature", line,
+               "");
+  // a rigid body's run takes it too
+  std::string robot(io::builtin_scenario_text("cogiro"));
+  robot += "ambient_temperature: 35\n";
+  EXPECT_EQ(io::parse_scenario(robot, kFile, "").robot_settings.ambient_temperature, 35.0);
+}
+
 TEST(ScenarioIo, MissingMotor) {
   expect_error(replace(kValid, "  motor: heinzmann-sl100f\n", ""), "actuators.motor", 6,
                "missing required key");

@@ -49,6 +49,11 @@ DriveLimits drive_limits(const Motor& motor, const Gearbox& gearbox) {
   limits.gear_torque_rated = gearbox.torque_rated;
   limits.gear_torque_peak = gearbox.torque_repeated_peak;
   limits.gear_torque_momentary = gearbox.torque_momentary;
+  limits.thermal_resistance_winding = motor.thermal_resistance_winding;
+  limits.thermal_resistance_housing = motor.thermal_resistance_housing;
+  limits.thermal_time_constant_winding = motor.thermal_time_constant_winding;
+  limits.thermal_time_constant_motor = motor.thermal_time_constant_motor;
+  limits.winding_temperature_max = motor.winding_temperature_max;
   return limits;
 }
 

@@ -39,11 +39,25 @@ class LimitMonitor {
  public:
   using Traces = std::array<std::array<LimitTrace, N>, kNumLimitKinds>;
 
-  /// The thresholds of the first n drives; stretches closer than `merge_gap` are one [s].
+  /// The thresholds of the first n drives; stretches closer than `merge_gap` are one [s]; the
+  /// windings start at `ambient` [degC].
   template <typename Drives>
-  LimitMonitor(const Drives& drives, int n, double merge_gap) : n_(n), merge_gap_(merge_gap) {
+  LimitMonitor(const Drives& drives, int n, double merge_gap, double ambient)
+      : n_(n), merge_gap_(merge_gap), ambient_(ambient) {
     for (int i = 0; i < n_; ++i) {
       const DriveLimits& l = drives[static_cast<std::size_t>(i)].limits;
+      if (l.has_thermal_network()) {
+        Network& w = networks_[static_cast<std::size_t>(i)];
+        w.r25 = drives[static_cast<std::size_t>(i)].resistance;
+        w.r1 = *l.thermal_resistance_winding;
+        w.r2 = *l.thermal_resistance_housing;
+        w.cw = *l.thermal_time_constant_winding / w.r1;
+        w.ch = *l.thermal_time_constant_motor / w.r2;
+        w.t_max = l.winding_temperature_max;
+        WindingTrace& tr = windings_[static_cast<std::size_t>(i)];
+        tr.modelled = true;
+        tr.temperature_max = tr.temperature_end = tr.housing_end = ambient;
+      }
       const auto lower = [](std::optional<double> a, std::optional<double> b) {
         return a && b ? std::optional(std::min(*a, *b)) : (a ? a : b);
       };
@@ -67,6 +81,9 @@ class LimitMonitor {
     margin_.fill(std::numeric_limits<double>::quiet_NaN());
     for (int i = 0; i < n_; ++i) {
       const auto ui = static_cast<std::size_t>(i);
+      if (windings_[ui].modelled) {
+        heat(ui, last_[static_cast<std::size_t>(LimitKind::kMotorCurrent)][ui], dt, t);
+      }
       for (int k = 0; k < kNumLimitKinds; ++k) {
         const auto uk = static_cast<std::size_t>(k);
         LimitTrace& tr = traces_[uk][ui];
@@ -105,6 +122,9 @@ class LimitMonitor {
     }
   }
 
+  /// The winding temperatures up to the last check.
+  [[nodiscard]] const std::array<WindingTrace, N>& windings() const noexcept { return windings_; }
+
   /// Event bits (kTorqueLimit, kCurrentLimit, kSpeedLimit) of the last check.
   [[nodiscard]] unsigned bits() const noexcept { return bits_; }
   /// min over the winches of 1 - value / limit at the last check, by kind; NaN: no limit.
@@ -128,6 +148,41 @@ class LimitMonitor {
   }
 
  private:
+  // One winding's network, as temperature rises above ambient x = (dT_w, dT_h):
+  //   C_w dT_w' = R_25 (1 + alpha (T_amb + dT_w - 25)) i^2 - (dT_w - dT_h) / R_th1
+  //   C_h dT_h' = (dT_w - dT_h) / R_th1 - dT_h / R_th2,
+  // linear with the current i held over the step: x' = A x + c, one trapezoidal step (A-stable,
+  // second order; the time constants are seconds to minutes against steps of milliseconds).
+  struct Network {
+    double r25{0.0}, r1{0.0}, r2{0.0}, cw{0.0}, ch{0.0};
+    std::optional<double> t_max;
+    double dw{0.0}, dh{0.0};  ///< the rises above ambient [K]
+  };
+  void heat(std::size_t i, double current, double dt, double t) {
+    Network& w = networks_[i];
+    WindingTrace& tr = windings_[i];
+    if (w.t_max && tr.temperature_end > *w.t_max) tr.time_over += dt;  // as held over the step
+    const double loss = w.r25 * current * current;                     // at 25 degC [W]
+    const double a11 = (kAlphaCopper * loss - 1.0 / w.r1) / w.cw, a12 = 1.0 / (w.r1 * w.cw);
+    const double a21 = 1.0 / (w.r1 * w.ch), a22 = -(1.0 / w.r1 + 1.0 / w.r2) / w.ch;
+    const double c1 =
+        loss * (1.0 + kAlphaCopper * (ambient_ - kResistanceReferenceTemperature)) / w.cw;
+    const double h = 0.5 * dt;
+    // (I - h A) x1 = (I + h A) x0 + dt c
+    const double b1 = w.dw + h * (a11 * w.dw + a12 * w.dh) + dt * c1;
+    const double b2 = w.dh + h * (a21 * w.dw + a22 * w.dh);
+    const double m11 = 1.0 - h * a11, m12 = -h * a12, m21 = -h * a21, m22 = 1.0 - h * a22;
+    const double det = m11 * m22 - m12 * m21;
+    w.dw = (b1 * m22 - m12 * b2) / det;
+    w.dh = (m11 * b2 - m21 * b1) / det;
+    tr.temperature_end = ambient_ + w.dw;
+    tr.housing_end = ambient_ + w.dh;
+    if (tr.temperature_end > tr.temperature_max) {
+      tr.temperature_max = tr.temperature_end;
+      tr.t_max = t;
+    }
+  }
+
   LimitTrace& trace(LimitKind kind, int winch) {
     return traces_[static_cast<std::size_t>(kind)][static_cast<std::size_t>(winch)];
   }
@@ -138,6 +193,9 @@ class LimitMonitor {
 
   int n_;
   double merge_gap_;
+  double ambient_;
+  std::array<Network, N> networks_{};
+  std::array<WindingTrace, N> windings_{};
   Traces traces_{};
   std::array<std::array<double, N>, kNumLimitKinds> last_{};
   std::array<std::array<double, N>, kNumLimitKinds> sum_squares_{};

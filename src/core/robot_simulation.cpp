@@ -59,7 +59,8 @@ class RobotLoop {
         n_(plant.num_winches()),
         continuous_(settings.controller.period == 0.0),
         q_ref_(rest_orientation(robot)),
-        limits_(plant.drives, plant.num_winches(), settings.output_period) {
+        limits_(plant.drives, plant.num_winches(), settings.output_period,
+                settings.ambient_temperature) {
     held_ = WinchVector::Zero(n_);
     for (int i = 0; i < n_; ++i) {
       const DriveTrain& d = drive(i);
@@ -93,6 +94,7 @@ class RobotLoop {
   // The actuator-limit traces, RMS over the run.
   void finish_limits(double t0) {
     const auto traces = limits_.finish(t0);
+    result_.windings = limits_.windings();
     for (int k = 0; k < kNumLimitKinds; ++k) {
       for (int i = 0; i < n_; ++i) {
         result_.limits[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)] =

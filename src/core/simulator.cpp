@@ -84,7 +84,7 @@ class ClosedLoop {
         trajectory_(trajectory),
         disturbance_(disturbance),
         settings_(settings),
-        limits_(drives, kNumWinches, settings.output_period) {
+        limits_(drives, kNumWinches, settings.output_period, settings.ambient_temperature) {
     for (const auto& d : drives_) {
       any_inductance_ = any_inductance_ || d.inductance > 0.0;
       any_current_limit_ = any_current_limit_ || (d.inductance == 0.0 && d.current_max > 0.0);
@@ -257,6 +257,7 @@ class ClosedLoop {
   // The run's statistics, RMS over [t0, last point].
   void finish(double t0, SimulationResult& result) {
     result.limits = limits_.finish(t0);
+    result.windings = limits_.windings();
     RunStatistics st = statistics_;
     const double span = observed_t_ - t0;
     st.carrier_error_rms = span > 0.0 ? std::sqrt(error_sq_time_ / span) : last_error_;

@@ -74,14 +74,14 @@ Json limits_json(const Scenario& scenario, const SimulationResult& result, Json&
       [&](LimitKind kind, int i) -> const LimitTrace& {
         return result.limits[static_cast<std::size_t>(kind)][static_cast<std::size_t>(i)];
       },
-      events);
+      result.windings, scenario.settings.ambient_temperature, events);
 }
 
 }  // namespace
 
 Json actuator_limits_json(std::span<const std::string> winches, std::span<const DriveTrain> drives,
                           const std::function<const LimitTrace&(LimitKind, int)>& trace,
-                          Json& events) {
+                          std::span<const WindingTrace> windings, double ambient, Json& events) {
   const int n = static_cast<int>(drives.size());
   struct Kind {
     const char* event;
@@ -142,8 +142,9 @@ Json actuator_limits_json(std::span<const std::string> winches, std::span<const 
                        {"peak_ratio", optional_number(worst)},
                        {"winches", std::move(rows)}};
   }
-  // thermal: the run's RMS motor current against the nominal (continuous) current, and the RMS
-  // gearbox output torque against the rated torque
+  // thermal: the run's RMS motor current against the nominal (continuous) current, the RMS
+  // gearbox output torque against the rated torque, and the winding's temperature (a state of the
+  // run where the motor's data give its network) against the motor's maximum
   Json rows = Json::array();
   int over = 0;
   std::optional<double> worst;
@@ -154,12 +155,19 @@ Json actuator_limits_json(std::span<const std::string> winches, std::span<const 
     const LimitTrace& torque = trace(LimitKind::kGearTorque, i);
     const Json motor_ratio = ratio_or_null(current.rms, l.current_nominal);
     const Json gear_ratio = ratio_or_null(torque.rms, l.gear_torque_rated);
+    const WindingTrace& winding = windings[w];
+    // the rise over the allowed rise: 1 at the maximum temperature, like the other ratios
+    const Json winding_ratio =
+        winding.modelled && l.winding_temperature_max && *l.winding_temperature_max > ambient
+            ? Json((winding.temperature_max - ambient) / (*l.winding_temperature_max - ambient))
+            : Json(nullptr);
     bool exceeded = false;
-    for (const Json* r : {&motor_ratio, &gear_ratio}) {
+    for (const Json* r : {&motor_ratio, &gear_ratio, &winding_ratio}) {
       if (r->is_null()) continue;
       worst = std::max(worst.value_or(0.0), r->get<double>());
       exceeded = exceeded || r->get<double>() > 1.0;
     }
+    const auto degc = [&](double v) { return winding.modelled ? Json(v) : Json(nullptr); };
     over += exceeded ? 1 : 0;
     rows.push_back({{"winch", i < static_cast<int>(winches.size()) ? winches[w] : ""},
                     {"current_rms_A", current.rms},
@@ -168,10 +176,20 @@ Json actuator_limits_json(std::span<const std::string> winches, std::span<const 
                     {"gear_torque_rms_Nm", torque.rms},
                     {"gear_torque_rated_Nm", optional_number(l.gear_torque_rated)},
                     {"gear_torque_ratio", gear_ratio},
+                    {"winding_temperature_max_degC", degc(winding.temperature_max)},
+                    {"t_winding_temperature_max_s", degc(winding.t_max)},
+                    {"winding_temperature_end_degC", degc(winding.temperature_end)},
+                    {"housing_temperature_end_degC", degc(winding.housing_end)},
+                    {"winding_temperature_limit_degC", optional_number(l.winding_temperature_max)},
+                    {"winding_rise_ratio", winding_ratio},
+                    {"time_over_winding_limit_s", degc(winding.time_over)},
                     {"exceeded", exceeded}});
   }
   events["thermal_limit"] = over;
-  out["thermal_limit"] = {{"quantity", "RMS motor current and RMS gearbox output torque"},
+  out["thermal_limit"] = {{"quantity",
+                           "RMS motor current, RMS gearbox output torque and the winding "
+                           "temperature (from the ambient temperature at the start)"},
+                          {"ambient_temperature_degC", ambient},
                           {"winches_over", over},
                           {"peak_ratio", optional_number(worst)},
                           {"winches", std::move(rows)}};

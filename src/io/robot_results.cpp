@@ -161,7 +161,7 @@ Json robot_summary_json(const Scenario& scenario, const RobotSimulationResult& r
       [&](LimitKind kind, int i) -> const LimitTrace& {
         return result.limits[static_cast<std::size_t>(kind)][static_cast<std::size_t>(i)];
       },
-      events);
+      result.windings, scenario.robot_settings.ambient_temperature, events);
   out["events"] = events;
   out["event_detail"] = event_detail_json(result.events);
   out["energy"] = {{"input_J", result.energy_input},

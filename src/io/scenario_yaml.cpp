@@ -636,11 +636,11 @@ Scenario parse_scenario_with(std::string_view text, const std::string& file_name
   context.throw_if_errors();
   internal::check_file_kind(context, *document, internal::FileKind::kScenario);
   context.throw_if_errors();
-  const MapReader root(
-      context, *document, "",
-      {"schema_version", "name", "description", "model", "moment_mapping", "actuators",
-       "trajectory", "disturbance", "controller", "integrator", "duration", "output",
-       "initial_state", "initial_position", "compare_constant_drums", "tracking"});
+  const MapReader root(context, *document, "",
+                       {"schema_version", "name", "description", "model", "moment_mapping",
+                        "actuators", "trajectory", "disturbance", "controller", "integrator",
+                        "duration", "output", "initial_state", "initial_position",
+                        "compare_constant_drums", "tracking", "ambient_temperature"});
   context.throw_if_errors();
   internal::check_schema_version(context, root, kScenarioSchemaVersion);
   Scenario scenario;
@@ -660,6 +660,15 @@ Scenario parse_scenario_with(std::string_view text, const std::string& file_name
   }
   read_disturbance(context, root, base_dir, scenario);
   read_settings(context, root, scenario);
+  if (const auto ambient = root.number("ambient_temperature", false)) {
+    // around the motors and their windings' start temperature (WindingTrace) [degC]
+    if (!(*ambient > -273.15) || *ambient > 1000.0) {
+      context.error(root.get("ambient_temperature", false), "ambient_temperature",
+                    fmt::format("must be above -273.15 and at most 1000 degC, got {}", *ambient));
+    } else {
+      scenario.settings.ambient_temperature = *ambient;
+    }
+  }
   internal::finish_tracking(context, scenario);
   if (root.has("compare_constant_drums")) {
     scenario.compare_constant_drums =
@@ -684,6 +693,7 @@ Scenario parse_scenario_with(std::string_view text, const std::string& file_name
     r.duration = s.duration;
     r.output_period = s.output_period;
     r.blow_up_limit = s.blow_up_limit;
+    r.ambient_temperature = s.ambient_temperature;
     if (s.initial_position) {
       context.error_at_path("initial_position",
                             "not taken by a rigid-body robot's run (it starts at rest at the "

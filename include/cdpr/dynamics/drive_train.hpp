@@ -56,7 +56,26 @@ struct DriveLimits {
   std::optional<double> gear_torque_rated;      ///< gearbox output, continuous [N m]
   std::optional<double> gear_torque_peak;       ///< gearbox output, repeated peak [N m]
   std::optional<double> gear_torque_momentary;  ///< gearbox output, momentary [N m]
+  // The motor's two-node thermal network (winding - housing - ambient), where the data give it
+  // (WindingTrace, limit_monitor.hpp): R_th1, R_th2 [K/W], tau_w, tau_m [s], T_max [degC].
+  std::optional<double> thermal_resistance_winding;
+  std::optional<double> thermal_resistance_housing;
+  std::optional<double> thermal_time_constant_winding;
+  std::optional<double> thermal_time_constant_motor;
+  std::optional<double> winding_temperature_max;
+  /// All four network figures are given: the winding temperature is a state of the run.
+  [[nodiscard]] bool has_thermal_network() const noexcept {
+    return thermal_resistance_winding && thermal_resistance_housing &&
+           thermal_time_constant_winding && thermal_time_constant_motor;
+  }
 };
+
+/// Copper's resistance temperature coefficient [1/K], and the temperature at which the catalogue
+/// states the terminal resistance [degC]: maxon's data give R at 25 degC and the formula
+/// R(T) = R_25 (1 + alpha_Cu (T - 25 degC)) with alpha_Cu = 0.0039 1/K (maxon's motor data
+/// explanations); IEC 60028's annealed copper has 0.00393 1/K at 20 degC.
+inline constexpr double kAlphaCopper = 0.0039;
+inline constexpr double kResistanceReferenceTemperature = 25.0;
 
 /// Limits of a motor + gearbox. A torque rating of the motor becomes a current rating through
 /// C_M where no current is given.

@@ -108,12 +108,7 @@ struct DriveCandidate {
 /// direct (when allowed) then with each compatible gearbox by id (compatible: either entry lists
 /// the other), each with every drum in the task's order. Index k is the same on every machine,
 /// so shards are ranges of k.
-/// Copper's resistance temperature coefficient [1/K], and the temperature at which the catalogue
-/// states the terminal resistance [degC]: maxon's data give R at 25 degC and the formula
-/// R(T) = R_25 (1 + alpha_Cu (T - 25 degC)) with alpha_Cu = 0.0039 1/K (maxon's motor data
-/// explanations); IEC 60028's annealed copper has 0.00393 1/K at 20 degC.
-inline constexpr double kAlphaCopper = 0.0039;
-inline constexpr double kResistanceReferenceTemperature = 25.0;
+// kAlphaCopper and kResistanceReferenceTemperature: cdpr/dynamics/drive_train.hpp
 
 /// A winding's loss at its temperature T for an RMS current: R_25 (1 + alpha_Cu (T - 25)) i^2 [W].
 struct WindingLoss {

@@ -28,11 +28,13 @@ namespace cdpr::io {
 
 /// The actuator-limit block of summary.json (docs/scenario-format.md sec. 7.4) for n drives:
 /// per limit and winch the threshold, peak, peak ratio, RMS and the stretches over it, and the
-/// thermal load (RMS current and gearbox torque against their continuous ratings);
+/// thermal load (RMS current and gearbox torque against their continuous ratings, the winding
+/// temperature from `windings` against the motor's maximum, `ambient` [degC] at the start);
 /// `trace(kind, winch)` gives the run's traces. Adds events.thermal_limit.
 [[nodiscard]] nlohmann::ordered_json actuator_limits_json(
     std::span<const std::string> winches, std::span<const DriveTrain> drives,
-    const std::function<const LimitTrace&(LimitKind, int)>& trace, nlohmann::ordered_json& events);
+    const std::function<const LimitTrace&(LimitKind, int)>& trace,
+    std::span<const WindingTrace> windings, double ambient, nlohmann::ordered_json& events);
 
 /// summary.json `events`: the step points at which each event held, by name.
 [[nodiscard]] nlohmann::ordered_json events_json(

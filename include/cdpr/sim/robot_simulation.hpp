@@ -51,6 +51,8 @@ struct RobotSimulationSettings {
   double duration{0.0};        ///< [s] from the trajectory's start
   double output_period{1e-3};  ///< [s], a whole multiple of a positive control period
   double blow_up_limit{1e6};
+  /// Around the motors, and their windings' temperature at the start [degC] (WindingTrace).
+  double ambient_temperature{kResistanceReferenceTemperature};
 };
 
 /// One recorded instant.
@@ -100,6 +102,7 @@ struct RobotSimulationResult {
   /// Actuator limits of each winch (gearbox torque, motor current, motor speed), checked at every
   /// step point: limits[kind][winch], kind as LimitKind.
   std::array<std::array<LimitTrace, kMaxWinches>, kNumLimitKinds> limits{};
+  std::array<WindingTrace, kMaxWinches> windings{};  ///< winding temperatures (WindingTrace)
   double energy_input{0.0}, energy_dissipated{0.0}, energy_gear_loss{0.0};
   double wall_time_s{0.0};
 };

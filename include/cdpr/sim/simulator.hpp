@@ -89,6 +89,8 @@ struct SimulationSettings {
   /// Start at rest here; needs kRestAtReference. Default: the trajectory's start.
   std::optional<Vec3> initial_position;
   double blow_up_limit{1e6};  ///< |state| beyond this counts as a blow-up
+  /// Around the motors, and their windings' temperature at the start [degC] (WindingTrace).
+  double ambient_temperature{kResistanceReferenceTemperature};
 };
 
 /// Most columns a ReferenceSource adds to a recorded sample (SimulationSample::source_columns).
@@ -160,6 +162,20 @@ struct LimitTrace {
 };
 /// limits[kind][winch], kind as LimitKind.
 using LimitTraces = std::array<std::array<LimitTrace, kNumWinches>, kNumLimitKinds>;
+
+/// The motor winding's temperature over a run, a state of the run where the drive's data give
+/// the two-node network (DriveLimits::has_thermal_network(); docs/dynamics.md sec. 13): the
+/// winding (C_w = tau_w / R_th1) and the housing (C_h = tau_m / R_th2) heated by the winding's
+/// loss R_25 (1 + alpha_Cu (T_w - 25 degC)) i^2, from the ambient temperature at t0.
+struct WindingTrace {
+  bool modelled{false};         ///< the drive gives the network; otherwise nothing below is set
+  double temperature_max{0.0};  ///< max T_w over every step point [degC]
+  double t_max{0.0};            ///< [s]
+  double temperature_end{0.0};  ///< T_w at the last step point [degC]
+  double housing_end{0.0};      ///< T_h at the last step point [degC]
+  double time_over{0.0};        ///< time with T_w above the motor's maximum [s]
+};
+using WindingTraces = std::array<WindingTrace, kNumWinches>;
 
 /// One event kind over a run, seen at every step point: the start of every integration step (RK4)
 /// or every accepted step (Dormand-Prince), every control tick and every recorded sample.
@@ -242,7 +258,8 @@ struct SimulationResult {
   std::array<int, kNumEventKinds> event_counts{};   ///< samples flagged with each event
   std::array<EventTrace, kNumEventKinds> events{};  ///< each event over every step point
   RunStatistics statistics;                         ///< extrema over every step point
-  LimitTraces limits{};  ///< actuator-limit quantities, checked at every integration step
+  LimitTraces limits{};      ///< actuator-limit quantities, checked at every integration step
+  WindingTraces windings{};  ///< winding temperatures, integrated over every integration step
   long integrator_steps{0};
   double simulated_time{0.0};  ///< from the start to the last step point [s]
   long rhs_evaluations{0};
