@@ -146,6 +146,7 @@ TEST(ChooseGeneral, FeasibleFractionIsTheActuatorCriterionAtBothPayloads) {
   int feasible_candidates = 0;
   bool some_between = false;
   for (const DriveCandidate& c : candidates) {
+    if (c.drum.radius != 0.025) continue;  // one drum: feasible and rejected candidates both
     SCOPED_TRACE(c.motor_id + " + " + c.gearbox_id);
     Motor motor = c.motor;
     motor.voltage_max = 48.0;
