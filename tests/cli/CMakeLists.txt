@@ -111,6 +111,20 @@ function(check_run name)
 endfunction()
 
 cli_case(scenarios 0 "^cpr-a$" scenarios)
+# a different drive on one winch (actuators.winches) and a warm ambient: M3's RE 50 + GP 62 A
+# 35:1 is its own (no belt), over its RMS current rating on CPR-A's double drum, and its winding
+# is the warmest; M1 and M2 keep the shared RE 65 + GP 81 A with the 2:1 belt
+check_run(simulate_per_winch --out ${OUT}/simulate_per_winch
+  --json-eq summary.json status completed
+  --json-eq summary.json limits.thermal_limit.ambient_temperature_degC 40.0
+  --json-eq summary.json limits.thermal_limit.winches.2.exceeded true
+  --json-eq summary.json limits.thermal_limit.winches.0.exceeded false
+  --json-gt summary.json limits.thermal_limit.winches.2.winding_temperature_max_degC 42
+  --json-gt summary.json limits.thermal_limit.winches.0.winding_temperature_max_degC 40
+  --contains summary.json "catalogue motor 'maxon-RE50-200W-48V-578298'"
+  --contains summary.json "total ratio set to 50.0294 (belt included)"
+  --match "^events: 1 thermal_limit"
+  -- $<TARGET_FILE:cdprsim> simulate ${DATA}/scenario_per_winch.yaml --out ${OUT}/simulate_per_winch)
 cli_case(simulate_results 0 "^results: .*/timeseries\\.csv" simulate cpr-a --out ${OUT}/simulate_results)
 check_run(simulate_files --out ${OUT}/simulate_files
   --header timeseries.csv "t[s],x[m],y[m],z[m],x_ref[m]"
