@@ -103,29 +103,12 @@ std::vector<DriveCandidate> enumerate_candidates(const ChooseTask& task,
   return out;
 }
 
-RobotModel candidate_model(const ChooseTask& task, const DriveCandidate& c, double payload) {
-  ModelSpec spec = task.model;
-  spec.carrier_mass = payload;
-  for (Winch& w : spec.winches) {
-    w.radius = c.drum.radius;
-    w.drum.reset();  // a constant drum of the candidate's radius
-    w.drum_inertia = c.drum.inertia;
-    w.motor.reset();  // the drives come from the candidate (candidate_drives)
-    w.gearbox.reset();
-  }
-  return RobotModel(std::move(spec));
-}
+namespace {
 
-DriveTrains candidate_drives(const ChooseTask& task, const DriveCandidate& c) {
-  Motor motor = c.motor;
-  motor.voltage_max = task.supply_voltage;  // the amplifier's supply, whatever the rated voltage
-  const Gearbox gearbox = c.gearbox.value_or(Gearbox{});
-  DriveTrains drives;
-  for (DriveTrain& d : drives) d = make_drive_train(motor, gearbox, c.drum.inertia);
-  return drives;
-}
-
-CableRobot candidate_robot(const ChooseTask& task, const DriveCandidate& c, double payload) {
+// The task's spec with every winch on the candidate's drum (a constant drum of its radius) and
+// the suspended mass `payload`; a rigid body's inertia scales with the mass. The drives come from
+// the candidate (candidate_drives), not from the model file.
+ModelSpec candidate_spec(const ChooseTask& task, const DriveCandidate& c, double payload) {
   ModelSpec spec = task.model;
   if (spec.inertia) *spec.inertia *= payload / spec.carrier_mass;
   spec.carrier_mass = payload;
@@ -136,15 +119,32 @@ CableRobot candidate_robot(const ChooseTask& task, const DriveCandidate& c, doub
     w.motor.reset();
     w.gearbox.reset();
   }
-  return CableRobot(std::move(spec));
+  return spec;
+}
+
+}  // namespace
+
+RobotModel candidate_model(const ChooseTask& task, const DriveCandidate& c, double payload) {
+  return RobotModel(candidate_spec(task, c, payload));
+}
+
+CableRobot candidate_robot(const ChooseTask& task, const DriveCandidate& c, double payload) {
+  return CableRobot(candidate_spec(task, c, payload));
 }
 
 std::vector<DriveTrain> candidate_robot_drives(const ChooseTask& task, const DriveCandidate& c) {
   Motor motor = c.motor;
-  motor.voltage_max = task.supply_voltage;
+  motor.voltage_max = task.supply_voltage;  // the amplifier's supply, whatever the rated voltage
   return std::vector<DriveTrain>(
       task.model.winches.size(),
       make_drive_train(motor, c.gearbox.value_or(Gearbox{}), c.drum.inertia));
+}
+
+DriveTrains candidate_drives(const ChooseTask& task, const DriveCandidate& c) {
+  const std::vector<DriveTrain> all = candidate_robot_drives(task, c);
+  DriveTrains drives;
+  std::copy_n(all.begin(), drives.size(), drives.begin());
+  return drives;
 }
 
 namespace {
