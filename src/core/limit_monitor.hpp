@@ -68,7 +68,10 @@ class LimitMonitor {
     }
   }
 
-  void start(double t0) noexcept { time_ = t0; }
+  void start(double t0) noexcept {
+    time_ = t0;
+    for (WindingTrace& w : windings_) w.t_max = t0;  // at ambient until it warms
+  }
 
   /// The check at step point t; value(kind, winch) gives |quantity| there. RMS sums weigh each
   /// value by the time to the next check.
