@@ -153,110 +153,75 @@ int run_demo(const std::string& out) {
 
   std::vector<IndexEntry> entries;
   {
-    Progress progress(12);
-    progress.step(1, "report compare");
+    // one index entry a result folder: its report, a title and what the report shows
+    constexpr int kEntries = 12;
+    Progress progress(kEntries);
     ReportOptions report;
     report.progress = false;
-    report.dir = compare_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(), "CPR-A..D comparison",
-         "The seed's sec. 2.3 case (p_start to p_end with a 110 N sinusoidal wind) on the four "
-         "configurations, in the exact and the seed's adapted moment map: the six panels of "
-         "Figs. 14-17 per run, the motor angles overlaid, and the comparison table."});
-    progress.step(2, "report cwu seed-two-cylinder");
-    report.dir = cwu_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(),
-         "CWU seed case (two-cylinder winch)",
-         "The seed's CWUSOFT case (sec. 3.6): a 0.064 kg load lifted 0.48 m by a two-cylinder "
-         "winch; Figs. 24-29 quantities, the winding phases and the animated winch."});
-    progress.step(3, "report cpr-a");
-    report.dir = single_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(), "CPR-A, one run",
-         "The CPR-A run of the comparison on its own (exact map): carrier position, motor "
-         "angles, rope forces, deviations and control signals, and the 3-D carrier view."});
-    progress.step(4, "report cpr-a-two-cylinder");
-    report.dir = drum_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(), "CPR-A with a two-cylinder drum",
-         "The same case with the seed's two-cylinder CWU winch as the double drum M3 (the "
-         "capstans M1, M2 keep constant drums): the winding radius changes as the rope winds, "
-         "so M3's angle and torque differ from a constant drum's; the summary holds the "
-         "comparison with constant 0.1 m drums."});
-    progress.step(5, "report cpr-a-maxon");
-    report.dir = maxon_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(), "CPR-A on catalogue drives",
-         "The paper case on a maxon RE 65 motor and GP 81 A gearhead of the sourced catalogue "
-         "(data/actuator-catalogue.yaml) with a 2:1 belt: the actuator-limit table gives each "
-         "motor's current, speed and thermal load and each gearhead's torque against its "
-         "ratings."});
-    progress.step(6, "report greenhouse");
-    report.dir = greenhouse_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(),
-         "Greenhouse carrier (a rigid body on CPR-A)",
-         "The paper case on a camera + diffuser carrier hanging from one point A with its centre "
-         "of mass below and beside it: the carrier swings as it moves. The 3-D view draws the "
-         "body at each pose; the charts give roll, pitch, yaw, the tilt, the orientation error, "
-         "the camera point's deviation and the cable forces against their bounds."});
-    progress.step(7, "report ipanema1");
-    report.dir = ipanema_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(),
-         "IPAnema 1 under computed torque (8 cables, 6 DOF)",
-         "A 0.78 m move of the fully constrained IPAnema 1 platform on maxon RE 65 + GP 81 A "
-         "drives with a 2:1 belt, controlled in pose space by computed torque with the exact "
-         "tension "
-         "distribution: every cable force stays inside [10, 720] N while the pose follows the "
-         "reference."});
-    progress.step(12, "report cogiro");
-    report.dir = cogiro_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(),
-         "CoGiRo under computed torque (8 suspended cables, 91 kg)",
-         "A 2.29 m move of the suspended CoGiRo platform on maxon RE 65 + GP 81 A drives with a "
-         "4:1 belt, controlled in pose space by computed torque with the exact tension "
-         "distribution: every cable force stays inside [100, 5000] N and every drive inside its "
-         "current, speed, torque and thermal ratings."});
-    progress.step(8, "report nominal-power-study");
-    report.dir = study_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(),
-         "Nominal power does not decide (CPR-ACM)",
-         "cdprsim choose on the built-in task nominal-power-study: a 150 W and a 400 W maxon "
-         "motor with every gearhead the catalogue lists for them, on three drums, for the same "
-         "CPR-A task; the Pareto front, the ranking with the limit that rejected each choice, "
-         "the quantities at the rope that explain it, and the chosen drive's workspace and "
-         "closed-loop run."});
-    progress.step(9, "report sweep-mass-kp");
-    report.dir = sweep_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(),
-         "Parameter study: carrier mass x kp on CPR-A",
-         "Four variants of the paper case (carrier mass 18 and 22 kg, position gain 300 and 500 "
-         "V/rad) run by cdprsim sweep: the sortable results table, each metric against each "
-         "parameter, the parallel coordinates, and the report of the kept run."});
-    progress.step(10, "report track-player");
-    report.dir = track_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(),
-         "A camera following a player (cdprsim track)",
-         "CPR-A follows a player's seeded random runs: the jerk-limited reference is replanned "
-         "every control period inside the closed loop, a pan/tilt gimbal aims the camera; the "
-         "3-D view shows the player's path on the floor and the camera's view cone, the charts "
-         "the view error and the lag when the player outruns v_max."});
-    progress.step(11, "report ipanema1-workspace");
-    report.dir = workspace_dir;
-    entries.push_back(
-        {fs::relative(write_report(report), out).generic_string(),
-         "IPAnema 1's feasible workspace on its drives (cdprsim workspace)",
-         "A 13^3 grid of the frame at the reference orientation: the points where the platform "
-         "is kinematically sound, where tensions in [10, 720] N hold gravity and a 20 N gust, "
-         "and where the maxon RE 65 + GP 81 A drives also hold it and move it through at the "
-         "scenario's 0.25 m/s and 0.5 m/s^2 in 26 directions; each point coloured by the limit "
-         "that binds it."});
+    const auto add = [&](std::string_view label, const std::string& dir, const char* title,
+                         const char* text) {
+      progress.step(static_cast<int>(entries.size()) + 1, label);
+      report.dir = dir;
+      entries.push_back({fs::relative(write_report(report), out).generic_string(), title, text});
+    };
+    add("report compare", compare_dir, "CPR-A..D comparison",
+        "The seed's sec. 2.3 case (p_start to p_end with a 110 N sinusoidal wind) on the four "
+        "configurations, in the exact and the seed's adapted moment map: the six panels of "
+        "Figs. 14-17 per run, the motor angles overlaid, and the comparison table.");
+    add("report cwu seed-two-cylinder", cwu_dir, "CWU seed case (two-cylinder winch)",
+        "The seed's CWUSOFT case (sec. 3.6): a 0.064 kg load lifted 0.48 m by a two-cylinder "
+        "winch; Figs. 24-29 quantities, the winding phases and the animated winch.");
+    add("report cpr-a", single_dir, "CPR-A, one run",
+        "The CPR-A run of the comparison on its own (exact map): carrier position, motor "
+        "angles, rope forces, deviations and control signals, and the 3-D carrier view.");
+    add("report cpr-a-two-cylinder", drum_dir, "CPR-A with a two-cylinder drum",
+        "The same case with the seed's two-cylinder CWU winch as the double drum M3 (the "
+        "capstans M1, M2 keep constant drums): the winding radius changes as the rope winds, "
+        "so M3's angle and torque differ from a constant drum's; the summary holds the "
+        "comparison with constant 0.1 m drums.");
+    add("report cpr-a-maxon", maxon_dir, "CPR-A on catalogue drives",
+        "The paper case on a maxon RE 65 motor and GP 81 A gearhead of the sourced catalogue "
+        "(data/actuator-catalogue.yaml) with a 2:1 belt: the actuator-limit table gives each "
+        "motor's current, speed and thermal load and each gearhead's torque against its "
+        "ratings.");
+    add("report greenhouse", greenhouse_dir, "Greenhouse carrier (a rigid body on CPR-A)",
+        "The paper case on a camera + diffuser carrier hanging from one point A with its centre "
+        "of mass below and beside it: the carrier swings as it moves. The 3-D view draws the "
+        "body at each pose; the charts give roll, pitch, yaw, the tilt, the orientation error, "
+        "the camera point's deviation and the cable forces against their bounds.");
+    add("report ipanema1", ipanema_dir, "IPAnema 1 under computed torque (8 cables, 6 DOF)",
+        "A 0.78 m move of the fully constrained IPAnema 1 platform on maxon RE 65 + GP 81 A "
+        "drives with a 2:1 belt, controlled in pose space by computed torque with the exact "
+        "tension "
+        "distribution: every cable force stays inside [10, 720] N while the pose follows the "
+        "reference.");
+    add("report cogiro", cogiro_dir, "CoGiRo under computed torque (8 suspended cables, 91 kg)",
+        "A 2.29 m move of the suspended CoGiRo platform on maxon RE 65 + GP 81 A drives with a "
+        "4:1 belt, controlled in pose space by computed torque with the exact tension "
+        "distribution: every cable force stays inside [100, 5000] N and every drive inside its "
+        "current, speed, torque and thermal ratings.");
+    add("report nominal-power-study", study_dir, "Nominal power does not decide (CPR-ACM)",
+        "cdprsim choose on the built-in task nominal-power-study: a 150 W and a 400 W maxon "
+        "motor with every gearhead the catalogue lists for them, on three drums, for the same "
+        "CPR-A task; the Pareto front, the ranking with the limit that rejected each choice, "
+        "the quantities at the rope that explain it, and the chosen drive's workspace and "
+        "closed-loop run.");
+    add("report sweep-mass-kp", sweep_dir, "Parameter study: carrier mass x kp on CPR-A",
+        "Four variants of the paper case (carrier mass 18 and 22 kg, position gain 300 and 500 "
+        "V/rad) run by cdprsim sweep: the sortable results table, each metric against each "
+        "parameter, the parallel coordinates, and the report of the kept run.");
+    add("report track-player", track_dir, "A camera following a player (cdprsim track)",
+        "CPR-A follows a player's seeded random runs: the jerk-limited reference is replanned "
+        "every control period inside the closed loop, a pan/tilt gimbal aims the camera; the "
+        "3-D view shows the player's path on the floor and the camera's view cone, the charts "
+        "the view error and the lag when the player outruns v_max.");
+    add("report ipanema1-workspace", workspace_dir,
+        "IPAnema 1's feasible workspace on its drives (cdprsim workspace)",
+        "A 13^3 grid of the frame at the reference orientation: the points where the platform "
+        "is kinematically sound, where tensions in [10, 720] N hold gravity and a 20 N gust, "
+        "and where the maxon RE 65 + GP 81 A drives also hold it and move it through at the "
+        "scenario's 0.25 m/s and 0.5 m/s^2 in 26 directions; each point coloured by the limit "
+        "that binds it.");
   }
   const std::string index = (fs::path(out) / "index.html").string();
   io::write_text_file(index, index_html(entries));
