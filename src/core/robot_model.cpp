@@ -235,9 +235,11 @@ void RobotModel::resolve_pretension() {
       throw ModelError(issues.take());
     }
     pretension_ = Eigen::Map<const Eigen::VectorXd>(spec_.pretension.data(), loops);
+    loop_tensions_ = loop_basis_ * pretension_;
     return;
   }
   pretension_ = LoopVector::Zero(loops);
+  loop_tensions_ = RunVector::Zero(loop_basis_.rows());
   if (loops == 0) return;
   // default: the loop tensions with the largest least-tension margin, carrier at rest at p_ref
   const StaticsResult hold =
@@ -251,6 +253,7 @@ void RobotModel::resolve_pretension() {
     throw ModelError(issues.take());
   }
   pretension_ = f.best;
+  loop_tensions_ = loop_basis_ * pretension_;
 }
 
 const char* to_string(MomentMapping mapping) noexcept {

@@ -109,8 +109,7 @@ class ClosedLoop {
 
   // Run tensions without the rig's loop tensions: what tension_feasibility() takes.
   RunVector minimum_norm_tensions_of(const RunVector& tensions) const {
-    return model_.num_loops() > 0 ? RunVector(tensions - model_.loop_basis() * model_.pretension())
-                                  : tensions;
+    return model_.num_loops() > 0 ? RunVector(tensions - model_.loop_tensions()) : tensions;
   }
 
   // observe() at a state the right-hand side has not just evaluated (adaptive steps).
@@ -654,7 +653,7 @@ ReferenceScan scan_reference(const RobotModel& model, const DriveTrains& drives,
     }
     if (loops > 0) {
       const TensionFeasibility f =
-          tension_feasibility(model, ideal.tensions - model.loop_basis() * model.pretension());
+          tension_feasibility(model, ideal.tensions - model.loop_tensions());
       scan.range.lower = scan.range.lower.cwiseMax(f.lower);
       scan.range.upper = scan.range.upper.cwiseMin(f.upper);
       scan.range.feasible_everywhere = scan.range.feasible_everywhere && f.feasible;

@@ -20,17 +20,18 @@ RunVector minimum_norm_tensions(const RobotModel& model, const Vec3& torques,
   // tension_map() holds 1/R_ref: each winding's torque rescaled by R_ref / R_eff (1 for a
   // constant drum)
   const Vec3 scale = model.radii().cwiseQuotient(effective_radii(model, winch_angles));
-  return model.tension_map() * torques.cwiseProduct(scale);
+  // lazy: a coefficient loop, where Eigen's GEMV kernel costs more than the 3 columns' arithmetic
+  return model.tension_map().lazyProduct(torques.cwiseProduct(scale));
 }
 
 RunVector run_tensions(const RobotModel& model, const Vec3& torques, const Vec3& winch_angles) {
   RunVector t = minimum_norm_tensions(model, torques, winch_angles);
-  if (model.num_loops() > 0) t += model.loop_basis() * model.pretension();
+  if (model.num_loops() > 0) t += model.loop_tensions();
   return t;
 }
 
 SegmentVector line_forces(const RobotModel& model, const RunVector& tensions) {
-  return model.run_lines().transpose() * tensions;
+  return model.run_lines().transpose().lazyProduct(tensions);
 }
 
 namespace {
@@ -173,7 +174,7 @@ StaticsResult statics(const RobotModel& model, const Vec3& p_WA, const Vec3& ext
   result.force_residual = J.transpose() * result.winch_torques - result.load;
   result.minimum_norm_tensions = minimum_norm_tensions(model, result.winch_torques, angles);
   result.tensions = result.minimum_norm_tensions;
-  if (model.num_loops() > 0) result.tensions += model.loop_basis() * model.pretension();
+  if (model.num_loops() > 0) result.tensions += model.loop_tensions();
   result.feasibility = tension_feasibility(model, result.minimum_norm_tensions);
   result.tension_min = result.tensions.minCoeff();
   const double limit = model.spec().min_tension;

@@ -278,6 +278,8 @@ class RobotModel {
   [[nodiscard]] int num_loops() const noexcept { return static_cast<int>(loop_basis_.cols()); }
   /// The loop tensions alpha of the rig [N]: the model's `pretension`, or its default.
   [[nodiscard]] const LoopVector& pretension() const noexcept { return pretension_; }
+  /// N alpha: what the loop tensions add to every run [N] (empty without loops).
+  [[nodiscard]] const RunVector& loop_tensions() const noexcept { return loop_tensions_; }
   /// Run-line incidence B with multiplicity (runs x lines): line force = B^T T [N].
   [[nodiscard]] const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRuns,
                                     kMaxSegments>&
@@ -311,6 +313,7 @@ class RobotModel {
   std::vector<int> ropes_per_anchor_;
   LoopMatrix loop_basis_;
   LoopVector pretension_;
+  RunVector loop_tensions_;  // loop_basis_ * pretension_, added to the runs at every evaluation
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRuns, kMaxSegments> run_lines_;
   std::vector<int> line_first_segment_;
   std::array<Winding, kNumWinches> windings_;
