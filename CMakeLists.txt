@@ -180,7 +180,7 @@ set_source_files_properties(${PROJECT_BINARY_DIR}/generated/builtin_choose_tasks
 target_compile_features(cdpr_io PUBLIC cxx_std_20)
 target_include_directories(cdpr_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(cdpr_io PUBLIC cdpr_core nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp::yaml-cpp fmt::fmt Boost::headers ZLIB::ZLIB Threads::Threads TBB::tbb cdpr_warnings)
+  PRIVATE cdpr_yaml fmt::fmt-header-only Boost::headers ZLIB::ZLIB Threads::Threads TBB::tbb cdpr_warnings)
 
 # The command-line tool.
 add_executable(cdprsim apps/cdprsim/main.cpp apps/cdprsim/commands.cpp
@@ -189,7 +189,7 @@ add_executable(cdprsim apps/cdprsim/main.cpp apps/cdprsim/commands.cpp
   apps/cdprsim/demo_command.cpp apps/cdprsim/progress.cpp apps/cdprsim/interrupt.cpp
   apps/cdprsim/workspace_command.cpp apps/cdprsim/choose_command.cpp
   apps/cdprsim/sweep_command.cpp apps/cdprsim/track_command.cpp)
-target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt TBB::tbb cdpr_warnings)
+target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt-header-only TBB::tbb cdpr_warnings)
 cdpr_precompile(cdprsim EIGEN IO)
 
 if(CDPR_BUILD_TESTS)

@@ -82,9 +82,10 @@ void write_file_atomic(const std::string& path, std::string_view text) {
   const std::string temp = fmt::format("{}.tmp-{}", path, ::getpid());
   std::FILE* f = std::fopen(temp.c_str(), "wb");
   if (f == nullptr) fail(temp, "cannot write the file");
+  // No fsync: it cost 0.2 to 14 ms a run here, and it is not what keeps a folder honest. After
+  // a crash a summary whose series did not reach the disk fails its rows, bytes and CRC-32
+  // check, and a summary that did not reach it fails to parse: `report` refuses both.
   bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  ok = std::fflush(f) == 0 && ok;
-  ok = ::fsync(::fileno(f)) == 0 && ok;  // the data is on disk before the name points at it
   ok = std::fclose(f) == 0 && ok;
   if (!ok) {
     std::remove(temp.c_str());

@@ -35,8 +35,9 @@ void prepare_result_folder(const std::string& dir, bool force,
 
 /// Writes path whole (truncating). Throws FileError.
 void write_file(const std::string& path, std::string_view text);
-/// Writes path through a temporary file in the same folder, flushed and renamed over it: a
-/// reader sees the old file, no file, or the whole new one. Throws FileError.
+/// Writes path through a temporary file in the same folder, closed and renamed over it: a
+/// reader sees the old file, no file, or the whole new one. Not fsynced (see the .cpp). Throws
+/// FileError.
 void write_file_atomic(const std::string& path, std::string_view text);
 
 /// A name safe as one path component under an output root: every byte outside [A-Za-z0-9._-]

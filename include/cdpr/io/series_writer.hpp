@@ -39,7 +39,9 @@ struct SeriesInfo {
 /// Throws FileError when the file cannot be opened or a block cannot be written.
 class SeriesFile {
  public:
-  static constexpr std::size_t kBufferSize = std::size_t{1} << 20;  ///< one block [bytes]
+  /// One block [bytes]: large enough that a write is cheap beside its formatting, small enough
+  /// that its pages stay in cache and are touched once (each first touch is a page fault).
+  static constexpr std::size_t kBufferSize = std::size_t{1} << 18;
 
   /// Creates (truncates) `dir/name`.
   SeriesFile(const std::string& dir, std::string name);
