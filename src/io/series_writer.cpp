@@ -197,6 +197,7 @@ void BackgroundSink::run() noexcept {
   sigaddset(&signals, SIGINT);
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  pthread_setname_np(pthread_self(), "cdprsim-writer");  // for top, perf and gdb
   std::uint32_t t = tail_.load(std::memory_order_relaxed);
   for (;;) {
     // wake_ first: a batch or the stop that changes it after this load ends the wait below

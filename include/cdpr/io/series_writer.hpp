@@ -40,8 +40,9 @@ struct SeriesInfo {
 class SeriesFile {
  public:
   /// One block [bytes]: large enough that a write is cheap beside its formatting, small enough
-  /// that its pages stay in cache and are touched once (each first touch is a page fault).
-  static constexpr std::size_t kBufferSize = std::size_t{1} << 18;
+  /// that its pages stay in cache (each page's first touch is a page fault, about 9 us on a small
+  /// VM: a 1 MB block cost 2.3 ms a run).
+  static constexpr std::size_t kBufferSize = std::size_t{1} << 16;
 
   /// Creates (truncates) `dir/name`.
   SeriesFile(const std::string& dir, std::string name);
@@ -98,13 +99,15 @@ class TimeseriesWriter final : public SampleSink {
 
 /// Hands every sample to `target` on a thread of its own, so formatting, CRC and disk writes
 /// overlap the simulation. The samples pass through a single-producer single-consumer ring of
-/// kSlots copies: memory stays bounded (kSlots x sizeof(SimulationSample), about 0.3 MB) however
+/// kSlots copies: memory stays bounded (kSlots x sizeof(SimulationSample), about 70 KB) however
 /// long the run, and the producer waits while the ring is full. An exception of `target` (a
 /// write error) is rethrown to the producer by the next write() or by finish(). SIGINT and
 /// SIGTERM stay with the other threads (the run's interrupt flag is polled there).
 class BackgroundSink final : public SampleSink {
  public:
-  static constexpr std::uint32_t kSlots = 256;  ///< ring capacity [samples], a power of 2
+  /// Ring capacity [samples], a power of 2: 64 x 1.1 KB, as few fresh pages as keep the
+  /// producer from waiting on a writer that keeps up.
+  static constexpr std::uint32_t kSlots = 64;
   explicit BackgroundSink(SampleSink& target);
   /// Drains and joins; an error then is dropped (finish() reports it).
   ~BackgroundSink() override;
@@ -120,7 +123,7 @@ class BackgroundSink final : public SampleSink {
   void rethrow_if_failed();
 
   // the consumer is woken once per kWakeBatch samples (and at the end), not per sample
-  static constexpr std::uint32_t kWakeBatch = 128;
+  static constexpr std::uint32_t kWakeBatch = 32;
   SampleSink& target_;
   std::unique_ptr<SimulationSample[]> slots_;
   std::atomic<std::uint32_t> head_{0};  ///< samples pushed (producer), mod 2^32
