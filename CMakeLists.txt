@@ -46,7 +46,7 @@ endif()
 
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/cdpr/version.hpp @ONLY)
 
-# cdpr::core: the model, kinematics and statics. Eigen (and TBB for the workspace grid), no I/O.
+# cdpr::core: the model, kinematics and statics. Eigen, no I/O.
 add_library(cdpr_core
   src/core/robot_model.cpp
   src/core/model_checks.cpp
@@ -75,6 +75,7 @@ add_library(cdpr_core
   src/core/tension_distribution.cpp
   src/core/pose_solver.cpp
   src/core/wrench_workspace.cpp
+  src/core/parallel.cpp
   src/tracking/online_trajectory.cpp
   src/tracking/object_track.cpp
   src/tracking/tracker.cpp)
@@ -85,7 +86,7 @@ target_compile_features(cdpr_core PUBLIC cxx_std_20)
 target_include_directories(cdpr_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
-target_link_libraries(cdpr_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb cdpr_warnings)
+target_link_libraries(cdpr_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE cdpr_warnings)
 
 # Built-in model files, embedded so the binary works outside the repository.
 include(cmake/embed.cmake)
@@ -180,7 +181,7 @@ set_source_files_properties(${PROJECT_BINARY_DIR}/generated/builtin_choose_tasks
 target_compile_features(cdpr_io PUBLIC cxx_std_20)
 target_include_directories(cdpr_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(cdpr_io PUBLIC cdpr_core nlohmann_json::nlohmann_json
-  PRIVATE cdpr_yaml fmt::fmt-header-only Boost::headers ZLIB::ZLIB Threads::Threads TBB::tbb cdpr_warnings)
+  PRIVATE cdpr_yaml fmt::fmt-header-only Boost::headers ZLIB::ZLIB Threads::Threads cdpr_warnings)
 
 # The command-line tool.
 add_executable(cdprsim apps/cdprsim/main.cpp apps/cdprsim/commands.cpp
@@ -189,7 +190,12 @@ add_executable(cdprsim apps/cdprsim/main.cpp apps/cdprsim/commands.cpp
   apps/cdprsim/demo_command.cpp apps/cdprsim/progress.cpp apps/cdprsim/interrupt.cpp
   apps/cdprsim/workspace_command.cpp apps/cdprsim/choose_command.cpp
   apps/cdprsim/sweep_command.cpp apps/cdprsim/track_command.cpp)
-target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt-header-only TBB::tbb cdpr_warnings)
+target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt-header-only cdpr_warnings)
+# The C++ runtime linked in: one shared library fewer to map and relocate at every start
+# (no dependency needs libstdc++.so). The sanitized tree keeps the shared one.
+if(NOT CDPR_SANITIZE)
+  target_link_options(cdprsim PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 cdpr_precompile(cdprsim EIGEN IO)
 
 if(CDPR_BUILD_TESTS)

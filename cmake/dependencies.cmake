@@ -15,7 +15,6 @@ if(CDPR_STATIC_DEPS)
 endif()
 find_package(ZLIB REQUIRED)  # crc32 of the result series
 find_package(Threads REQUIRED)  # the result series is written on a thread of its own
-find_package(TBB REQUIRED)  # oneTBB (libtbb-dev): the workspace grid on all cores
 
 # yaml-cpp 0.7 exports the bare target `yaml-cpp` (the shared library); 0.8 added the
 # namespaced one. cdpr_yaml is the one the project links: libyaml-cpp.a when it is there.

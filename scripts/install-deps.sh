@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(
   cmake ninja-build g++ make pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
-  libgtest-dev libgmock-dev googletest libbenchmark-dev libboost-dev zlib1g-dev libtbb-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev libboost-dev zlib1g-dev
   clang-format-14
   python3-numpy python3-scipy python3-yaml
   gnuplot-nox chromium

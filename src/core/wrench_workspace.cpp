@@ -9,12 +9,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
-#include <tbb/blocked_range.h>
-#include <tbb/info.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include "cdpr/error.hpp"
+#include "cdpr/parallel.hpp"
 #include "cdpr/statics/tension_distribution.hpp"
 #include "number_text.hpp"
 
@@ -25,7 +22,8 @@ using internal::number_text;
 
 // cable_state() refuses cables shorter than this [m]; checked first so that no point throws.
 constexpr double kMinCableLength = 1e-9;
-// Points per TBB task: large enough to amortise scheduling, small enough to balance 2..64 cores.
+// Points per chunk of parallel_for: large enough to amortise the counter, small enough to
+// balance 2..64 cores.
 constexpr std::size_t kGrain = 256;
 
 // x, y, z along d, s, v; the box spans [0, d] x [0, s] x [-v, 0].
@@ -442,26 +440,22 @@ WrenchWorkspaceResult evaluate_wrench_workspace(const CableRobot& robot,
   const std::size_t Ms = static_cast<std::size_t>(M);
   const std::size_t n = Ms * Ms * Ms;
   result.points.resize(n);
-  result.threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  result.threads = options.threads > 0 ? options.threads : cdpr::default_concurrency();
 
   // each point depends on its indices only, so the split over threads cannot change a bit
   const auto start = std::chrono::steady_clock::now();
   std::atomic<bool> stopped{false};
-  tbb::task_arena arena(result.threads);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        if (options.stop != nullptr && options.stop->load()) {
-                          stopped.store(true);
-                          return;
-                        }
-                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                          const int ix = static_cast<int>(i % Ms);
-                          const int iy = static_cast<int>((i / Ms) % Ms);
-                          const int iz = static_cast<int>(i / (Ms * Ms));
-                          result.points[i] = evaluator.classify(result.position(ix, iy, iz));
-                        }
-                      });
+  cdpr::parallel_for(n, result.threads, kGrain, [&](std::size_t begin, std::size_t end) {
+    if (options.stop != nullptr && options.stop->load()) {
+      stopped.store(true);
+      return;
+    }
+    for (std::size_t i = begin; i != end; ++i) {
+      const int ix = static_cast<int>(i % Ms);
+      const int iy = static_cast<int>((i / Ms) % Ms);
+      const int iz = static_cast<int>(i / (Ms * Ms));
+      result.points[i] = evaluator.classify(result.position(ix, iy, iz));
+    }
   });
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -7,15 +7,13 @@
 #include <set>
 
 #include <fmt/format.h>
-#include <tbb/info.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include "cdpr/io/csv_table.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/results.hpp"
 #include "cdpr/io/scenario_run.hpp"
 #include "cdpr/io/workspace_results.hpp"
+#include "cdpr/parallel.hpp"
 #include "cdpr/version.hpp"
 
 namespace cdpr::io {
@@ -190,19 +188,18 @@ ChooseRun run_choose_task(const ChooseTask& task, const ChooseRunOptions& option
   }
 
   // every candidate is a pure function of its index: any split over threads gives the same
-  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  const int threads = options.threads > 0 ? options.threads : cdpr::default_concurrency();
   std::vector<ChoiceResult> results(candidates.size());
   std::atomic<bool> stopped{false};
   const auto interrupted = [&] { return options.stop != nullptr && options.stop->load(); };
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t k) {
+  cdpr::parallel_for(candidates.size(), threads, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
       if (interrupted()) {
         stopped.store(true);
         return;
       }
       results[k] = evaluate_candidate(task, candidates[k], 1);
-    });
+    }
   });
   ChooseRun out;
   if (stopped.load() || interrupted()) {

@@ -10,10 +10,6 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <tbb/blocked_range.h>
-#include <tbb/info.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include "cdpr/error.hpp"
 #include "cdpr/io/catalogue.hpp"
@@ -27,6 +23,7 @@
 #include "cdpr/io/scenario_run.hpp"
 #include "cdpr/io/sweep.hpp"
 #include "cdpr/io/workspace_run.hpp"
+#include "cdpr/parallel.hpp"
 #include "cdpr/version.hpp"
 #include "crc32.hpp"
 #include "shortest_double.hpp"
@@ -545,30 +542,25 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& options) {
   const long total = end - first;
   long finished = static_cast<long>(rows.size());
   if (options.on_start) options.on_start(finished, total);
-  const int jobs = options.jobs > 0 ? options.jobs : tbb::info::default_concurrency();
-  tbb::task_arena arena(jobs);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 1),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                          if (options.stop != nullptr && options.stop->load()) return;
-                          std::string warning;
-                          bool stopped = false;
-                          Row row = run_one(study, todo[i], dir, options.stop, &warning, &stopped);
-                          const std::lock_guard<std::mutex> lock(mutex);
-                          if (!warning.empty() && options.on_warning) options.on_warning(warning);
-                          if (stopped) continue;  // no row: redone on resume
-                          const std::string line = row.line + "\n";
-                          // one write and a flush a row: a kill leaves at most a torn last line
-                          if (std::fwrite(line.data(), 1, line.size(), journal) != line.size() ||
-                              std::fflush(journal) != 0) {
-                            write_failed = true;
-                          }
-                          rows.push_back(std::move(row));
-                          ++finished;
-                          if (options.on_run) options.on_run(finished, total);
-                        }
-                      });
+  cdpr::parallel_for(todo.size(), options.jobs, 1, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i != hi; ++i) {
+      if (options.stop != nullptr && options.stop->load()) return;
+      std::string warning;
+      bool stopped = false;
+      Row row = run_one(study, todo[i], dir, options.stop, &warning, &stopped);
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!warning.empty() && options.on_warning) options.on_warning(warning);
+      if (stopped) continue;  // no row: redone on resume
+      const std::string line = row.line + "\n";
+      // one write and a flush a row: a kill leaves at most a torn last line
+      if (std::fwrite(line.data(), 1, line.size(), journal) != line.size() ||
+          std::fflush(journal) != 0) {
+        write_failed = true;
+      }
+      rows.push_back(std::move(row));
+      ++finished;
+      if (options.on_run) options.on_run(finished, total);
+    }
   });
   const bool closed = std::fclose(journal) == 0;
   if (write_failed || !closed) {

@@ -204,8 +204,8 @@ class WrenchWorkspaceEvaluator {
   std::optional<ActuatorEvaluator> actuators_;
 };
 
-/// Classifies every grid point in parallel (TBB) and summarises; the points and figures are
-/// bit-identical for any thread count. Throws InvalidArgument as the evaluator does.
+/// Classifies every grid point in parallel (cdpr::parallel_for) and summarises; the points and
+/// figures are bit-identical for any thread count. Throws InvalidArgument as the evaluator does.
 [[nodiscard]] WrenchWorkspaceResult evaluate_wrench_workspace(
     const CableRobot& robot, const WrenchWorkspaceOptions& options);
 
