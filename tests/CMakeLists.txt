@@ -44,6 +44,7 @@ add_executable(cdpr_tests
   workspace_actuator_general_test.cpp
   winding_state_test.cpp
   parallel_test.cpp
+  catalogue_entry_test.cpp
   regression/series.cpp)
 # src/ for the io target's internal headers (io/shortest_double.hpp)
 target_include_directories(cdpr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -125,17 +125,49 @@ std::optional<Gearbox> read_gearbox(ReadContext& context, const YAML::Node& node
   return gearbox;
 }
 
+// The file is ours and block style: a top-level key starts in column 0, an entry's name in
+// column 2.
+std::string motors_file_entry(std::string_view text, std::string_view section,
+                              std::string_view id) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_section = false, in_entry = false, found = false;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t stop = std::min(text.find('\n', start), text.size());
+    const std::string_view line = text.substr(start, stop - start);
+    const bool top = !line.empty() && line[0] != ' ' && line[0] != '#';
+    if (top) {
+      in_section = line.substr(0, line.find(':')) == section;
+      in_entry = false;
+    } else if (in_section && line.size() > 2 && line.substr(0, 2) == "  " && line[2] != ' ' &&
+               line[2] != '#') {
+      in_entry = line.substr(2, line.find(':') - 2) == id;
+      found = found || in_entry;
+    }
+    if (in_entry || (top && (in_section || line.rfind("schema_version", 0) == 0))) {
+      out += line;
+    } else if (top) {
+      out += line.substr(0, line.find(':'));
+      out += ": {}";  // the other section, present and empty
+    }
+    out += '\n';
+    start = stop + 1;
+  }
+  return found ? out : std::string();
+}
+
 namespace {
 
-// data/motors.yaml alone, parsed once (its ids are unique in the merged catalogue too).
-const Catalogue& builtin_motors_file() {
-  static const Catalogue catalogue = [] {
-    const std::span<const internal::EmbeddedFile> files{
-        cdpr::internal::kBuiltinData, static_cast<std::size_t>(cdpr::internal::kBuiltinDataCount)};
-    const auto text = internal::embedded_text(files, "motors");
-    return text.empty() ? Catalogue{} : parse_catalogue(text, "builtin:data/motors.yaml");
-  }();
-  return catalogue;
+// Entry `id` of `section` ("motors" or "gearboxes") of data/motors.yaml alone, or nothing when
+// the file has no such entry. Parsing only the entry named: the whole file cost 10 M
+// instructions, most of a scenario's load.
+std::optional<Catalogue> builtin_motors_entry(std::string_view section, const std::string& id) {
+  const std::span<const internal::EmbeddedFile> files{
+      cdpr::internal::kBuiltinData, static_cast<std::size_t>(cdpr::internal::kBuiltinDataCount)};
+  const std::string text = motors_file_entry(internal::embedded_text(files, "motors"), section, id);
+  if (text.empty()) return std::nullopt;
+  return parse_catalogue(text, "builtin:data/motors.yaml");
 }
 
 }  // namespace
@@ -148,10 +180,9 @@ std::optional<Motor> read_motor_reference(ReadContext& context, const YAML::Node
     if (motor) label = "scenario motor '" + motor->name + "' (" + motor->source + ")";
     return motor;
   }
-  // the small file first: parsing the whole catalogue costs more than a paper-case run
-  const Catalogue& catalogue = builtin_motors_file().motors.count(node.Scalar())
-                                   ? builtin_motors_file()
-                                   : builtin_catalogue();
+  // the small file's entry first: parsing the whole catalogue costs more than a paper-case run
+  const std::optional<Catalogue> one = builtin_motors_entry("motors", node.Scalar());
+  const Catalogue& catalogue = one ? *one : builtin_catalogue();
   const auto it = catalogue.motors.find(node.Scalar());
   if (it == catalogue.motors.end()) {
     std::string known;
@@ -173,10 +204,8 @@ std::optional<Gearbox> read_gearbox_reference(ReadContext& context, const YAML::
     if (gearbox) label = "scenario gearbox '" + gearbox->name + "' (" + gearbox->source + ")";
     return gearbox;
   }
-  // the small file first: parsing the whole catalogue costs more than a paper-case run
-  const Catalogue& catalogue = builtin_motors_file().gearboxes.count(node.Scalar())
-                                   ? builtin_motors_file()
-                                   : builtin_catalogue();
+  const std::optional<Catalogue> one = builtin_motors_entry("gearboxes", node.Scalar());
+  const Catalogue& catalogue = one ? *one : builtin_catalogue();
   const auto it = catalogue.gearboxes.find(node.Scalar());
   if (it == catalogue.gearboxes.end()) {
     std::string known;

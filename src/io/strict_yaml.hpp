@@ -118,6 +118,13 @@ bool check_named_map(ReadContext& context, const YAML::Node& node, const std::st
                                                             const std::string& path,
                                                             std::string& label);
 
+/// data/motors.yaml's text with only entry `id` of `section` ("motors" or "gearboxes") left:
+/// every other line blanked, newlines kept, so diagnostics keep the file's lines and columns.
+/// Empty when the section has no entry `id`. What read_motor_reference() and
+/// read_gearbox_reference() parse of that file.
+[[nodiscard]] std::string motors_file_entry(std::string_view text, std::string_view section,
+                                            std::string_view id);
+
 /// The gear mesh options of an actuator block: `gear_efficiency` (passive | constant | ideal,
 /// default passive) and `gear_power_band` [W] (> 0, passive only). Errors at their keys.
 [[nodiscard]] GearOptions read_gear_options(ReadContext& context, const MapReader& block);
