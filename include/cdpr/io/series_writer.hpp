@@ -99,15 +99,16 @@ class TimeseriesWriter final : public SampleSink {
 
 /// Hands every sample to `target` on a thread of its own, so formatting, CRC and disk writes
 /// overlap the simulation. The samples pass through a single-producer single-consumer ring of
-/// kSlots copies: memory stays bounded (kSlots x sizeof(SimulationSample), about 70 KB) however
+/// kSlots copies: memory stays bounded (kSlots x sizeof(SimulationSample), about 0.3 MB) however
 /// long the run, and the producer waits while the ring is full. An exception of `target` (a
 /// write error) is rethrown to the producer by the next write() or by finish(). SIGINT and
 /// SIGTERM stay with the other threads (the run's interrupt flag is polled there).
 class BackgroundSink final : public SampleSink {
  public:
-  /// Ring capacity [samples], a power of 2: 64 x 1.1 KB, as few fresh pages as keep the
-  /// producer from waiting on a writer that keeps up.
-  static constexpr std::uint32_t kSlots = 64;
+  /// Ring capacity [samples], a power of 2. The writer only just keeps up with the paper case's
+  /// simulation, so the ring must absorb its bursts (a block's write): 64 or 128 slots made the
+  /// simulation thread wait 2-4 ms a run, 512 gained nothing over 256 (282 KB).
+  static constexpr std::uint32_t kSlots = 256;
   explicit BackgroundSink(SampleSink& target);
   /// Drains and joins; an error then is dropped (finish() reports it).
   ~BackgroundSink() override;
@@ -123,7 +124,7 @@ class BackgroundSink final : public SampleSink {
   void rethrow_if_failed();
 
   // the consumer is woken once per kWakeBatch samples (and at the end), not per sample
-  static constexpr std::uint32_t kWakeBatch = 32;
+  static constexpr std::uint32_t kWakeBatch = 128;
   SampleSink& target_;
   std::unique_ptr<SimulationSample[]> slots_;
   std::atomic<std::uint32_t> head_{0};  ///< samples pushed (producer), mod 2^32
