@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Whole-process speed of `cdprsim simulate` (issue 10 part 2): the paper case as one process,
 # parse + reference check + simulation + streamed output + summary, RUNS times; prints the median
-# wall time and the real-time factor (simulated time / wall). A benchmark, not a test: the figure
-# varies with the machine's load (docs/validation.md sec. 5).
+# wall time and the real-time factor (simulated time / wall), and what a process that computes
+# nothing costs on this machine. A benchmark, not a test: the figures vary with the machine's
+# load (docs/validation.md sec. 5).
 # usage: bench/cli_speed.sh [CDPRSIM] [RUNS] [SCENARIO]
 set -euo pipefail
 bin=${1:-build/cdprsim}
@@ -29,4 +30,14 @@ times.sort()
 med = statistics.median(times)
 print(f"{scenario}: {runs} processes, wall median {med * 1e3:.1f} ms (min {times[0] * 1e3:.1f}, "
       f"max {times[-1] * 1e3:.1f}), {simulated / med:.0f}x real time for {simulated:.2f} s simulated")
+# what any process costs here, for scale: /bin/true, and cdprsim that only starts and exits
+def floor(command):
+    walls = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        walls.append(time.perf_counter() - start)
+    return statistics.median(walls) * 1e3
+print(f"process floor: /bin/true {floor(['/bin/true']):.2f} ms, "
+      f"cdprsim --version {floor([binary, '--version']):.2f} ms (medians of {runs})")
 PY

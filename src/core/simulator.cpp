@@ -107,6 +107,17 @@ class ClosedLoop {
     return source_ != nullptr ? source_->sample(t) : trajectory_.sample(t);
   }
 
+  // The disturbance at t, remembered for the last instant asked: RK4's two middle stages share
+  // theirs, and a recorded sample's is its step's (a quarter of the sin() calls).
+  Vec3 force_at(double t) {
+    if (!have_force_ || t != force_t_) {
+      force_ = disturbance_.force(t);
+      force_t_ = t;
+      have_force_ = true;
+    }
+    return force_;
+  }
+
   // Run tensions without the rig's loop tensions: what tension_feasibility() takes.
   RunVector minimum_norm_tensions_of(const RunVector& tensions) const {
     return model_.num_loops() > 0 ? RunVector(tensions - model_.loop_tensions()) : tensions;
@@ -116,7 +127,7 @@ class ClosedLoop {
   void observe_at(const State& x, double t) {
     const DynamicsState s = unpack(x);
     const Vec3 u = continuous_ ? control(t, s, nullptr) : held_voltage;
-    (void)dynamics(s, u, disturbance_.force(t), nullptr);
+    (void)dynamics(s, u, force_at(t), nullptr);
     observe(t, x);
   }
 
@@ -348,7 +359,7 @@ class ClosedLoop {
     ++rhs_evaluations;
     const DynamicsState s = unpack(x);
     const Vec3 u = continuous_ ? control(t, s, nullptr) : held_voltage;
-    (void)dynamics(s, u, disturbance_.force(t), nullptr);
+    (void)dynamics(s, u, force_at(t), nullptr);
     for (int k = 0; k < 3; ++k) {
       const auto uk = static_cast<std::size_t>(k);
       dxdt[uk] = x[uk + 3];
@@ -366,7 +377,7 @@ class ClosedLoop {
   // every step point since the previous sample (observe()) and `flags`.
   void record(double t, const State& x, const Vec3& u, unsigned flags, SimulationSample& out) {
     const DynamicsState s = unpack(x);
-    const Vec3 force = disturbance_.force(t);
+    const Vec3 force = force_at(t);
     const Vec3 applied = dynamics(s, u, force, nullptr);
     observe(t, x);
     if (t != observed_t_) {
@@ -474,6 +485,10 @@ class ClosedLoop {
   DynamicsState last_input_;
   Vec3 last_u_{Vec3::Zero()};
   Vec3 last_force_{Vec3::Zero()};
+  // force_at()'s last instant and force
+  bool have_force_{false};
+  double force_t_{0.0};
+  Vec3 force_{Vec3::Zero()};
   internal::LimitMonitor<kNumWinches> limits_;  ///< actuator limits at every step point
   // observe() bookkeeping
   Vec3 last_applied_{Vec3::Zero()};  ///< the voltage of the last dynamics() call [V]
