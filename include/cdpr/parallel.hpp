@@ -5,7 +5,7 @@
 /// depends on that index only, so the split over threads cannot change a result.
 ///
 /// Why not TBB, which did this until issue 10: linking libtbb.so, and with it libstdc++.so, cost
-/// every cdprsim process about 1.2 ms of its start on a 2-core VM, a tenth of the paper case's
+/// every cdprsim process about 1.1 ms of its start on a 2-core VM, a tenth of the paper case's
 /// budget at 300x real time; these loops use nothing of TBB beyond a shared counter.
 #pragma once
 
