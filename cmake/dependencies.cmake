@@ -8,7 +8,7 @@ find_package(fmt 9 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 # Where Debian ships a static library too (yaml-cpp, zlib; fmt is used header-only), cdprsim
 # links it: every shared library costs a process about 0.3-0.5 ms to map and relocate on a
-# small VM, and a `cdprsim simulate` of the paper case has about 12 ms in all (issue 10).
+# small VM, and at 300x a `cdprsim simulate` of the paper case has 11.7 ms in all (issue 10).
 option(CDPR_STATIC_DEPS "Link yaml-cpp and zlib statically where the static library exists" ON)
 if(CDPR_STATIC_DEPS)
   set(ZLIB_USE_STATIC_LIBS ON)

@@ -44,6 +44,8 @@ TEST(ParallelFor, RunsOnTheThreadsAsked) {
     for (std::size_t b = a + 1; b < 4; ++b) EXPECT_NE(ids[a], ids[b]);
   }
   EXPECT_GE(cdpr::default_concurrency(), 1);
+  EXPECT_EQ(cdpr::thread_count(3), 3);
+  EXPECT_EQ(cdpr::thread_count(0), cdpr::default_concurrency());
 }
 
 TEST(ParallelFor, RethrowsTheFirstErrorAndStopsTakingChunks) {

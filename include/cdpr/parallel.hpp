@@ -22,6 +22,12 @@ namespace cdpr {
 /// The CPUs this process may run on (its affinity mask, as a job scheduler sets it), at least 1.
 [[nodiscard]] int default_concurrency() noexcept;
 
+/// The threads a loop asked for `requested` runs on: requested if > 0, else
+/// default_concurrency(). What the callers report as their thread count.
+[[nodiscard]] inline int thread_count(int requested) noexcept {
+  return requested > 0 ? requested : default_concurrency();
+}
+
 /// Calls body(begin, end) for consecutive chunks [begin, end) covering [0, n), on min(threads,
 /// chunks) threads (threads <= 0: default_concurrency()). The first exception a body throws
 /// stops the workers from taking new chunks and is rethrown here once all have stopped; so is a
@@ -31,9 +37,7 @@ void parallel_for(std::size_t n, int threads, std::size_t grain, Body&& body) {
   if (n == 0) return;
   grain = std::max<std::size_t>(grain, 1);
   const std::size_t chunks = (n + grain - 1) / grain;
-  const std::size_t wanted =
-      static_cast<std::size_t>(threads > 0 ? threads : default_concurrency());
-  const std::size_t workers = std::min(wanted, chunks);
+  const std::size_t workers = std::min(static_cast<std::size_t>(thread_count(threads)), chunks);
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::mutex error_mutex;

@@ -440,7 +440,7 @@ WrenchWorkspaceResult evaluate_wrench_workspace(const CableRobot& robot,
   const std::size_t Ms = static_cast<std::size_t>(M);
   const std::size_t n = Ms * Ms * Ms;
   result.points.resize(n);
-  result.threads = options.threads > 0 ? options.threads : cdpr::default_concurrency();
+  result.threads = cdpr::thread_count(options.threads);
 
   // each point depends on its indices only, so the split over threads cannot change a bit
   const auto start = std::chrono::steady_clock::now();

@@ -188,7 +188,7 @@ ChooseRun run_choose_task(const ChooseTask& task, const ChooseRunOptions& option
   }
 
   // every candidate is a pure function of its index: any split over threads gives the same
-  const int threads = options.threads > 0 ? options.threads : cdpr::default_concurrency();
+  const int threads = cdpr::thread_count(options.threads);
   std::vector<ChoiceResult> results(candidates.size());
   std::atomic<bool> stopped{false};
   const auto interrupted = [&] { return options.stop != nullptr && options.stop->load(); };
