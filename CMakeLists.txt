@@ -188,6 +188,7 @@ add_executable(cdprsim apps/cdprsim/main.cpp apps/cdprsim/commands.cpp
   apps/cdprsim/general_ik.cpp
   apps/cdprsim/simulate_command.cpp apps/cdprsim/cwu_command.cpp apps/cdprsim/report_command.cpp
   apps/cdprsim/demo_command.cpp apps/cdprsim/progress.cpp apps/cdprsim/interrupt.cpp
+  apps/cdprsim/confirm.cpp
   apps/cdprsim/workspace_command.cpp apps/cdprsim/choose_command.cpp
   apps/cdprsim/sweep_command.cpp apps/cdprsim/track_command.cpp)
 target_link_libraries(cdprsim PRIVATE cdpr_io CLI11::CLI11 fmt::fmt-header-only cdpr_warnings)

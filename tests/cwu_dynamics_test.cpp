@@ -2,12 +2,14 @@
 #include "cdpr/cwu/cwu_dynamics.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -401,6 +403,97 @@ TEST(CwuDynamics, ActuatorLimitsOnEveryStep) {
     flagged = flagged || (sample.events & static_cast<unsigned>(CwuDynamicsEvent::kTorqueLimit));
   }
   EXPECT_TRUE(flagged);
+}
+
+}  // namespace
+}  // namespace cdpr
+
+namespace cdpr {
+namespace {
+
+// Collects what a run streams; optionally raises a stop flag once a sample reaches t_stop.
+class CollectingSink final : public CwuSampleSink {
+ public:
+  std::vector<CwuDynamicsSample> samples;
+  std::atomic<bool>* stop{nullptr};
+  double t_stop{0.0};
+  void write(const CwuDynamicsSample& s) override {
+    samples.push_back(s);
+    if (stop != nullptr && s.t >= t_stop) stop->store(true);
+  }
+};
+
+// A sink gets every row the result would hold, in order, and the result keeps none: what
+// `cdprsim cwu` streams to disk is the in-memory run, row for row.
+TEST(CwuDynamics, SinkGetsTheRowsTheResultWouldKeep) {
+  const io::CwuScenario s = io::load_cwu_scenario("seed-two-cylinder");
+  const CwuDynamicsResult kept = io::run_cwu_scenario(s);
+  CollectingSink sink;
+  const CwuDynamicsResult streamed = io::run_cwu_scenario(s, std::nullopt, {&sink, nullptr});
+  EXPECT_TRUE(streamed.samples.empty());
+  ASSERT_EQ(sink.samples.size(), kept.samples.size());
+  ASSERT_GT(kept.samples.size(), 100U);
+  for (std::size_t k = 0; k < kept.samples.size(); ++k) {
+    EXPECT_EQ(sink.samples[k].t, kept.samples[k].t) << k;
+    EXPECT_EQ(sink.samples[k].theta, kept.samples[k].theta) << k;
+    EXPECT_EQ(sink.samples[k].events, kept.samples[k].events) << k;
+  }
+  EXPECT_EQ(streamed.summary.theta_total, kept.summary.theta_total);
+  EXPECT_EQ(streamed.summary.radius_final, kept.summary.radius_final);
+  EXPECT_EQ(streamed.summary.phases.size(), kept.summary.phases.size());
+}
+
+// The stop flag ends the run at the next control instant: status interrupted, the time it
+// stopped, the rows up to it (the one held back included), and a summary that says so.
+TEST(CwuDynamics, StopFlagInterruptsWithTheRowsUpToIt) {
+  const io::CwuScenario s = io::load_cwu_scenario("seed-two-cylinder");
+  std::atomic<bool> stop{false};
+  CollectingSink sink;
+  sink.stop = &stop;
+  sink.t_stop = 1.0;
+  const CwuDynamicsResult r = io::run_cwu_scenario(s, std::nullopt, {&sink, &stop});
+  EXPECT_EQ(r.status, CwuDynamicsStatus::kInterrupted);
+  EXPECT_EQ(to_string(r.status), "interrupted");
+  // the flag goes up as the row at t = 1 is written, one sample after it was taken (a row is
+  // held back until the next, so a stop can still flag it); the run ends at the next control
+  // instant
+  EXPECT_GE(r.stop_time, 1.0);
+  EXPECT_LE(r.stop_time, 1.0 + s.settings.output_period + s.settings.controller.period + 1e-12);
+  ASSERT_FALSE(sink.samples.empty());
+  EXPECT_LE(sink.samples.back().t, r.stop_time);
+  EXPECT_GE(sink.samples.back().t, 1.0);
+  EXPECT_NE(r.message.find("interrupted at t = "), std::string::npos) << r.message;
+  const auto summary = io::cwu_summary_json(s, r);
+  EXPECT_EQ(summary["status"], "interrupted");
+  EXPECT_EQ(summary["stop"]["t"].get<double>(), r.stop_time);
+  // not stopped: it completes
+  std::atomic<bool> never{false};
+  CollectingSink all;
+  EXPECT_EQ(io::run_cwu_scenario(s, std::nullopt, {&all, &never}).status,
+            CwuDynamicsStatus::kCompleted);
+  EXPECT_GT(all.samples.size(), sink.samples.size());
+}
+
+// The estimate before a run: steps from the RK4 step, rows from the output period, bytes from
+// the row size the built-in CWU scenarios write (182-234 bytes).
+TEST(CwuScenario, EstimateCountsStepsRowsAndBytes) {
+  io::CwuScenario s = io::load_cwu_scenario("constant-drum");
+  const io::RunEstimate e = io::estimate_cwu_run(s);
+  EXPECT_NEAR(e.steps, 8.5 / 1e-4 + 8.2 / 1e-2, 1e-6);  // the run's, the reference's
+  EXPECT_EQ(e.rows, 851.0);
+  EXPECT_GT(e.bytes, 851.0 * 182.0);
+  EXPECT_LT(e.bytes, 851.0 * 300.0);
+  EXPECT_FALSE(e.needs_confirmation());
+  s.settings.duration = 1e9;
+  EXPECT_TRUE(io::estimate_cwu_run(s).needs_confirmation());
+  s.settings.duration = 8.5;
+  s.settings.step = 1e-12;
+  EXPECT_TRUE(io::estimate_cwu_run(s).needs_confirmation());
+  // a short run of a long trajectory: its reference kinematics still solves all of it
+  s.settings.step = 1e-4;
+  s.trajectory = Trajectory::trapezoid_line(Vec3(0, -0.815, 0), Vec3(0, -0.335, 0), 1e-6,
+                                            TrapezoidTiming{0.0, 9e5});
+  EXPECT_TRUE(io::estimate_cwu_run(s).needs_confirmation());
 }
 
 }  // namespace

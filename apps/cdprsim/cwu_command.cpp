@@ -11,27 +11,59 @@
 #include "cdpr/io/cwu_scenario.hpp"
 #include "cdpr/io/result_folder.hpp"
 #include "cdpr/io/safe_text.hpp"
+#include "confirm.hpp"
 #include "exit_codes.hpp"
+#include "interrupt.hpp"
 #include "progress.hpp"
 
 namespace cdpr::cli {
-namespace {}  // namespace
+namespace {
+
+// The folder's rows, and the progress line driven by their times.
+class ProgressSink final : public CwuSampleSink {
+ public:
+  ProgressSink(CwuSampleSink& rows, RunProgress& progress) : rows_(rows), progress_(progress) {}
+  void write(const CwuDynamicsSample& sample) override {
+    rows_.write(sample);
+    progress_.update(sample.t);
+  }
+
+ private:
+  CwuSampleSink& rows_;
+  RunProgress& progress_;
+};
+
+}  // namespace
 
 int run_cwu(const CwuOptions& options) {
   const io::CwuScenario scenario = io::load_cwu_scenario(options.scenario);
   std::optional<CwuForm> form;
   if (!options.form.empty()) form = parse_cwu_form(options.form);
-  CwuDynamicsResult result;
-  {
-    Progress progress(1);
-    progress.step(1, "cwu " + scenario.name);
-    result = io::run_cwu_scenario(scenario, form);
+  if (!confirm_large_run(scenario.file, io::estimate_cwu_run(scenario), options.yes)) {
+    return kExitConfirm;
   }
   const std::string out = options.out.empty()
                               ? "cdprsim-out/" + io::safe_path_component("cwu-" + scenario.name)
                               : options.out;
-  const nlohmann::ordered_json summary =
-      io::write_cwu_results(out, scenario, result, options.force);
+  const InterruptGuard interrupt;
+  // the rows go to disk as the run produces them: memory does not grow with the duration
+  io::CwuRunFolder folder(out, scenario, options.force);
+  CwuDynamicsResult result;
+  {
+    const double duration = scenario.settings.duration > 0.0 ? scenario.settings.duration
+                                                             : scenario.trajectory.duration();
+    RunProgress progress("cwu " + scenario.name, scenario.trajectory.start_time(), duration);
+    ProgressSink sink(folder.sink(), progress);
+    result = io::run_cwu_scenario(scenario, form, CwuRunHooks{&sink, &InterruptGuard::flag()});
+  }
+  const nlohmann::ordered_json summary = folder.finish(result);
+  if (result.status == CwuDynamicsStatus::kInterrupted) {
+    fmt::print(stderr,
+               "cdprsim: {}: interrupted at t = {:.6f} s; the rows up to it and summary.json "
+               "(status interrupted) in {}\n",
+               io::escape_text(scenario.file), result.stop_time, io::escape_text(out));
+    return kExitInterrupted;
+  }
   if (options.json) {
     fmt::print("{}\n", summary.dump(2));
   } else if (!options.quiet) {
@@ -71,6 +103,8 @@ CwuCommand register_cwu_command(CLI::App& app) {
   cwu->add_flag("--json", options->json, "Print the summary as JSON");
   cwu->add_flag("--force", options->force,
                 "Write into a non-empty --out folder that is not a cdprsim result");
+  cwu->add_flag("--yes", options->yes,
+                "Run even when the estimate is very large (above 5e7 steps or 1 GB of output)");
   // moment_arm: the exact form's former name, still accepted
   cwu->add_option("--form", options->form,
                   "Override the kinematic form (default: the file's, exact)")

@@ -2,8 +2,10 @@
 /// `cdprsim cwu SCENARIO [--out DIR] [--json] [--form exact|physical|seed_literal]`: one CWU
 /// winch with a hanging load (cdpr/io/cwu_scenario.hpp). Writes DIR/timeseries.csv and
 /// DIR/summary.json (default DIR: cdprsim-out/cwu-NAME); prints the summary as JSON with --json,
-/// else a few lines. Exit codes: 0 ok, 2 bad scenario file (FileError, thrown to main), 4 the run
-/// left the winch's range.
+/// else a few lines. The rows are written as the run produces them. Exit codes: 0 ok, 2 bad
+/// scenario file (FileError, thrown to main), 4 the run left the winch's range, 7 a very large
+/// run refused without --yes (nothing written), 130 SIGINT/SIGTERM (the rows up to then and a
+/// summary with status interrupted).
 ///
 /// Use from register_commands():
 ///   const CwuCommand cwu = register_cwu_command(app);
@@ -24,6 +26,7 @@ struct CwuOptions {
   bool json{false};
   bool quiet{false};  ///< no summary lines on stdout (demo prints its own)
   bool force{false};  ///< write into a non-empty --out folder that is not a cdprsim result
+  bool yes{false};    ///< run even above the size thresholds (io::RunEstimate) without asking
 };
 
 /// Runs a CWU scenario and writes its result folder; returns the exit code.

@@ -4,14 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include "cdpr/cdpr.hpp"
 #include "cdpr/io/model_io.hpp"
@@ -21,6 +19,7 @@
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/scenario_run.hpp"
 #include "cdpr/version.hpp"
+#include "confirm.hpp"
 #include "exit_codes.hpp"
 #include "interrupt.hpp"
 #include "progress.hpp"
@@ -141,27 +140,6 @@ void print_robot_summary(const Json& summary, const std::string& out) {
   fmt::print("results: {}/timeseries.csv, {}/summary.json\n", out, out);
 }
 
-// A run above the size thresholds needs --yes, or a "y" typed on a terminal.
-bool confirm_run(const io::Scenario& scenario, bool yes) {
-  const io::RunEstimate e = io::estimate_run(scenario);
-  if (!e.needs_confirmation()) return true;
-  fmt::print(stderr,
-             "cdprsim: {}: a large run: about {:.3g} integrator steps, {:.3g} rows, {:.3g} GB of "
-             "timeseries.csv (runs above {:.0e} steps or {:.0f} GB need confirmation)\n",
-             io::escape_text(scenario.file), e.steps, e.rows, e.bytes / 1e9,
-             io::kMaxStepsUnconfirmed, io::kMaxBytesUnconfirmed / 1e9);
-  if (yes) return true;
-  if (isatty(STDIN_FILENO) != 1) {
-    fmt::print(stderr, "cdprsim: refusing without --yes (stdin is not a terminal)\n");
-    return false;
-  }
-  fmt::print(stderr, "Run it? [y/N] ");
-  std::fflush(stderr);
-  std::string answer;
-  std::getline(std::cin, answer);
-  return answer == "y" || answer == "Y" || answer == "yes";
-}
-
 }  // namespace
 
 int run_simulate(const RunOptions& options) {
@@ -176,7 +154,9 @@ int run_simulate(const RunOptions& options) {
                io::escape_text(scenario.file));
     return kExitModelError;
   }
-  if (!confirm_run(scenario, options.yes)) return kExitConfirm;
+  if (!confirm_large_run(scenario.file, io::estimate_run(scenario), options.yes)) {
+    return kExitConfirm;
+  }
   const InterruptGuard interrupt;
   Json summary;
   if (scenario.robot) {

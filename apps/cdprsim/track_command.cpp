@@ -9,6 +9,7 @@
 #include "cdpr/io/results.hpp"
 #include "cdpr/io/safe_text.hpp"
 #include "cdpr/io/scenario.hpp"
+#include "confirm.hpp"
 #include "exit_codes.hpp"
 #include "interrupt.hpp"
 #include "simulate_command.hpp"
@@ -78,12 +79,7 @@ int run_track(const TrackOptions& options, Json* summary_out) {
   }
   const std::string out =
       options.out.empty() ? "cdprsim-out/" + io::safe_path_component(scenario.name) : options.out;
-  const io::RunEstimate estimate = io::estimate_run(scenario);
-  if (estimate.needs_confirmation() && !options.yes) {
-    fmt::print(stderr,
-               "cdprsim track: {}: a large run (about {:.3g} integrator steps, {:.3g} GB): "
-               "refusing without --yes\n",
-               io::escape_text(scenario.file), estimate.steps, estimate.bytes / 1e9);
+  if (!confirm_large_run(scenario.file, io::estimate_run(scenario), options.yes)) {
     return kExitConfirm;
   }
   const InterruptGuard interrupt;

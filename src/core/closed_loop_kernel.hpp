@@ -84,6 +84,10 @@ class HeldSample {
     held_ = s;
     holding_ = true;
   }
+  /// Adds event bits to the sample held back (none held: nothing).
+  void add_events(unsigned bits) {
+    if (holding_) held_.events |= bits;
+  }
   template <typename Release>
   void flush(Release&& release) {
     if (!holding_) return;

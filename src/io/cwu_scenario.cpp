@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -162,6 +163,16 @@ void read_settings(ReadContext& context, const MapReader& root, CwuScenario& sce
         "integrator.step",
         fmt::format("must not exceed the control period ({} s)", s.controller.period));
   }
+  if (s.controller.period > 0.0) {
+    // samples are taken at control instants (as a scenario's, scenario_yaml.cpp)
+    const double ratio = s.output_period / s.controller.period;
+    if (!(std::abs(ratio - std::round(ratio)) < 1e-9 && ratio >= 1)) {
+      context.error_at_path(root.has("output") ? "output.period" : "controller.period",
+                            fmt::format("output period must be a whole multiple of the control "
+                                        "period ({} s), got {} s",
+                                        s.controller.period, s.output_period));
+    }
+  }
 }
 
 Json phases_json(const std::vector<CwuPhase>& phases) {
@@ -227,11 +238,27 @@ std::string_view builtin_cwu_scenario_text(std::string_view name) {
   return internal::embedded_text(kCwuScenarios, name);
 }
 
-CwuDynamicsResult run_cwu_scenario(const CwuScenario& scenario, std::optional<CwuForm> form) {
+CwuDynamicsResult run_cwu_scenario(const CwuScenario& scenario, std::optional<CwuForm> form,
+                                   const CwuRunHooks& hooks) {
   if (!scenario.geometry) throw InvalidArgument("run_cwu_scenario: scenario has no winch");
   CwuDynamicsSettings settings = scenario.settings;
   if (form) settings.form = *form;
-  return simulate_cwu(*scenario.geometry, scenario.drive, scenario.trajectory, settings);
+  return simulate_cwu(*scenario.geometry, scenario.drive, scenario.trajectory, settings, hooks);
+}
+
+RunEstimate estimate_cwu_run(const CwuScenario& scenario) {
+  const CwuDynamicsSettings& s = scenario.settings;
+  const double duration = s.duration > 0.0 ? s.duration : scenario.trajectory.duration();
+  RunEstimate e;
+  // the reference kinematics (CWUSOFT part 1) first solves the whole trajectory at the output
+  // period, and keeps those samples: a step each
+  e.steps = duration / s.step + scenario.trajectory.duration() / s.output_period;
+  e.rows = std::floor(duration / s.output_period) + 1.0;
+  // 20 numbers of at most 9 significant digits and the phase's name, four 0/1 flags: the
+  // built-in CWU scenarios write 182-234 bytes a row
+  constexpr double kRowBytes = 240.0;
+  e.bytes = static_cast<double>(cwu_csv_header().size()) + 1.0 + e.rows * kRowBytes;
+  return e;
 }
 
 nlohmann::ordered_json cwu_summary_json(const CwuScenario& scenario,
@@ -245,6 +272,9 @@ nlohmann::ordered_json cwu_summary_json(const CwuScenario& scenario,
   out["form"] = to_string(result.form);
   out["status"] = to_string(result.status);
   if (!result.message.empty()) out["message"] = result.message;
+  if (result.status == CwuDynamicsStatus::kInterrupted) {
+    out["stop"] = {{"t", result.stop_time}, {"reason", "interrupted (SIGINT or SIGTERM)"}};
+  }
   out["winch_type"] = scenario.geometry ? to_string(scenario.geometry->type()) : "";
   // required top-level keys: the simulated response
   out["theta_total"] = r.theta_total;
@@ -359,18 +389,15 @@ int flag(const CwuDynamicsSample& s, CwuDynamicsEvent e) {
 }
 }  // namespace
 
-Json write_cwu_results(const std::string& dir, const CwuScenario& scenario,
-                       const CwuDynamicsResult& result, bool force) {
-  // the order of RunFolder (results.hpp): claim, sources, series, summary last and atomic
-  static constexpr std::string_view kStale[] = {"summary.json"};
-  prepare_result_folder(dir, force, kStale);
-  // the scenario as loaded, so the folder describes itself (cdprsim report reads it)
-  write_file((std::filesystem::path(dir) / "scenario.yaml").string(), scenario.text);
-  SeriesFile csv(dir, "timeseries.csv");
-  csv.write_line(cwu_csv_header());
-  constexpr std::size_t kMaxRow = 24 * 32;  // 24 cells of at most 24 characters, and commas
-  for (const CwuDynamicsSample& s : result.samples) {
-    char* out = csv.reserve(kMaxRow);
+// timeseries.csv of a CWU run, a row per sample as it arrives.
+class CwuRunFolder::Rows final : public CwuSampleSink {
+ public:
+  explicit Rows(const std::string& dir) : csv_(dir, "timeseries.csv") {
+    csv_.write_line(cwu_csv_header());
+  }
+  void write(const CwuDynamicsSample& s) override {
+    constexpr std::size_t kMaxRow = 24 * 32;  // 24 cells of at most 24 characters, and commas
+    char* out = csv_.reserve(kMaxRow);
     out = fmt::format_to_n(
               out, kMaxRow,
               "{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
@@ -383,14 +410,50 @@ Json write_cwu_results(const std::string& dir, const CwuScenario& scenario,
               flag(s, CwuDynamicsEvent::kCurrentSaturation), flag(s, CwuDynamicsEvent::kSlackRope),
               flag(s, CwuDynamicsEvent::kOutOfRange))
               .out;
-    csv.commit(out);
-    csv.count_row();
+    csv_.commit(out);
+    csv_.count_row();
   }
-  const SeriesInfo series = csv.close();
-  Json summary = cwu_summary_json(scenario, result);
+  SeriesInfo close() { return csv_.close(); }
+
+ private:
+  SeriesFile csv_;
+};
+
+namespace {
+// The folder claimed and its scenario.yaml written, before the series opens.
+std::string claim_cwu_folder(std::string dir, const CwuScenario& scenario, bool force) {
+  static constexpr std::string_view kStale[] = {"summary.json"};
+  prepare_result_folder(dir, force, kStale);
+  // the scenario as loaded, so the folder describes itself (cdprsim report reads it)
+  write_file((std::filesystem::path(dir) / "scenario.yaml").string(), scenario.text);
+  return dir;
+}
+}  // namespace
+
+CwuRunFolder::CwuRunFolder(std::string dir, const CwuScenario& scenario, bool force)
+    : dir_(claim_cwu_folder(std::move(dir), scenario, force)),
+      scenario_(scenario),
+      rows_(std::make_unique<Rows>(dir_)) {}
+
+CwuRunFolder::~CwuRunFolder() = default;
+
+CwuSampleSink& CwuRunFolder::sink() noexcept { return *rows_; }
+
+Json CwuRunFolder::finish(const CwuDynamicsResult& result) {
+  const SeriesInfo series = rows_->close();
+  Json summary = cwu_summary_json(scenario_, result);
   summary["series"] = series_json(series);
-  write_file_atomic((std::filesystem::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
+  // last and atomic: a folder with a summary.json is complete
+  write_file_atomic((std::filesystem::path(dir_) / "summary.json").string(),
+                    summary.dump(2) + "\n");
   return summary;
+}
+
+Json write_cwu_results(const std::string& dir, const CwuScenario& scenario,
+                       const CwuDynamicsResult& result, bool force) {
+  CwuRunFolder folder(dir, scenario, force);
+  for (const CwuDynamicsSample& s : result.samples) folder.sink().write(s);
+  return folder.finish(result);
 }
 
 }  // namespace cdpr::io

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -235,10 +236,16 @@ RunOutcome run_simulate_variant(const Study& study, const Variant& variant, long
   return out;
 }
 
-// A CWU scenario base: run_cwu_scenario() and, for a kept run, write_cwu_results(), as
-// `cdprsim cwu` calls them. A CWU run is short and has no stop flag: an interrupt waits for it.
+// Takes a summary-only run's samples: its memory stays bounded whatever its duration.
+class DiscardCwuSamples final : public CwuSampleSink {
+ public:
+  void write(const CwuDynamicsSample&) override {}
+};
+
+// A CWU scenario base: run_cwu_scenario() streaming into the kept folder (CwuRunFolder), as
+// `cdprsim cwu` runs it; an interrupted run leaves no row (redone on resume).
 RunOutcome run_cwu_variant(const Study& study, const Variant& variant, long run,
-                           const std::string& kept) {
+                           const std::string& kept, const std::atomic<bool>* stop) {
   CwuScenario scenario;
   try {
     scenario = parse_cwu_scenario(variant.scenario_text,
@@ -246,12 +253,16 @@ RunOutcome run_cwu_variant(const Study& study, const Variant& variant, long run,
   } catch (const FileError& e) {
     return invalid_variant(study, variant, e);
   }
-  const CwuDynamicsResult result = run_cwu_scenario(scenario);
+  DiscardCwuSamples discard;
+  std::optional<CwuRunFolder> folder;
+  if (!kept.empty()) folder.emplace(kept, scenario, true);  // a folder an interrupted sweep left
+  const CwuDynamicsResult result =
+      run_cwu_scenario(scenario, std::nullopt, {folder ? &folder->sink() : &discard, stop});
   RunOutcome out;
-  out.summary = kept.empty() ? cwu_summary_json(scenario, result)
-                             : write_cwu_results(kept, scenario, result, true);
+  out.summary = folder ? folder->finish(result) : cwu_summary_json(scenario, result);
   out.status = to_string(result.status);
   out.message = one_line(result.message);
+  out.interrupted = result.status == CwuDynamicsStatus::kInterrupted;
   return out;
 }
 
@@ -319,7 +330,7 @@ Row run_one(const Study& study, long run, const std::string& out_dir, const std:
                                  : std::string();
     switch (study.kind) {
       case StudyBaseKind::kCwu:
-        out = run_cwu_variant(study, variant, run, kept);
+        out = run_cwu_variant(study, variant, run, kept, stop);
         break;
       case StudyBaseKind::kChoose:
         out = run_choose_variant(study, variant, run, kept, stop);

@@ -286,6 +286,8 @@ cli_case(cwu_zero_inertia 2 "cwu_zero_inertia\\.yaml:30:1: actuator: the drum-re
 cli_case(cwu_unwritable_out 2 "cannot create the directory" cwu seed-two-cylinder --out /proc/cdprsim-no-such-dir)
 cli_case(cwu_unknown_key 2 "cwu_unknown_key\\.yaml:23:3: load\\.colour: unknown key"
   cwu ${DATA}/cwu_unknown_key.yaml)
+cli_case(cwu_output_not_multiple 2 "cwu_output_not_multiple\\.yaml:29:18: output\\.period: output period must be a whole multiple of the control period"
+  cwu ${DATA}/cwu_output_not_multiple.yaml --out ${OUT}/cwu_output_not_multiple)
 
 # Reports (docs/report-format.md). The result folders are fixtures shared with the browser tests
 # (tests/report.cmake): REPORTS/simulate, simulate-seed (slack events), compare, cwu.
@@ -532,6 +534,33 @@ cli_case(simulate_huge_duration 7 "a large run: about 2e\\+12 integrator steps, 
   simulate ${DATA}/scenario_huge_duration.yaml --out ${OUT}/simulate_huge_duration)
 cli_case(simulate_tiny_step 7 "about 3\\.5e\\+09 integrator steps"
   simulate ${DATA}/scenario_tiny_step.yaml --out ${OUT}/simulate_tiny_step)
+# cwu, the same classes: rows streamed (memory bounded), the estimate and --yes before a silly
+# run, SIGINT/SIGTERM leaving a consistent folder. 100 s at a 0.1 ms output (1 000 001 rows,
+# 191 MB of CSV) within 100 MiB of virtual memory; the samples kept in memory, as before, needed
+# about 0.2 GB.
+add_test(NAME cli.cwu_bounded_memory
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_memory.sh ${CDPR_MEMORY_MODE} ${BOUNDED_MEMORY_KIB} bash -c "\"$0\" cwu \"$1\" --out \"$2\" --force >/dev/null && test $(wc -l < \"$2/timeseries.csv\") -eq 1000002 && rm \"$2/timeseries.csv\""
+          $<TARGET_FILE:cdprsim> ${DATA}/cwu_fine.yaml ${OUT}/cwu_bounded_memory)
+if(CDPR_SANITIZE)
+  set_tests_properties(cli.cwu_bounded_memory PROPERTIES TIMEOUT 400)
+else()
+  set_tests_properties(cli.cwu_bounded_memory PROPERTIES TIMEOUT 120)
+endif()
+add_test(NAME cli.cwu_sigint
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh INT 200000 ${OUT}/cwu_sigint
+          $<TARGET_FILE:cdprsim> cwu ${DATA}/cwu_long.yaml)
+set_tests_properties(cli.cwu_sigint PROPERTIES TIMEOUT 90)
+add_test(NAME cli.cwu_sigterm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh TERM 200000 ${OUT}/cwu_sigterm
+          $<TARGET_FILE:cdprsim> cwu ${DATA}/cwu_long.yaml)
+set_tests_properties(cli.cwu_sigterm PROPERTIES TIMEOUT 90)
+cli_case(cwu_huge_duration 7 "a large run: about 1e\\+13 integrator steps, 1e\\+11 rows"
+  cwu ${DATA}/cwu_huge_duration.yaml --out ${OUT}/cwu_huge_duration)
+cli_case(cwu_tiny_step 7 "about 8\\.5e\\+12 integrator steps"
+  cwu ${DATA}/cwu_tiny_step.yaml --out ${OUT}/cwu_tiny_step)
+add_test(NAME cli.cwu_huge_writes_nothing
+  COMMAND bash -c "rm -rf \"$2\"; \"$0\" cwu \"$1\" --out \"$2\" </dev/null; test $? -eq 7 && ! test -e \"$2\""
+          $<TARGET_FILE:cdprsim> ${DATA}/cwu_huge_duration.yaml ${OUT}/cwu_huge_writes_nothing)
 add_test(NAME cli.simulate_huge_writes_nothing
   COMMAND bash -c "rm -rf \"$2\"; \"$0\" simulate \"$1\" --out \"$2\" </dev/null; test $? -eq 7 && ! test -e \"$2\""
           $<TARGET_FILE:cdprsim> ${DATA}/scenario_huge_duration.yaml ${OUT}/simulate_huge_writes_nothing)

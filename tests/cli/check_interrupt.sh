@@ -3,7 +3,8 @@
 # (OUT removed first; must contain /out/), sends SIGNAL once OUT/timeseries.csv has grown past
 # BYTES (the run is simulating, whatever the machine's load), and checks: exit
 # 130, summary.json says status interrupted with stop.t > 0, its series block matches the CSV
-# (rows = lines - 1, the last row's time <= stop.t), and `report` accepts the folder.
+# (rows = lines - 1, and samples where the summary has them; the last row's time <= stop.t),
+# and `report` accepts the folder.
 set -u
 signal=$1 bytes=$2 out=$3 bin=$4
 shift 4
@@ -30,7 +31,7 @@ last_t = float(data.rstrip(b"\n").rsplit(b"\n", 1)[-1].split(b",")[0])
 errors = []
 if s["status"] != "interrupted": errors.append("status %r" % s["status"])
 if not s.get("stop", {}).get("t", 0) > 0: errors.append("no stop.t > 0")
-if s["series"]["rows"] != rows or s["samples"] != rows: errors.append("rows %d vs %r" % (rows, s["series"]))
+if s["series"]["rows"] != rows or s.get("samples", rows) != rows: errors.append("rows %d vs %r" % (rows, s["series"]))
 if s["series"]["crc32"] != "%08x" % zlib.crc32(data): errors.append("crc32")
 if last_t > s["stop"]["t"] + 1e-9: errors.append("last row t = %g after stop.t" % last_t)
 if rows < 10 or last_t >= 299: errors.append("not interrupted mid-run (%d rows)" % rows)

@@ -51,6 +51,7 @@
 /// range (theta outside [theta_min, theta_max]: the run stops, status kOutOfRange).
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,8 +100,8 @@ struct CwuLimitPeak {
   int steps_over{0};            ///< integrator steps above the rating
 };
 
-enum class CwuDynamicsStatus { kCompleted, kOutOfRange };
-/// "completed", "out_of_range".
+enum class CwuDynamicsStatus { kCompleted, kOutOfRange, kInterrupted };
+/// "completed", "out_of_range", "interrupted".
 [[nodiscard]] std::string to_string(CwuDynamicsStatus status);
 
 /// One time-series row (the columns of the CLI's timeseries.csv).
@@ -165,17 +166,36 @@ struct CwuDynamicsSummary {
 struct CwuDynamicsResult {
   CwuForm form{CwuForm::kExact};
   CwuDynamicsStatus status{CwuDynamicsStatus::kCompleted};
-  std::string message;  ///< why the run stopped early
+  std::string message;    ///< why the run stopped early
+  double stop_time{0.0};  ///< where it stopped early (status not kCompleted) [s]
+  /// Every sample in time order, unless a CwuSampleSink took them (then empty).
   std::vector<CwuDynamicsSample> samples;
   CwuDynamicsSummary summary;  ///< of the simulated response
   CwuResult reference;         ///< the reference kinematics (CWUSOFT part 1)
 };
 
+/// Receives every sample as the run produces it, in time order, each instant once (a result
+/// folder streams them to disk): with a sink the result keeps no samples, so memory does not grow
+/// with the run's duration.
+class CwuSampleSink {
+ public:
+  virtual ~CwuSampleSink() = default;
+  virtual void write(const CwuDynamicsSample& sample) = 0;
+};
+
+/// Optional hooks of a run.
+struct CwuRunHooks {
+  CwuSampleSink* sink{nullptr};            ///< null: the samples are kept in the result
+  const std::atomic<bool>* stop{nullptr};  ///< set: stop at the next control instant (interrupted)
+};
+
 /// Simulates the closed loop from the trajectory's start for settings.duration. Throws
 /// InvalidArgument for bad settings or drive data (naming the field); a run that leaves the winch
-/// range is reported in the result.
+/// range, blows up or is stopped through hooks.stop is reported in the result, with the samples
+/// up to where it stopped.
 [[nodiscard]] CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& drive,
                                              const Trajectory& trajectory,
-                                             const CwuDynamicsSettings& settings);
+                                             const CwuDynamicsSettings& settings,
+                                             const CwuRunHooks& hooks = {});
 
 }  // namespace cdpr

@@ -29,6 +29,7 @@
 ///   output: {period}                              [s] > 0 (default 0.01)
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,6 +41,7 @@
 #include "cdpr/cwu/winch_geometry.hpp"
 #include "cdpr/dynamics/drive_train.hpp"
 #include "cdpr/io/model_io.hpp"
+#include "cdpr/io/run_estimate.hpp"
 #include "cdpr/trajectory/trajectory.hpp"
 
 namespace cdpr::io {
@@ -69,9 +71,14 @@ struct CwuScenario {
 /// The YAML text of a built-in CWU scenario, or empty if there is none of that name.
 [[nodiscard]] std::string_view builtin_cwu_scenario_text(std::string_view name);
 
-/// Runs the scenario (simulate_cwu), with the form overridden if given.
+/// Runs the scenario (simulate_cwu), with the form overridden if given; `hooks` stream the
+/// samples (a CwuRunFolder's sink) and stop the run.
 [[nodiscard]] CwuDynamicsResult run_cwu_scenario(const CwuScenario& scenario,
-                                                 std::optional<CwuForm> form = std::nullopt);
+                                                 std::optional<CwuForm> form = std::nullopt,
+                                                 const CwuRunHooks& hooks = {});
+
+/// What the scenario's run will cost (steps, rows, bytes of timeseries.csv), from its settings.
+[[nodiscard]] RunEstimate estimate_cwu_run(const CwuScenario& scenario);
 
 /// The summary: top-level keys from the simulated response (theta_total, theta_dot_max, phases
 /// [{kind, layer, t_start, t_end, theta_start, theta_end}], R_initial, R_final, torque_max,
@@ -83,10 +90,30 @@ struct CwuScenario {
 [[nodiscard]] nlohmann::ordered_json cwu_summary_json(const CwuScenario& scenario,
                                                       const CwuDynamicsResult& result);
 
-/// Writes the result folder DIR in the order of RunFolder (results.hpp): claims it
-/// (prepare_result_folder(), FolderRefused unless new, empty, a cdprsim result, or force),
-/// scenario.yaml, timeseries.csv, then summary.json atomically with its `series` block, which it
-/// returns. Throws FileError if a file cannot be written.
+/// The result folder of a CWU run, in the order of RunFolder (results.hpp): the constructor
+/// claims DIR (prepare_result_folder(): FolderRefused unless new, empty, a cdprsim result, or
+/// force) and writes scenario.yaml and the header of timeseries.csv; sink() writes each row as
+/// the run produces it (pass it in CwuRunHooks::sink: memory stays bounded); finish() writes
+/// summary.json last and atomically with its `series` block and returns it. Throws FileError if a
+/// file cannot be written.
+class CwuRunFolder {
+ public:
+  CwuRunFolder(std::string dir, const CwuScenario& scenario, bool force = false);
+  ~CwuRunFolder();
+  CwuRunFolder(const CwuRunFolder&) = delete;
+  CwuRunFolder& operator=(const CwuRunFolder&) = delete;
+  [[nodiscard]] CwuSampleSink& sink() noexcept;
+  nlohmann::ordered_json finish(const CwuDynamicsResult& result);
+  [[nodiscard]] const std::string& dir() const noexcept { return dir_; }
+
+ private:
+  class Rows;
+  std::string dir_;
+  const CwuScenario& scenario_;
+  std::unique_ptr<Rows> rows_;
+};
+
+/// A run kept in memory (result.samples) written as CwuRunFolder does; returns the summary.
 nlohmann::ordered_json write_cwu_results(const std::string& dir, const CwuScenario& scenario,
                                          const CwuDynamicsResult& result, bool force = false);
 

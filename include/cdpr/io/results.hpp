@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cdpr/io/run_estimate.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/series_writer.hpp"
 #include "cdpr/sim/simulator.hpp"
@@ -112,20 +113,7 @@ class RobotRunFolder {
 /// The CSV header of a general robot's timeseries.csv (SI units in the names).
 [[nodiscard]] std::string robot_timeseries_header(const CableRobot& robot);
 
-/// What a scenario's run will cost, from its settings alone (docs/scenario-format.md sec. 7.5).
-struct RunEstimate {
-  double steps{0.0};  ///< integrator steps: RK4 duration/step; dopri5 at least one per tick
-  double rows{0.0};   ///< recorded samples: duration/output period + 1
-  double bytes{0.0};  ///< timeseries.csv size [bytes]
-  /// Whether it exceeds kMaxStepsUnconfirmed or kMaxBytesUnconfirmed.
-  [[nodiscard]] bool needs_confirmation() const noexcept;
-};
-/// Above these a run needs `--yes` (or a "y" on a terminal).
-inline constexpr double kMaxStepsUnconfirmed = 5e7;
-inline constexpr double kMaxBytesUnconfirmed = 1e9;
-/// Average bytes of one number cell (shortest round-trip digits and its comma), measured on the
-/// built-in scenarios (18.6 to 19.6); used for the size estimate.
-inline constexpr double kEstimatedCellBytes = 20.0;
+/// What a scenario's run will cost, from its settings alone (run_estimate.hpp).
 [[nodiscard]] RunEstimate estimate_run(const Scenario& scenario);
 
 /// The scenario's model with every drum geometry replaced by a constant drum of its reference

@@ -220,7 +220,7 @@ class CwuLoop {
   using State = std::array<double, kStateSize>;
 
   CwuLoop(const Plant& plant, ReferenceModel& ref, const CwuDynamicsSettings& settings,
-          CwuDynamicsResult& result)
+          CwuDynamicsResult& result, CwuSampleSink* sink)
       : plant_(plant),
         ref_(ref),
         settings_(settings),
@@ -228,6 +228,7 @@ class CwuLoop {
         drive_(plant.drive()),
         bounds_(plant.kin().boundaries()),
         result_(result),
+        sink_(sink),
         sum_(result.summary),
         continuous_(settings.controller.period <= 0.0) {
     const DriveLimits& l = drive_.limits;
@@ -279,7 +280,7 @@ class CwuLoop {
                         num(plant_.kin().geometry().theta_min()) + ", " +
                         num(plant_.kin().geometry().theta_max()) + "] rad";
       pending_ |= bit(CwuDynamicsEvent::kOutOfRange);
-      if (!result_.samples.empty()) result_.samples.back().events |= pending_;
+      held_sample_.add_events(pending_);
       return false;
     }
     if (x[0] != xa[0]) cross_boundaries(t, h, xa[0], x);
@@ -289,21 +290,23 @@ class CwuLoop {
   }
   static void accepted(const State&, double) {}  // RK4 only
   void sample(double t, const State& x) {
-    if (result_.samples.empty()) start(t, x);
+    if (!started_) start(t, x);
     smp_.events = pending_;
     pending_ = 0;
-    result_.samples.push_back(smp_);
+    // held back one sample: a run that stops adds its events to the last row written
+    held_sample_.push(smp_, [this](const CwuDynamicsSample& s) { release(s); });
   }
   static void stopped(internal::KernelStop, double, const State&) {}
   static bool refuses(const InvalidArgument&) { return false; }
 
-  // The summary's totals at the last state.
+  // The summary's totals at the last state, after the last sample went out.
   void finish(const State& x) {
-    const CwuDynamicsSample& last = result_.samples.back();
+    held_sample_.flush([this](const CwuDynamicsSample& s) { release(s); });
+    const CwuDynamicsSample& last = last_;
     phase_.t_end = last.t;
     phase_.theta_end = last.theta;
     sum_.phases.push_back(phase_);
-    sum_.theta_total = last.theta - result_.samples.front().theta;
+    sum_.theta_total = last.theta - theta_first_;
     sum_.radius_final = last.radius;
     sum_.energy_input = x[3];
     sum_.energy_dissipated = x[4];
@@ -312,8 +315,18 @@ class CwuLoop {
   }
 
  private:
+  void release(const CwuDynamicsSample& s) {
+    last_ = s;
+    if (sink_ != nullptr) {
+      sink_->write(s);
+    } else {
+      result_.samples.push_back(s);
+    }
+  }
+
   // The first sample: the ledger's origin, the first phase.
   void start(double t0, const State& x) {
+    started_ = true;
     if (continuous_) {
       bool clipped = false;
       held_ = control(t0, x, &clipped);
@@ -328,6 +341,7 @@ class CwuLoop {
     observe(t0, x, held_, smp_);
     track(smp_);
     sum_.radius_initial = smp_.radius;
+    theta_first_ = smp_.theta;
     phase_ = CwuPhase{smp_.phase, t0, t0, 0.0, 0.0};
   }
 
@@ -452,8 +466,13 @@ class CwuLoop {
   const DriveTrain& drive_;
   const std::vector<WindingBoundary>& bounds_;
   CwuDynamicsResult& result_;
+  CwuSampleSink* sink_;  ///< null: the samples go to result_
   CwuDynamicsSummary& sum_;
   bool continuous_;
+  bool started_{false};  ///< the first sample was taken
+  double theta_first_{0.0};
+  internal::HeldSample<CwuDynamicsSample> held_sample_;
+  CwuDynamicsSample last_;  ///< the last sample released
   bool started_steps_{false};
   double held_{0.0};  ///< the controller's voltage over the current period [V]
   double energy0_{0.0};
@@ -517,12 +536,15 @@ std::string to_string(CwuDynamicsStatus status) {
       return "completed";
     case CwuDynamicsStatus::kOutOfRange:
       return "out_of_range";
+    case CwuDynamicsStatus::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }
 
 CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& drive,
-                               const Trajectory& trajectory, const CwuDynamicsSettings& settings) {
+                               const Trajectory& trajectory, const CwuDynamicsSettings& settings,
+                               const CwuRunHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
   validate(drive, settings);
   CwuDynamicsResult result;
@@ -545,7 +567,7 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
   const CwuKinematics kin(geometry, settings.form);
   const Plant plant(kin, drive, settings.load_mass, settings.gravity);
   ReferenceModel ref(plant, trajectory);
-  CwuLoop loop(plant, ref, settings, result);
+  CwuLoop loop(plant, ref, settings, result, hooks.sink);
   const double t0 = trajectory.start_time();
   internal::KernelGrid grid;
   grid.t0 = t0;
@@ -555,17 +577,27 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
   grid.output_period = settings.output_period;
   grid.integrator.kind = IntegratorKind::kRk4;
   grid.integrator.step = settings.step;
-  const double samples =
-      grid.duration / std::max(settings.output_period, settings.controller.period);
-  result.samples.reserve(static_cast<std::size_t>(samples + 3));
+  if (hooks.sink == nullptr) {
+    // a hint only (at most 1 M rows ahead): a run of any length fills the vector as it goes
+    const double samples =
+        grid.duration / std::max(settings.output_period, settings.controller.period);
+    result.samples.reserve(static_cast<std::size_t>(std::min(samples + 3, 1e6)));
+  }
   State x = loop.initial_state();
-  const internal::KernelOutcome run = internal::run_closed_loop(loop, x, grid, nullptr);
+  const internal::KernelOutcome run = internal::run_closed_loop(loop, x, grid, hooks.stop);
   if (run.stop == internal::KernelStop::kBlowUp) {
     result.status = CwuDynamicsStatus::kOutOfRange;
     result.summary.out_of_range = 1;
+    result.stop_time = run.stop_time;
     result.message =
         "the state blew up (not finite, or beyond 1e6) in the control period after t = " +
         num(run.stop_time) + " s";
+  } else if (run.stop == internal::KernelStop::kInterrupted) {
+    result.status = CwuDynamicsStatus::kInterrupted;
+    result.stop_time = run.stop_time;
+    result.message = "interrupted at t = " + num(run.stop_time) + " s";
+  } else if (run.stop == internal::KernelStop::kRefused) {
+    result.stop_time = run.stop_time;
   }
   loop.finish(x);
   result.summary.wall_time_s =

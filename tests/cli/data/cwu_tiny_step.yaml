@@ -1,0 +1,29 @@
+# Plain constant-radius drum (R = 14.8 mm, the seed case's first con radius): the baseline.
+schema_version: 1
+name: cwu-tiny-step
+description: "An RK4 step of 1e-12 s: 8.5e12 steps, refused without --yes"
+winch:
+  type: constant
+  radius: 0.0148
+  pulley: {a: 0.147, b: 0.045}
+load: {mass: 0.064}
+trajectory: {type: trapezoid_line, start_y: -0.815, end_y: -0.335, v_max: 0.063, duration: 8.2}
+form: exact   # theta' = y'/R (the default); physical, seed_literal: labelled variants
+actuator:
+  motor:
+    name: "12 V 20 W geared DC motor (PLACEHOLDER figures)"
+    armature_resistance: 2.0
+    armature_inductance: 0.5e-3
+    torque_constant: 0.02
+    back_emf_constant: 0.02
+    rotor_inertia: 1.5e-6
+    viscous_friction: 1.0e-6
+    voltage_max: 12.0
+    current_max: 1.7
+    source: PLACEHOLDER for tests only (as scenarios/cwu/seed-two-cylinder.yaml), not datasheet data.
+  gearbox: {name: "30:1 (PLACEHOLDER)", ratio: 30, efficiency: 0.8, source: PLACEHOLDER}
+  drum_inertia: 1.0e-5
+controller: {kp: 100.0, kv: 0.8, feedforward: false, period: 0.001}
+integrator: {step: 1.0e-12}
+duration: 8.5
+output: {period: 0.01}
