@@ -19,6 +19,7 @@
 #include "cdpr/io/cwu_scenario.hpp"
 #include "cdpr/io/model_io.hpp"
 #include "cdpr/io/result_folder.hpp"
+#include "cdpr/io/results.hpp"
 #include "cdpr/io/safe_text.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/io/scenario_run.hpp"
@@ -192,6 +193,19 @@ RunOutcome invalid_variant(const Study& study, const Variant& variant, const Fil
   return out;
 }
 
+// A variant above the run-size thresholds (run_estimate.hpp) is not run: a sweep asks nothing,
+// and its table must not depend on a flag. Empty: run it.
+std::optional<RunOutcome> too_large(const RunEstimate& e, std::string_view command) {
+  if (!e.needs_confirmation()) return std::nullopt;
+  RunOutcome out;
+  out.status = "refused";
+  out.message = fmt::format(
+      "a large run: about {:.3g} integrator steps, {:.3g} rows, {:.3g} GB of timeseries.csv; a "
+      "sweep runs none above {:.0e} steps or {:.0f} GB (run it alone with cdprsim {} --yes)",
+      e.steps, e.rows, e.bytes / 1e9, kMaxStepsUnconfirmed, kMaxBytesUnconfirmed / 1e9, command);
+  return out;
+}
+
 // A scenario base: run_scenario(), the function `cdprsim simulate` calls.
 RunOutcome run_simulate_variant(const Study& study, const Variant& variant, long run,
                                 const std::string& kept, const std::atomic<bool>* stop) {
@@ -207,6 +221,7 @@ RunOutcome run_simulate_variant(const Study& study, const Variant& variant, long
   } catch (const FileError& e) {
     return invalid_variant(study, variant, e);
   }
+  if (auto refused = too_large(estimate_run(scenario), "simulate")) return *refused;
   ScenarioRunOptions options;
   options.stop = stop;
   options.out_dir = kept;
@@ -253,6 +268,7 @@ RunOutcome run_cwu_variant(const Study& study, const Variant& variant, long run,
   } catch (const FileError& e) {
     return invalid_variant(study, variant, e);
   }
+  if (auto refused = too_large(estimate_cwu_run(scenario), "cwu")) return *refused;
   DiscardCwuSamples discard;
   std::optional<CwuRunFolder> folder;
   if (!kept.empty()) folder.emplace(kept, scenario, true);  // a folder an interrupted sweep left

@@ -23,6 +23,20 @@ add_test(NAME cli.sweep_interrupt_resume
 add_test(NAME cli.sweep_slurm_script
   COMMAND bash -c "rm -rf \"$2\" && \"$0\" sweep slurm \"$1\" --shards 3 --cpus 2 --out \"$2\" | grep -q '^submit: sbatch .*/sweep.sbatch$' && grep -q '^#SBATCH --array=1-3$' \"$2/sweep.sbatch\" && grep -q -- '--shard \"$shard\"/3 --jobs .*:-2}\" --resume$' \"$2/sweep.sbatch\" && bash -n \"$2/sweep.sbatch\""
   $<TARGET_FILE:cdprsim> ${SWEEP_STUDY} ${OUT}/sweep_slurm)
+# a variant above the run-size thresholds is refused with its estimate (no prompt in a sweep)
+check_run(sweep_huge_variant_refused --out ${OUT}/sweep_huge_variant
+  --json-eq index.json complete true
+  --json-eq index.json status_counts.completed 1
+  --json-eq index.json status_counts.refused 1
+  --csv-column results.csv status completed,refused
+  --contains results.csv "a large run: about 2e+12 integrator steps, 1e+12 rows"
+  -- $<TARGET_FILE:cdprsim> sweep ${DATA}/sweep-huge-study.yaml --out ${OUT}/sweep_huge_variant)
+check_run(sweep_cwu_huge_variant_refused --out ${OUT}/sweep_cwu_huge_variant
+  --json-eq index.json status_counts.completed 1
+  --json-eq index.json status_counts.refused 1
+  --csv-column results.csv status completed,refused
+  --contains results.csv "(run it alone with cdprsim cwu --yes)"
+  -- $<TARGET_FILE:cdprsim> sweep ${DATA}/sweep-cwu-huge-study.yaml --out ${OUT}/sweep_cwu_huge_variant)
 # refused input: a bad study (2, located), a bad command line (64), a foreign or unfinished folder
 cli_case(sweep_bad_study 2 "sweep-bad-study\\.yaml:5:3: parameters\\.controller\\.kpp: no key 'kpp' under 'controller'" sweep ${DATA}/sweep-bad-study.yaml --out ${OUT}/sweep_bad)
 cli_case(sweep_bad_shard 64 "--shard '3/2': i must be in 1\\.\\.N" sweep ${SWEEP_STUDY} --out ${OUT}/sweep_shard --shard 3/2)
