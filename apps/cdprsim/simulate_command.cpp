@@ -90,6 +90,13 @@ int run_scenario(io::Scenario scenario, const std::string& mapping, const std::s
                r.reason);
     return kExitInfeasible;
   }
+  if (run.interrupted_in_check) {
+    fmt::print(stderr,
+               "cdprsim: {}: interrupted during the reference check (at t = {:.6f} s of the "
+               "reference), before the run: nothing written\n",
+               io::escape_text(file), run.stop_time);
+    return kExitInterrupted;
+  }
   *summary = run.summary;
   switch (run.status) {
     case SimulationStatus::kCompleted:

@@ -627,7 +627,8 @@ std::string newtons(double x) {
 
 ReferenceScan scan_reference(const RobotModel& model, const DriveTrains& drives,
                              MomentMapping mapping, const Trajectory& trajectory,
-                             const Disturbance& disturbance, double period, double duration) {
+                             const Disturbance& disturbance, double period, double duration,
+                             const std::atomic<bool>* stop = nullptr) {
   require(period > 0 && duration > 0,
           [&] { return "check_trajectory: period and duration must be > 0"; });
   ReferenceScan scan;
@@ -640,6 +641,10 @@ ReferenceScan scan_reference(const RobotModel& model, const DriveTrains& drives,
   // reference starts with an acceleration step
   for (long k = -1; k <= n; ++k) {
     const double t = t0 + std::clamp(static_cast<double>(k) * period, 0.0, duration);
+    if (stop != nullptr && (k & 4095) == 0 && stop->load(std::memory_order_relaxed)) {
+      scan.issue = TrajectoryIssue{t, trajectory.sample(t).position, "interrupted", true};
+      return scan;
+    }
     TrajectorySample ref = trajectory.sample(t);
     if (k < 0) ref.velocity = ref.acceleration = Vec3::Zero();
     if (!inside_box(model, ref.position) || ref.position.z() >= model.anchor_plane_z()) {
@@ -698,9 +703,10 @@ PretensionRange reference_pretension_range(const RobotModel& model, const DriveT
 std::optional<TrajectoryIssue> check_trajectory(const RobotModel& model, const DriveTrains& drives,
                                                 MomentMapping mapping, const Trajectory& trajectory,
                                                 const Disturbance& disturbance, double period,
-                                                double duration, RequiredTension* peak) {
+                                                double duration, RequiredTension* peak,
+                                                const std::atomic<bool>* stop) {
   ReferenceScan scan =
-      scan_reference(model, drives, mapping, trajectory, disturbance, period, duration);
+      scan_reference(model, drives, mapping, trajectory, disturbance, period, duration, stop);
   if (peak != nullptr) *peak = scan.peak;
   if (scan.issue) return scan.issue;
   if (scan.overload) {

@@ -93,8 +93,14 @@ ScenarioRunResult run_point_mass(Scenario scenario, const ScenarioRunOptions& op
   RequiredTension need;
   const auto issue =
       check_trajectory(model, scenario.drives, MomentMapping::kExact, scenario.trajectory,
-                       scenario.disturbance, check_period, s.duration, &need);
+                       scenario.disturbance, check_period, s.duration, &need, options.stop);
   scenario.reference_tension = need;
+  if (issue && issue->interrupted) {
+    out.status = SimulationStatus::kInterrupted;
+    out.stop_time = issue->t;
+    out.interrupted_in_check = true;
+    return out;
+  }
   if (issue) {
     out.refused = ReferenceRefusal{issue->t, issue->position, issue->reason};
     return out;
@@ -160,6 +166,12 @@ ScenarioRunResult run_robot(const Scenario& scenario, const ScenarioRunOptions& 
   for (long k = 0; k <= n; ++k) {
     const double t =
         scenario.trajectory.start_time() + std::min(static_cast<double>(k) * period, s.duration);
+    if (options.stop != nullptr && (k & 4095) == 0 && options.stop->load()) {
+      out.status = SimulationStatus::kInterrupted;
+      out.stop_time = t;
+      out.interrupted_in_check = true;
+      return out;
+    }
     const Vec3 p = scenario.trajectory.sample(t).position;
     if (p.x() < 0 || p.x() > box.d || p.y() < 0 || p.y() > box.s || p.z() < -box.v || p.z() > 0) {
       out.refused = ReferenceRefusal{t, p, "the reference leaves the workspace box"};

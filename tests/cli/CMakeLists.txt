@@ -529,6 +529,16 @@ add_test(NAME cli.simulate_sigterm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh TERM 2000000 ${OUT}/simulate_sigterm
           $<TARGET_FILE:cdprsim> simulate ${DATA}/scenario_long.yaml)
 set_tests_properties(cli.simulate_sigterm PROPERTIES TIMEOUT 90)
+# With --yes, a reference of 1e9 s takes hours to check before the run: SIGINT stops the check
+# (polled every 4096 instants), exit 130, nothing written; on the point-mass core and a rigid body
+add_test(NAME cli.simulate_sigint_in_check
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt_in_check.sh ${OUT}/simulate_sigint_in_check
+          $<TARGET_FILE:cdprsim> ${DATA}/scenario_huge_duration.yaml)
+set_tests_properties(cli.simulate_sigint_in_check PROPERTIES TIMEOUT 90)
+add_test(NAME cli.simulate_sigint_in_check_rigid
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt_in_check.sh ${OUT}/simulate_sigint_in_check_rigid
+          $<TARGET_FILE:cdprsim> ${DATA}/scenario_rigid_huge_duration.yaml)
+set_tests_properties(cli.simulate_sigint_in_check_rigid PROPERTIES TIMEOUT 90)
 # Before a silly run: the estimate, and a refusal without --yes when stdin is not a terminal
 cli_case(simulate_huge_duration 7 "a large run: about 2e\\+12 integrator steps, 1e\\+12 rows"
   simulate ${DATA}/scenario_huge_duration.yaml --out ${OUT}/simulate_huge_duration)

@@ -47,7 +47,10 @@ struct ScenarioRunResult {
   std::optional<ReferenceRefusal> refused;  ///< set: nothing ran, summary is null
   nlohmann::ordered_json summary;           ///< summary.json as written (or as it would be)
   SimulationStatus status{SimulationStatus::kCompleted};
-  double stop_time{0.0};     ///< where a stopped run (interrupted, out of rope) ended [s]
+  double stop_time{0.0};  ///< where a stopped run (interrupted, out of rope) ended [s]
+  /// Interrupted during the reference check, before the run: nothing ran, nothing was written
+  /// (status kInterrupted, summary null).
+  bool interrupted_in_check{false};
   double blow_up_time{0.0};  ///< [s]
   std::string stop_reason;   ///< why an out-of-rope run stopped
 };

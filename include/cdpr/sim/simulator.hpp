@@ -292,6 +292,8 @@ struct TrajectoryIssue {
   double t{0.0};
   Vec3 position{Vec3::Zero()};
   std::string reason;
+  /// The scan was stopped (check_trajectory()'s `stop`) at t: no verdict on the reference.
+  bool interrupted{false};
 };
 
 /// The largest rope-run tension a reference needs (inverse dynamics with the disturbance and the
@@ -309,11 +311,12 @@ struct RequiredTension {
 /// the disturbance), or nothing. For a slack reference the reason says which constant
 /// pretensions would keep the whole reference taut, or that none would. *peak (if given)
 /// receives the largest required tension over the instants checked (up to a box or singularity
-/// issue, where the scan stops).
+/// issue, where the scan stops). A raised `stop` (polled every 4096 instants: a long reference
+/// takes a while) ends the scan with an issue marked `interrupted`.
 [[nodiscard]] std::optional<TrajectoryIssue> check_trajectory(
     const RobotModel& model, const DriveTrains& drives, MomentMapping mapping,
     const Trajectory& trajectory, const Disturbance& disturbance, double period, double duration,
-    RequiredTension* peak = nullptr);
+    RequiredTension* peak = nullptr, const std::atomic<bool>* stop = nullptr);
 
 /// The constant loop tensions that keep a reference taut (RobotModel::pretension()).
 struct PretensionRange {
