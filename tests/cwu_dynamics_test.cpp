@@ -6,12 +6,15 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "cdpr/io/cwu_scenario.hpp"
 #include "cdpr/io/model_io.hpp"
@@ -475,14 +478,14 @@ TEST(CwuDynamics, StopFlagInterruptsWithTheRowsUpToIt) {
 }
 
 // The estimate before a run: steps from the RK4 step, rows from the output period, bytes from
-// the row size the built-in CWU scenarios write (182-234 bytes).
+// the row size the built-in CWU scenarios write (290-362 bytes).
 TEST(CwuScenario, EstimateCountsStepsRowsAndBytes) {
   io::CwuScenario s = io::load_cwu_scenario("constant-drum");
   const io::RunEstimate e = io::estimate_cwu_run(s);
   EXPECT_NEAR(e.steps, 8.5 / 1e-4 + 8.2 / 1e-2, 1e-6);  // the run's, the reference's
   EXPECT_EQ(e.rows, 851.0);
-  EXPECT_GT(e.bytes, 851.0 * 182.0);
-  EXPECT_LT(e.bytes, 851.0 * 300.0);
+  EXPECT_GT(e.bytes, 851.0 * 290.0);
+  EXPECT_LT(e.bytes, 851.0 * 400.0);
   EXPECT_FALSE(e.needs_confirmation());
   s.settings.duration = 1e9;
   EXPECT_TRUE(io::estimate_cwu_run(s).needs_confirmation());
@@ -494,6 +497,55 @@ TEST(CwuScenario, EstimateCountsStepsRowsAndBytes) {
   s.trajectory = Trajectory::trapezoid_line(Vec3(0, -0.815, 0), Vec3(0, -0.335, 0), 1e-6,
                                             TrapezoidTiming{0.0, 9e5});
   EXPECT_TRUE(io::estimate_cwu_run(s).needs_confirmation());
+}
+
+}  // namespace
+}  // namespace cdpr
+
+namespace cdpr {
+namespace {
+
+// timeseries.csv of a CWU folder reads back to the very doubles of the run (shortest round-trip
+// cells, as simulate's): every number column of every row, the phase by name, the flags as 0/1.
+TEST(CwuScenario, TimeseriesCellsRoundTripExactly) {
+  const io::CwuScenario s = io::load_cwu_scenario("seed-two-cylinder");
+  const CwuDynamicsResult r = io::run_cwu_scenario(s);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("cdpr-cwu-roundtrip-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  (void)io::write_cwu_results(dir.string(), s, r);
+  std::ifstream file(dir / "timeseries.csv");
+  std::string line;
+  std::getline(file, line);
+  EXPECT_EQ(line, io::cwu_csv_header());
+  std::size_t rows = 0;
+  for (const CwuDynamicsSample& x : r.samples) {
+    ASSERT_TRUE(std::getline(file, line));
+    std::vector<std::string> cells;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = std::min(line.find(',', start), line.size());
+      cells.push_back(line.substr(start, comma - start));
+      if (comma == line.size()) break;
+      start = comma + 1;
+    }
+    ASSERT_EQ(cells.size(), 24U) << line;
+    const double numbers[] = {x.t,         x.y,         x.y_ref,     x.y_dot,      x.theta,
+                              x.theta_ref, x.theta_dot, x.radius,    x.radius_dot, x.l_w,
+                              x.l_w_dot,   x.gamma,     x.gamma_dot, x.c_theta,    x.torque,
+                              x.voltage,   x.current,   x.force};
+    for (std::size_t k = 0; k < std::size(numbers); ++k) {
+      EXPECT_EQ(std::stod(cells[k]), numbers[k]) << "row " << rows << " column " << k;
+    }
+    EXPECT_EQ(cells[18], to_string(x.phase));
+    EXPECT_EQ(std::stod(cells[19]), x.energy_residual) << "row " << rows;
+    EXPECT_EQ(cells[22],
+              (x.events & static_cast<unsigned>(CwuDynamicsEvent::kSlackRope)) ? "1" : "0");
+    ++rows;
+  }
+  EXPECT_FALSE(std::getline(file, line));
+  EXPECT_GT(rows, 800U);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "cdpr/io/series_writer.hpp"
 #include "cdpr/version.hpp"
 #include "embedded_table.hpp"
+#include "shortest_double.hpp"
 #include "strict_yaml.hpp"
 #include "winch_yaml.hpp"
 
@@ -254,9 +255,9 @@ RunEstimate estimate_cwu_run(const CwuScenario& scenario) {
   // period, and keeps those samples: a step each
   e.steps = duration / s.step + scenario.trajectory.duration() / s.output_period;
   e.rows = std::floor(duration / s.output_period) + 1.0;
-  // 20 numbers of at most 9 significant digits and the phase's name, four 0/1 flags: the
-  // built-in CWU scenarios write 182-234 bytes a row
-  constexpr double kRowBytes = 240.0;
+  // 19 shortest round-trip numbers, the phase's name, four 0/1 flags: the built-in CWU
+  // scenarios write 290-362 bytes a row
+  constexpr double kRowBytes = 370.0;
   e.bytes = static_cast<double>(cwu_csv_header().size()) + 1.0 + e.rows * kRowBytes;
   return e;
 }
@@ -396,20 +397,31 @@ class CwuRunFolder::Rows final : public CwuSampleSink {
     csv_.write_line(cwu_csv_header());
   }
   void write(const CwuDynamicsSample& s) override {
-    constexpr std::size_t kMaxRow = 24 * 32;  // 24 cells of at most 24 characters, and commas
+    // 20 numbers of at most 24 characters and their commas, the phase, four flags, and the
+    // scratch room shortest_double() may write past the last cell
+    constexpr std::size_t kMaxRow = 20 * 25 + 64 + 8 + 48;
     char* out = csv_.reserve(kMaxRow);
-    out = fmt::format_to_n(
-              out, kMaxRow,
-              "{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
-              "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g},{:d},{:d},{:d},"
-              "{:d}\n",
-              s.t, s.y, s.y_ref, s.y_dot, s.theta, s.theta_ref, s.theta_dot, s.radius, s.radius_dot,
-              s.l_w, s.l_w_dot, s.gamma, s.gamma_dot, s.c_theta, s.torque, s.voltage, s.current,
-              s.force, to_string(s.phase), s.energy_residual,
-              flag(s, CwuDynamicsEvent::kVoltageSaturation),
-              flag(s, CwuDynamicsEvent::kCurrentSaturation), flag(s, CwuDynamicsEvent::kSlackRope),
-              flag(s, CwuDynamicsEvent::kOutOfRange))
-              .out;
+    const auto number = [&out](double v) {
+      out = internal::shortest_double(out, v);
+      *out++ = ',';
+    };
+    // the cells as timeseries.csv's: shortest round-trip digits, read back to the same double
+    for (const double v : {s.t, s.y, s.y_ref, s.y_dot, s.theta, s.theta_ref, s.theta_dot, s.radius,
+                           s.radius_dot, s.l_w, s.l_w_dot, s.gamma, s.gamma_dot, s.c_theta,
+                           s.torque, s.voltage, s.current, s.force}) {
+      number(v);
+    }
+    const std::string phase = to_string(s.phase);
+    out = std::copy(phase.begin(), phase.end(), out);
+    *out++ = ',';
+    number(s.energy_residual);
+    for (const CwuDynamicsEvent e :
+         {CwuDynamicsEvent::kVoltageSaturation, CwuDynamicsEvent::kCurrentSaturation,
+          CwuDynamicsEvent::kSlackRope, CwuDynamicsEvent::kOutOfRange}) {
+      *out++ = static_cast<char>('0' + flag(s, e));
+      *out++ = ',';
+    }
+    out[-1] = '\n';
     csv_.commit(out);
     csv_.count_row();
   }

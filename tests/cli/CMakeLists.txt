@@ -545,11 +545,11 @@ cli_case(simulate_huge_duration 7 "a large run: about 2e\\+12 integrator steps, 
 cli_case(simulate_tiny_step 7 "about 3\\.5e\\+09 integrator steps"
   simulate ${DATA}/scenario_tiny_step.yaml --out ${OUT}/simulate_tiny_step)
 # cwu, the same classes: rows streamed (memory bounded), the estimate and --yes before a silly
-# run, SIGINT/SIGTERM leaving a consistent folder. 100 s at a 0.1 ms output (1 000 001 rows,
-# 191 MB of CSV) within 100 MiB of virtual memory; the samples kept in memory, as before, needed
-# about 0.2 GB.
+# run, SIGINT/SIGTERM leaving a consistent folder. 60 s at a 0.1 ms output (600 001 rows,
+# 180 MB of CSV) within 100 MiB of virtual memory; the samples kept in memory, as before, needed
+# 115 MB (192 bytes each) on top of the process.
 add_test(NAME cli.cwu_bounded_memory
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_memory.sh ${CDPR_MEMORY_MODE} ${BOUNDED_MEMORY_KIB} bash -c "\"$0\" cwu \"$1\" --out \"$2\" --force >/dev/null && test $(wc -l < \"$2/timeseries.csv\") -eq 1000002 && rm \"$2/timeseries.csv\""
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_memory.sh ${CDPR_MEMORY_MODE} ${BOUNDED_MEMORY_KIB} bash -c "\"$0\" cwu \"$1\" --out \"$2\" --force >/dev/null && test $(wc -l < \"$2/timeseries.csv\") -eq 600002 && rm \"$2/timeseries.csv\""
           $<TARGET_FILE:cdprsim> ${DATA}/cwu_fine.yaml ${OUT}/cwu_bounded_memory)
 if(CDPR_SANITIZE)
   set_tests_properties(cli.cwu_bounded_memory PROPERTIES TIMEOUT 400)

@@ -1,7 +1,7 @@
 # Plain constant-radius drum (R = 14.8 mm, the seed case's first con radius): the baseline.
 schema_version: 1
 name: cwu-fine
-description: "The constant drum, 100 s at 0.1 ms output: 1e6 rows (bounded-memory test)"
+description: "The constant drum, 60 s at 0.1 ms output: 600 001 rows (bounded-memory test)"
 winch:
   type: constant
   radius: 0.0148
@@ -25,5 +25,5 @@ actuator:
   drum_inertia: 1.0e-5
 controller: {kp: 100.0, kv: 0.8, feedforward: false, period: 1.0e-4}
 integrator: {step: 1.0e-4}
-duration: 100
+duration: 60
 output: {period: 1.0e-4}
