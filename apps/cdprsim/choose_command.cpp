@@ -12,6 +12,7 @@
 
 #include "cdpr/io/choose_run.hpp"
 #include "cdpr/io/safe_text.hpp"
+#include "confirm.hpp"
 #include "exit_codes.hpp"
 #include "interrupt.hpp"
 
@@ -30,6 +31,8 @@ int run_choose(const ChooseOptions& o) {
     return kExitUsage;
   }
   const io::ChooseTask task = io::load_choose_task(o.task);
+  // every candidate runs the same duty: one of them is what the gate weighs
+  if (!confirm_large_run(task.file, io::estimate_choose_run(task), o.yes)) return kExitConfirm;
   const InterruptGuard guard;
   io::ChooseRunOptions options;
   options.out_dir = o.out;
@@ -91,6 +94,9 @@ ChooseCommand register_choose_command(CLI::App& app) {
                   "Output folder: choices.csv, chosen/workspace, chosen/run, summary.json");
   cmd->add_flag("--force", o->force,
                 "Write into a non-empty --out folder that is not a cdprsim result");
+  cmd->add_flag("--yes", o->yes,
+                "Run even when a candidate's duty run is estimated very large (above 5e7 steps "
+                "or 1 GB of output)");
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   cmd->add_option("--threads", o->threads, "Worker threads (default 0: all cores)");
   return ChooseCommand{cmd, [o]() { return run_choose(*o); }};

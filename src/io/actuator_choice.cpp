@@ -213,6 +213,20 @@ std::pair<double, double> placed_gains(const ChooseTask& task, const DriveTrain&
 
 }  // namespace
 
+RunEstimate estimate_choose_run(const ChooseTask& task) {
+  // the duty trajectory of candidate_scenario(), the same for every candidate
+  const TrapezoidLegs legs{task.v_max, task.v_max / task.a_max};
+  const double duration =
+      Trajectory::waypoints(task.duty_waypoints, legs, task.duty_dwell).duration() +
+      kAutoSettleTime;
+  RunEstimate e;
+  e.steps = duration / task.control.step;
+  e.rows = std::floor(duration / task.control.period) + 1.0;
+  const double cells = task.general ? 120.0 : 60.0;
+  e.bytes = e.rows * (cells * kEstimatedCellBytes + 2.0 * kNumEventKinds + 1.0);
+  return e;
+}
+
 Scenario candidate_scenario(const ChooseTask& task, const DriveCandidate& c) {
   Scenario sc;
   sc.name = fmt::format("{}-{}", task.name, c.index);

@@ -298,6 +298,7 @@ RunOutcome run_choose_variant(const Study& study, const Variant& variant, long r
   } catch (const FileError& e) {
     return invalid_variant(study, variant, e);
   }
+  if (auto refused = too_large(estimate_choose_run(task), "choose")) return *refused;
   ChooseRunOptions options;
   options.out_dir = kept;
   options.force = true;  // a kept folder an interrupted sweep left is this run's

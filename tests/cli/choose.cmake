@@ -56,3 +56,8 @@ add_test(NAME cli.choose_general_report
   COMMAND bash -c "\"$0\" report \"$1\" | grep -q 'report.html$' && \"$0\" report \"$1/chosen/run\" | grep -q 'report.html$'"
           $<TARGET_FILE:cdprsim> ${OUT}/choose_general)
 set_tests_properties(cli.choose_general_report PROPERTIES FIXTURES_REQUIRED choose_general)
+# a duty run estimated above 5e7 steps (an RK4 step of 1e-12 s): refused without --yes, before
+# any candidate runs, and nothing written
+add_test(NAME cli.choose_tiny_step_refused
+  COMMAND bash -c "rm -rf \"$2\"; \"$0\" choose \"$1\" --out \"$2\" </dev/null 2>\"$2.err\"; code=$?; cat \"$2.err\"; test $code -eq 7 && grep -q 'a large run: about 1\\.93e+12 integrator steps' \"$2.err\" && ! test -e \"$2\""
+          $<TARGET_FILE:cdprsim> ${DATA}/choose_tiny_step.yaml ${OUT}/choose_tiny_step)

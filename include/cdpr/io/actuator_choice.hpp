@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cdpr/io/catalogue.hpp"
+#include "cdpr/io/run_estimate.hpp"
 #include "cdpr/io/scenario.hpp"
 #include "cdpr/model/robot_model.hpp"
 #include "cdpr/sim/simulator.hpp"
@@ -187,6 +188,11 @@ struct ChoiceResult {
 /// trajectory, disturbance and the loop tension chosen for the reference. Its `text` is a
 /// scenario file that reproduces the run next to a model.yaml of `model_text`.
 [[nodiscard]] Scenario candidate_scenario(const ChooseTask& task, const DriveCandidate& c);
+
+/// What one candidate's duty run will cost (run_estimate.hpp): its RK4 steps, and the rows and
+/// an upper bound of the bytes of the chosen candidate's timeseries.csv (60 number cells a row on
+/// the 3-DOF core, 120 on the general plant). From the task alone, before any candidate is made.
+[[nodiscard]] RunEstimate estimate_choose_run(const ChooseTask& task);
 /// The workspace options of a candidate at one payload (actuator criterion on its drives).
 [[nodiscard]] WrenchWorkspaceOptions candidate_workspace_options(const ChooseTask& task,
                                                                  const RobotModel& model,
