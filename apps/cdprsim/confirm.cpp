@@ -14,9 +14,9 @@ namespace cdpr::cli {
 bool confirm_large_run(std::string_view file, const io::RunEstimate& e, bool yes) {
   if (!e.needs_confirmation()) return true;
   fmt::print(stderr,
-             "cdprsim: {}: a large run: about {:.3g} integrator steps, {:.3g} rows, {:.3g} GB of "
-             "timeseries.csv (runs above {:.0e} steps or {:.0f} GB need confirmation)\n",
-             io::escape_text(file), e.steps, e.rows, e.bytes / 1e9, io::kMaxStepsUnconfirmed,
+             "cdprsim: {}: a large run: {} (runs above {:.0e} steps or {:.0f} GB need "
+             "confirmation)\n",
+             io::escape_text(file), e.text(), io::kMaxStepsUnconfirmed,
              io::kMaxBytesUnconfirmed / 1e9);
   if (yes) return true;
   if (isatty(STDIN_FILENO) != 1) {

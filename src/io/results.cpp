@@ -480,6 +480,11 @@ bool RunEstimate::needs_confirmation() const noexcept {
   return steps > kMaxStepsUnconfirmed || bytes > kMaxBytesUnconfirmed;
 }
 
+std::string RunEstimate::text() const {
+  return fmt::format("about {:.3g} integrator steps, {:.3g} rows, {:.3g} GB of timeseries.csv",
+                     steps, rows, bytes / 1e9);
+}
+
 RunEstimate estimate_run(const Scenario& scenario) {
   const SimulationSettings& s = scenario.settings;
   RunEstimate e;

@@ -200,9 +200,9 @@ std::optional<RunOutcome> too_large(const RunEstimate& e, std::string_view comma
   RunOutcome out;
   out.status = "refused";
   out.message = fmt::format(
-      "a large run: about {:.3g} integrator steps, {:.3g} rows, {:.3g} GB of timeseries.csv; a "
-      "sweep runs none above {:.0e} steps or {:.0f} GB (run it alone with cdprsim {} --yes)",
-      e.steps, e.rows, e.bytes / 1e9, kMaxStepsUnconfirmed, kMaxBytesUnconfirmed / 1e9, command);
+      "a large run: {}; a sweep runs none above {:.0e} steps or {:.0f} GB (run it alone with "
+      "cdprsim {} --yes)",
+      e.text(), kMaxStepsUnconfirmed, kMaxBytesUnconfirmed / 1e9, command);
   return out;
 }
 

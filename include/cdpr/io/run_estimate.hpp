@@ -4,6 +4,8 @@
 /// thresholds.
 #pragma once
 
+#include <string>
+
 namespace cdpr::io {
 
 struct RunEstimate {
@@ -12,6 +14,8 @@ struct RunEstimate {
   double bytes{0.0};  ///< timeseries.csv size [bytes]
   /// Whether it exceeds kMaxStepsUnconfirmed or kMaxBytesUnconfirmed.
   [[nodiscard]] bool needs_confirmation() const noexcept;
+  /// "about 2e+12 integrator steps, 1e+12 rows, 1.02e+06 GB of timeseries.csv"
+  [[nodiscard]] std::string text() const;
 };
 /// Above these a run needs `--yes` (or a "y" on a terminal).
 inline constexpr double kMaxStepsUnconfirmed = 5e7;
