@@ -50,8 +50,7 @@ int run_cwu(const CwuOptions& options) {
   io::CwuRunFolder folder(out, scenario, options.force);
   CwuDynamicsResult result;
   {
-    const double duration = scenario.settings.duration > 0.0 ? scenario.settings.duration
-                                                             : scenario.trajectory.duration();
+    const double duration = scenario.settings.run_duration(scenario.trajectory);
     RunProgress progress("cwu " + scenario.name, scenario.trajectory.start_time(), duration);
     ProgressSink sink(folder.sink(), progress);
     result = io::run_cwu_scenario(scenario, form, CwuRunHooks{&sink, &InterruptGuard::flag()});

@@ -249,7 +249,7 @@ CwuDynamicsResult run_cwu_scenario(const CwuScenario& scenario, std::optional<Cw
 
 RunEstimate estimate_cwu_run(const CwuScenario& scenario) {
   const CwuDynamicsSettings& s = scenario.settings;
-  const double duration = s.duration > 0.0 ? s.duration : scenario.trajectory.duration();
+  const double duration = s.run_duration(scenario.trajectory);
   RunEstimate e;
   // the reference kinematics (CWUSOFT part 1) first solves the whole trajectory at the output
   // period, and keeps those samples: a step each

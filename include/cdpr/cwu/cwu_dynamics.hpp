@@ -79,6 +79,10 @@ struct CwuDynamicsSettings {
   double step{1e-4};           ///< RK4 step [s], > 0, <= period (rounded down to divide it)
   double output_period{1e-3};  ///< time between samples [s], a whole multiple of the step (rounded)
   double duration{0.0};        ///< simulated time from the trajectory's start [s]; 0 = its length
+  /// The simulated time of a run of `trajectory` [s]: duration, or the trajectory's length.
+  [[nodiscard]] double run_duration(const Trajectory& trajectory) const noexcept {
+    return duration > 0.0 ? duration : trajectory.duration();
+  }
 };
 
 /// Event bits of a sample (or of a step).

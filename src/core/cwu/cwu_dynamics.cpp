@@ -571,8 +571,7 @@ CwuDynamicsResult simulate_cwu(const WinchGeometry& geometry, const DriveTrain& 
   const double t0 = trajectory.start_time();
   internal::KernelGrid grid;
   grid.t0 = t0;
-  grid.duration =
-      settings.duration > 0.0 ? settings.duration : trajectory.end_time() - trajectory.start_time();
+  grid.duration = settings.run_duration(trajectory);
   grid.control_period = settings.controller.period;
   grid.output_period = settings.output_period;
   grid.integrator.kind = IntegratorKind::kRk4;
